@@ -1,0 +1,75 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+cmake_minimum_required(VERSION 3.25)
+project(bzg VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Debian packages only (README): GMP with its C++ interface, header-only CLI11 and nlohmann-json,
+# doctest and RapidCheck for the tests.
+find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+add_library(bzg_gmp INTERFACE)
+target_include_directories(bzg_gmp SYSTEM INTERFACE ${GMPXX_INCLUDE_DIR})
+target_link_libraries(bzg_gmp INTERFACE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# Project code: warnings on, and warnings are errors.
+function(bzg_project_target target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  # GCC 12 reports -Wrestrict falsely on std::string operator+ at -O2 (GCC bug 105651).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+# bzg_io: file formats only, no geometry; the one library reference/ and certify/ share.
+add_library(bzg_io STATIC
+  certify/io/exact_number.cpp
+  certify/io/token_stream.cpp
+  certify/io/patch_file.cpp)
+bzg_project_target(bzg_io)
+target_link_libraries(bzg_io PUBLIC bzg_gmp)
+
+# bzg_core: the exact Bezier core of reference/ (Sec. 3.1-3.2).
+add_library(bzg_core STATIC
+  reference/core/vec3.cpp
+  reference/core/param_domain.cpp
+  reference/core/bezier_triangle.cpp
+  reference/core/bezier_tet.cpp
+  reference/core/subdivision.cpp
+  reference/core/rectangle.cpp)
+bzg_project_target(bzg_core)
+target_link_libraries(bzg_core PUBLIC bzg_gmp)
+
+# bzg_reference: the stages of the mesher that follow the paper (patch mesh so far).
+add_library(bzg_reference STATIC
+  reference/patches/input_patches.cpp
+  reference/patches/patch_mesh.cpp)
+bzg_project_target(bzg_reference)
+target_link_libraries(bzg_reference PUBLIC bzg_core bzg_io)
+
+add_executable(bzg
+  reference/cli/bzg_main.cpp
+  reference/cli/info_command.cpp)
+bzg_project_target(bzg)
+target_compile_definitions(bzg PRIVATE BZG_VERSION="${PROJECT_VERSION}")
+target_link_libraries(bzg PRIVATE bzg_reference CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(bzg_bench_core tests/bench/bench_core.cpp)
+bzg_project_target(bzg_bench_core)
+target_link_libraries(bzg_bench_core PRIVATE bzg_reference nlohmann_json::nlohmann_json)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The `bzg` command. Subcommands are added by later stages (validate, mesh, ...).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <new>
+
+#include "certify/io/exit_code.h"
+#include "reference/cli/info_command.h"
+
+namespace {
+
+int parse_error(const CLI::App& app, const CLI::ParseError& e) {
+  if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+  std::cerr << "bzg: " << e.what() << " (see bzg --help)\n";
+  return bzg::to_int(bzg::ExitCode::Usage);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bzg: curved tetrahedral meshing by 3D Bezier Guarding (exact rationals)"};
+  app.set_version_flag("--version", std::string("bzg ") + BZG_VERSION);
+  app.require_subcommand(1);
+
+  bzg::InfoOptions info;
+  CLI::App* info_cmd = app.add_subcommand(
+      "info", "Patches, degree, boundary/manifold/non-manifold edges, Euler characteristic");
+  info_cmd->add_option("INPUT", info.input, "patch file (.bv BezierView, .bpt Newell)")->required();
+  info_cmd->add_flag("--json", info.json, "print a JSON report instead of text");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return parse_error(app, e);
+  }
+  try {
+    if (info_cmd->parsed()) return bzg::to_int(bzg::run_info(info, std::cout, std::cerr));
+  } catch (const std::bad_alloc&) {
+    std::cerr << "bzg: out of memory\n";
+    return bzg::to_int(bzg::ExitCode::LimitReached);
+  }
+  return bzg::to_int(bzg::ExitCode::Usage);
+}

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// De Casteljau's algorithm and blossoming on triangle nets (Sec. 3.1, Sec. 4.5; Prautzsch et
+// al. 2013, 10.4). One step, written once, serves evaluation, blossoms and sub-patches.
+#pragma once
+
+#include <vector>
+
+#include "reference/core/param_domain.h"
+#include "reference/core/triangle_net.h"
+
+namespace bzg {
+
+// One de Casteljau step at barycentric weights b = (b0, b1, b2) on (p_00, p_n0, p_0n):
+// q_ij = b0 p_ij + b1 p_(i+1)j + b2 p_i(j+1). Degree n -> n - 1; precondition n >= 1.
+template <class T>
+TriangleNet<T> casteljau_step(const TriangleNet<T>& net, const std::array<Scalar, 3>& b) {
+  auto out = TriangleNet<T>::filled(net.degree() - 1, T{});
+  for_each_triangle_index(net.degree() - 1, [&](int i, int j) {
+    T q = b[0] * net.at(i, j);
+    q += b[1] * net.at(i + 1, j);
+    q += b[2] * net.at(i, j + 1);
+    out.at(i, j) = std::move(q);
+  });
+  return out;
+}
+
+// The blossom b(x_1, ..., x_n) of the net: n de Casteljau steps, one at each argument.
+// Precondition: args.size() == degree.
+template <class T>
+T blossom(TriangleNet<T> net, const std::vector<ParamPoint>& args) {
+  for (const ParamPoint& x : args) net = casteljau_step(net, barycentric(x));
+  return net.at(0, 0);
+}
+
+// P(u, v) by de Casteljau.
+template <class T>
+T evaluate(const TriangleNet<T>& net, const ParamPoint& p) {
+  return blossom(net, std::vector<ParamPoint>(static_cast<std::size_t>(net.degree()), p));
+}
+
+// The control net of P restricted to the parameter triangle t = (t0, t1, t2), i.e. of
+// Q(u, v) = P(map_to(t, (u, v))): q_ij = b(t0^(n-i-j), t1^i, t2^j) (blossoming). The
+// sub-patch over any rational sub-triangle, of which the 1:4 and 1:2 splits are instances.
+template <class T>
+TriangleNet<T> sub_triangle(const TriangleNet<T>& net, const ParamTriangle& t) {
+  const int n = net.degree();
+  auto out = TriangleNet<T>::filled(n, T{});
+  for_each_triangle_index(n, [&](int i, int j) {
+    std::vector<ParamPoint> args;
+    args.reserve(static_cast<std::size_t>(n));
+    for (int s = 0; s < n - i - j; ++s) args.push_back(t[0]);
+    for (int s = 0; s < i; ++s) args.push_back(t[1]);
+    for (int s = 0; s < j; ++s) args.push_back(t[2]);
+    out.at(i, j) = blossom(net, args);
+  });
+  return out;
+}
+
+}  // namespace bzg

@@ -1,0 +1,38 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+find_package(doctest REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(doctest)
+
+add_library(bzg_test_main OBJECT doctest_main.cpp)
+target_link_libraries(bzg_test_main PUBLIC doctest::doctest)
+
+# bzg_generators: RapidCheck generators (header-only).
+add_library(bzg_generators INTERFACE)
+target_include_directories(bzg_generators INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bzg_generators INTERFACE bzg_core rapidcheck)
+
+# One test executable per folder; doctest cases are discovered individually by ctest.
+function(bzg_test_suite name)
+  add_executable(${name} ${ARGN})
+  bzg_project_target(${name})
+  target_link_libraries(${name} PRIVATE bzg_test_main bzg_reference bzg_generators)
+  target_compile_definitions(${name} PRIVATE BZG_FIXTURES="${PROJECT_SOURCE_DIR}/fixtures")
+  doctest_discover_tests(${name} TEST_PREFIX "${name}:")
+endfunction()
+
+bzg_test_suite(test_core
+  core/test_vec3.cpp
+  core/test_triangle_net.cpp
+  core/test_subdivision.cpp
+  core/test_rectangle.cpp
+  core/test_bezier_tet.cpp)
+
+bzg_test_suite(test_io
+  io/test_exact_number.cpp
+  io/test_patch_file.cpp)
+
+bzg_test_suite(test_patches
+  patches/test_input_patches.cpp
+  patches/test_patch_mesh.cpp)
+
+add_subdirectory(cli)
