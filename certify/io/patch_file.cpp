@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -17,7 +18,7 @@ namespace bzg {
 namespace {
 
 std::string record_name(int kind, std::size_t line) {
-  return "kind-" + std::to_string(kind) + " patch at line " + std::to_string(line);
+  return "the kind-" + std::to_string(kind) + " patch at line " + std::to_string(line);
 }
 
 std::vector<RawPoint> take_points(TokenStream& ts, std::size_t count, const std::string& owner) {
@@ -28,7 +29,7 @@ std::vector<RawPoint> take_points(TokenStream& ts, std::size_t count, const std:
     for (int a = 0; a < 3; ++a)
       q[static_cast<std::size_t>(a)] = ts.take_number(std::string(kAxis[a]) + " of point " +
                                                       std::to_string(p + 1) + " of " +
-                                                      std::to_string(count) + " of the " + owner);
+                                                      std::to_string(count) + " of " + owner);
     points.push_back(std::move(q));
   }
   return points;
@@ -43,18 +44,18 @@ int take_degree(TokenStream& ts, const std::string& what, int min_value) {
 
 void check_total_degree(TokenStream& ts, std::size_t line, int total, const std::string& owner) {
   if (total > kMaxPatchDegree)
-    ts.fail(line, "the " + owner + " has triangle degree " + std::to_string(total) +
+    ts.fail(line, owner + " has triangle degree " + std::to_string(total) +
                       ", above the supported maximum " + std::to_string(kMaxPatchDegree));
 }
 
 RawPatch take_polyhedron(TokenStream& ts, std::size_t line) {
   const std::string owner = record_name(1, line);
   RawPatch r{PatchKind::Polyhedron, 1, 1, {}, {}, {}, line};
-  const auto nv = static_cast<std::size_t>(ts.take_count("vertex count of the " + owner, kMaxPolyhedronCount));
-  const auto nf = static_cast<std::size_t>(ts.take_count("face count of the " + owner, kMaxPolyhedronCount));
+  const auto nv = static_cast<std::size_t>(ts.take_count("vertex count of " + owner, kMaxPolyhedronCount));
+  const auto nf = static_cast<std::size_t>(ts.take_count("face count of " + owner, kMaxPolyhedronCount));
   r.points = take_points(ts, nv, owner);
   for (std::size_t f = 0; f < nf; ++f) {
-    const std::string face = "face " + std::to_string(f + 1) + " of " + std::to_string(nf) + " of the " + owner;
+    const std::string face = "face " + std::to_string(f + 1) + " of " + std::to_string(nf) + " of " + owner;
     const std::size_t face_line = ts.line();
     const auto corners = static_cast<std::size_t>(ts.take_count("corner count of " + face, 4));
     if (corners != 3 && corners != 4)
@@ -75,7 +76,7 @@ RawPatch take_polyhedron(TokenStream& ts, std::size_t line) {
 
 RawPatch take_triangle(TokenStream& ts, std::size_t line) {
   const std::string owner = record_name(3, line);
-  const int n = take_degree(ts, "degree of the " + owner, 1);
+  const int n = take_degree(ts, "degree of " + owner, 1);
   RawPatch r{PatchKind::Triangle, n, n, {}, {}, {}, line};
   r.points = take_points(ts, static_cast<std::size_t>((n + 1) * (n + 2) / 2), owner);
   return r;
@@ -83,8 +84,8 @@ RawPatch take_triangle(TokenStream& ts, std::size_t line) {
 
 RawPatch take_tensor(TokenStream& ts, std::size_t line, PatchKind kind) {
   const std::string owner = record_name(static_cast<int>(kind), line);
-  const int m = take_degree(ts, (kind == PatchKind::Tensor ? "u-degree of the " : "degree of the ") + owner, 1);
-  const int n = kind == PatchKind::Tensor ? take_degree(ts, "v-degree of the " + owner, 1) : m;
+  const int m = take_degree(ts, (kind == PatchKind::Tensor ? "u-degree of " : "degree of ") + owner, 1);
+  const int n = kind == PatchKind::Tensor ? take_degree(ts, "v-degree of " + owner, 1) : m;
   check_total_degree(ts, line, m + n, owner);
   RawPatch r{kind, m, n, {}, {}, {}, line};
   r.points = take_points(ts, static_cast<std::size_t>((m + 1) * (n + 1)), owner);
@@ -165,6 +166,8 @@ PatchFile parse_bpt(std::string_view text, const std::string& path) {
 }
 
 PatchFile read_patch_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
   std::ostringstream buffer;

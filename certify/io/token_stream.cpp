@@ -34,7 +34,7 @@ TokenStream::TokenStream(std::string_view text, std::string path) : path_(std::m
     tokens_.push_back(Token{text.substr(i, j - i), line});
     i = j;
   }
-  last_line_ = line;
+  last_line_ = tokens_.empty() ? 1 : tokens_.back().line;
 }
 
 const Token& TokenStream::peek() const { return tokens_[next_]; }

@@ -28,7 +28,18 @@ int main(int argc, char** argv) {
       "info", "Patches, degree, boundary/manifold/non-manifold edges, Euler characteristic");
   info_cmd->add_option("INPUT", info.input, "patch file (.bv BezierView, .bpt Newell)")->required();
   info_cmd->add_flag("--json", info.json, "print a JSON report instead of text");
+  info_cmd->add_flag("--allow-lens", info.allow_lenses,
+                     "accept two different edges between the same two corners (default: error)");
 
+  const auto is_command = [&](const std::string& name) {
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+      if (sub->get_name() == name) return true;
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
+    std::cerr << "bzg: unknown command '" << argv[1] << "' (commands: info; see bzg --help)\n";
+    return bzg::to_int(bzg::ExitCode::Usage);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -38,15 +38,15 @@ std::string kinds_of(const PatchFile& file) {
   return s;
 }
 
-nlohmann::json vec_json(const Vec3& v) { return {v.x.get_d(), v.y.get_d(), v.z.get_d()}; }
-nlohmann::json vec_exact(const Vec3& v) { return {v.x.get_str(), v.y.get_str(), v.z.get_str()}; }
+nlohmann::ordered_json vec_json(const Vec3& v) { return {v.x.get_d(), v.y.get_d(), v.z.get_d()}; }
+nlohmann::ordered_json vec_exact(const Vec3& v) { return {v.x.get_str(), v.y.get_str(), v.z.get_str()}; }
 
 void print_json(std::ostream& out, const PatchFile& file, const InputPatches& in,
                 const PatchMesh& mesh, const BoundingBox& box) {
   const EdgeCounts c = count_edges(mesh);
-  nlohmann::json groups = nlohmann::json::array();
+  nlohmann::ordered_json groups = nlohmann::ordered_json::array();
   for (const PatchGroup& g : file.groups) groups.push_back({{"id", g.id}, {"name", g.name}});
-  const nlohmann::json j = {
+  const nlohmann::ordered_json j = {
       {"input", file.path},
       {"records", file.records.size()},
       {"patches", in.patches.size()},
@@ -56,7 +56,8 @@ void print_json(std::ostream& out, const PatchFile& file, const InputPatches& in
        {{"total", mesh.edges.size()},
         {"boundary", c.boundary},
         {"manifold", c.manifold},
-        {"non_manifold", c.non_manifold}}},
+        {"non_manifold", c.non_manifold},
+        {"lens_pairs", lens_edges(mesh).size()}}},
       {"euler_characteristic", euler_characteristic(mesh)},
       {"closed", is_closed(mesh)},
       {"bounding_box",
@@ -78,7 +79,11 @@ void print_text(std::ostream& out, const PatchFile& file, const InputPatches& in
       << '\n'
       << "vertices              " << mesh.vertices.size() << '\n'
       << "edges                 " << mesh.edges.size() << ": " << c.boundary << " boundary, "
-      << c.manifold << " manifold, " << c.non_manifold << " non-manifold\n"
+      << c.manifold << " manifold, " << c.non_manifold << " non-manifold";
+  if (const auto lenses = lens_edges(mesh).size(); lenses > 0)
+    out << ", " << lenses << " lens pair" << (lenses == 1 ? "" : "s") << " (two edges, same corners)";
+  out << '\n'
+
       << "euler characteristic  " << euler_characteristic(mesh) << '\n'
       << "closed                " << (is_closed(mesh) ? "yes" : "no") << '\n'
       << "bounding box          [" << box.min.x.get_d() << ", " << box.max.x.get_d() << "] x ["
@@ -105,11 +110,12 @@ ExitCode run_info(const InfoOptions& options, std::ostream& out, std::ostream& e
       std::vector<BezierTriangle> nets;
       for (const InputPatch& p : in.patches) nets.push_back(p.net);
       return nets;
-    }());
+    }(), options.allow_lenses ? LensPolicy::AllowLenses : LensPolicy::Reject);
   } catch (const AdjacencyError& e) {
     err << "bzg info: " << file.path << ": " << describe_patch(file, in, e.first_patch()) << " and "
         << describe_patch(file, in, e.second_patch())
-        << " share the corners of an edge but not its inner control points\n";
+        << " share the corners of an edge but not its inner control points (a crack; if they are two "
+           "different curves between the same corners, pass --allow-lens)\n";
     return ExitCode::CheckFailed;
   }
   const BoundingBox box = control_point_box(in);

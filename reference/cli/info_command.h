@@ -12,6 +12,7 @@ namespace bzg {
 struct InfoOptions {
   std::string input;
   bool json = false;
+  bool allow_lenses = false;  // keep distinct edges between the same corners (patch_mesh.h)
 };
 
 // Writes the report to out and one-line errors to err.

@@ -12,7 +12,7 @@ namespace {
 
 class MeshBuilder {
  public:
-  explicit MeshBuilder(std::size_t patch_count) {
+  MeshBuilder(std::size_t patch_count, LensPolicy policy) : policy_(policy) {
     mesh_.patch_vertices.resize(patch_count);
     mesh_.patch_edges.resize(patch_count);
   }
@@ -36,7 +36,8 @@ class MeshBuilder {
         return;
       }
     }
-    if (!candidates.empty()) mismatch(mesh_.edges[candidates.front()].uses.front().patch, patch, a, b);
+    if (!candidates.empty() && policy_ == LensPolicy::Reject)
+      mismatch(mesh_.edges[candidates.front()].uses.front().patch, patch, a, b);
     candidates.push_back(mesh_.edges.size());
     mesh_.patch_edges[patch][static_cast<std::size_t>(e)] = mesh_.edges.size();
     mesh_.edges.push_back(MeshEdge{{a, b}, std::move(points), {EdgeUse{patch, e, reversed}}});
@@ -58,6 +59,7 @@ class MeshBuilder {
     throw AdjacencyError(first, second, os.str());
   }
 
+  LensPolicy policy_;
   PatchMesh mesh_;
   std::map<Vec3, std::size_t, Vec3LexLess> vertex_ids_;
   std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> by_corners_;
@@ -70,8 +72,8 @@ EdgeKind MeshEdge::kind() const {
   return uses.size() == 2 ? EdgeKind::Manifold : EdgeKind::NonManifold;
 }
 
-PatchMesh build_patch_mesh(const std::vector<BezierTriangle>& patches) {
-  MeshBuilder builder(patches.size());
+PatchMesh build_patch_mesh(const std::vector<BezierTriangle>& patches, LensPolicy policy) {
+  MeshBuilder builder(patches.size(), policy);
   for (std::size_t p = 0; p < patches.size(); ++p)
     for (int e = 0; e < 3; ++e) builder.add_edge(p, e, edge_control_points(patches[p], e));
   return builder.take();
@@ -92,6 +94,16 @@ EdgeCounts count_edges(const PatchMesh& mesh) {
 long long euler_characteristic(const PatchMesh& mesh) {
   return static_cast<long long>(mesh.vertices.size()) - static_cast<long long>(mesh.edges.size()) +
          static_cast<long long>(mesh.patch_vertices.size());
+}
+
+std::vector<std::array<std::size_t, 2>> lens_edges(const PatchMesh& mesh) {
+  std::map<std::array<std::size_t, 2>, std::vector<std::size_t>> by_corners;
+  for (std::size_t e = 0; e < mesh.edges.size(); ++e) by_corners[mesh.edges[e].vertices].push_back(e);
+  std::vector<std::array<std::size_t, 2>> out;
+  for (const auto& [corners, ids] : by_corners)
+    for (std::size_t a = 0; a < ids.size(); ++a)
+      for (std::size_t b = a + 1; b < ids.size(); ++b) out.push_back({ids[a], ids[b]});
+  return out;
 }
 
 bool is_closed(const PatchMesh& mesh) { return count_edges(mesh).boundary == 0; }

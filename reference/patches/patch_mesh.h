@@ -50,8 +50,20 @@ class AdjacencyError : public std::runtime_error {
   std::size_t first_, second_;
 };
 
-// Precondition: all patches have the same degree. Throws AdjacencyError.
-PatchMesh build_patch_mesh(const std::vector<BezierTriangle>& patches);
+// What two edges with the same corners but different inner control points mean. Exact
+// arithmetic makes this unambiguous: one curve has one control net of a given degree, so the
+// curves really differ. Usually that is a conformity defect (a crack), hence Reject. But two
+// different curves between the same corners are legal input too (Sec. 3.2 does not forbid
+// them): the Newell teapot's handle ends are such "lenses", two cubic arcs between the same
+// two points. AllowLenses keeps them as distinct edges.
+enum class LensPolicy { Reject, AllowLenses };
+
+// Precondition: all patches have the same degree. Throws AdjacencyError under Reject.
+PatchMesh build_patch_mesh(const std::vector<BezierTriangle>& patches,
+                           LensPolicy policy = LensPolicy::Reject);
+
+// Pairs of distinct edges that share both corners (lenses), as (edge, edge) indices.
+std::vector<std::array<std::size_t, 2>> lens_edges(const PatchMesh& mesh);
 
 struct EdgeCounts {
   std::size_t boundary = 0, manifold = 0, non_manifold = 0;

@@ -1,2 +1,52 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
-# Command-line tests filled in below.
+# Command-line behaviour: exit codes, one-line errors naming file and line, reports.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.sh)
+set(fx ${PROJECT_SOURCE_DIR}/fixtures)
+
+function(bzg_cli_test name code pattern)
+  add_test(NAME cli:${name} COMMAND ${expect} ${code} ${pattern} $<TARGET_FILE:bzg> ${ARGN})
+endfunction()
+
+# Every malformed fixture: exit 2 and a one-line message with file and line.
+bzg_cli_test(empty 2 "empty.bv:1: no patches" info ${fx}/malformed/empty.bv)
+bzg_cli_test(truncated 2 "truncated.bv:6: unexpected end of file" info ${fx}/malformed/truncated.bv)
+bzg_cli_test(truncated_bpt 2 "truncated.bpt:4: unexpected end of file" info ${fx}/malformed/truncated.bpt)
+bzg_cli_test(wrong_count 2 "wrong_count.bv:5: expected a patch kind" info ${fx}/malformed/wrong_count.bv)
+bzg_cli_test(nan 2 "nan.bv:3: y of point 2 of 3" info ${fx}/malformed/nan.bv)
+bzg_cli_test(inf 2 "inf.bv:4: y of point 3 of 3 of the kind-3 patch at line 1: an infinity" info ${fx}/malformed/inf.bv)
+bzg_cli_test(letters 2 "letters.bv:4: y of point 3 of 3 of the kind-3 patch at line 1: expected a number, found 'one'" info ${fx}/malformed/letters.bv)
+bzg_cli_test(two_points 2 "two_points.bv:4: y of point 3 of 3 of the kind-3 patch at line 1: expected a number, found '1.2.3'" info ${fx}/malformed/two_points.bv)
+bzg_cli_test(huge_exponent 2 "huge_exponent.bv:3: x of point 2 of 3 of the kind-3 patch at line 1: exponent out of range" info ${fx}/malformed/huge_exponent.bv)
+bzg_cli_test(binary_junk 2 "binary_junk.bv:4: not a text file" info ${fx}/malformed/binary_junk.bv)
+bzg_cli_test(kind8 2 "unsupported_kind8.bv:1: patch kind 8 (rational tensor-product patches) is not supported" info ${fx}/malformed/unsupported_kind8.bv)
+bzg_cli_test(unknown_kind 2 "unknown_kind.bv:1: unknown patch kind 7" info ${fx}/malformed/unknown_kind.bv)
+bzg_cli_test(degree_zero 2 "degree_zero.bv:1: degree of the kind-3 patch at line 1 must be at least 1" info ${fx}/malformed/degree_zero.bv)
+bzg_cli_test(huge_degree 2 "huge_degree.bv:1: degree of the kind-3 patch at line 1: '1000000' exceeds the supported maximum 24" info ${fx}/malformed/huge_degree.bv)
+bzg_cli_test(vertex_index 2 "vertex_index.bv:6: vertex index 3 of face 1 of 1" info ${fx}/malformed/vertex_index.bv)
+bzg_cli_test(zero_denominator 2 "zero_denominator.bv:3: x of point 2 of 3 of the kind-3 patch at line 1: zero denominator" info ${fx}/malformed/zero_denominator.bv)
+bzg_cli_test(group_without_id 2 "group_without_id.bv:1: a Group line needs an id" info ${fx}/malformed/group_without_id.bv)
+bzg_cli_test(missing_file 2 "no_such_file.bv: cannot open: No such file or directory" info ${fx}/no_such_file.bv)
+bzg_cli_test(directory 2 "malformed: is a directory" info ${fx}/malformed)
+
+# A conformity defect: exit 1 naming both patches and their lines.
+bzg_cli_test(mismatched_edge 1 "patch 0 (record 0 at line 1) and patch 1 (record 1 at line 8) share the corners of an edge but not its inner control points" info ${fx}/invalid/mismatched_edge.bv)
+bzg_cli_test(teapot_lens_rejected 1 "patch 24 (record 12 at line 206) and patch 26 (record 13 at line 223)" info ${fx}/teapot.bpt)
+
+# Usage errors: exit 2.
+bzg_cli_test(no_subcommand 2 "subcommand" )
+bzg_cli_test(unknown_subcommand 2 "frobnicate" frobnicate)
+bzg_cli_test(info_without_input 2 "INPUT" info)
+bzg_cli_test(unknown_option 2 "--frob" info --frob ${fx}/cubic_triangle.bv)
+
+# Success: the reports.
+bzg_cli_test(version 0 "bzg ${PROJECT_VERSION}" --version)
+bzg_cli_test(help 0 "info" --help)
+bzg_cli_test(info_octahedron 0 "edges                 12: 0 boundary, 12 manifold, 0 non-manifold" info ${fx}/octahedron_quadratic.bv)
+bzg_cli_test(info_octahedron_closed 0 "closed                yes" info ${fx}/octahedron_quadratic.bv)
+bzg_cli_test(info_octahedron_euler 0 "euler characteristic  2" info ${fx}/octahedron_quadratic.bv)
+bzg_cli_test(info_octahedron_json 0 "\"euler_characteristic\": 2," info --json ${fx}/octahedron_quadratic.bv)
+bzg_cli_test(info_three_on_edge 0 "6 boundary, 0 manifold, 1 non-manifold" info ${fx}/three_on_an_edge.bv)
+bzg_cli_test(info_bicubic 0 "2 Bezier triangles of degree 6" info ${fx}/bicubic.bv)
+bzg_cli_test(info_mixed 0 "2 Bezier triangles of degree 3" info ${fx}/mixed_degrees.bv)
+bzg_cli_test(info_teapot_lens 0 "64 Bezier triangles of degree 6" info --allow-lens ${fx}/teapot.bpt)
+bzg_cli_test(info_teapot_lens_count 0 "14 lens pairs" info --allow-lens ${fx}/teapot.bpt)
