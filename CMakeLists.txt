@@ -68,6 +68,7 @@ target_link_libraries(bzg PRIVATE bzg_reference CLI11::CLI11 nlohmann_json::nloh
 add_executable(bzg_bench_core tests/bench/bench_core.cpp)
 bzg_project_target(bzg_bench_core)
 target_link_libraries(bzg_bench_core PRIVATE bzg_reference nlohmann_json::nlohmann_json)
+target_compile_definitions(bzg_bench_core PRIVATE BZG_FIXTURES="${PROJECT_SOURCE_DIR}/fixtures")
 
 include(CTest)
 if(BUILD_TESTING)

@@ -41,13 +41,34 @@ T evaluate(const TriangleNet<T>& net, const ParamPoint& p) {
 // The control net of P restricted to the parameter triangle t = (t0, t1, t2), i.e. of
 // Q(u, v) = P(map_to(t, (u, v))): q_ij = b(t0^(n-i-j), t1^i, t2^j) (blossoming). The
 // sub-patch over any rational sub-triangle, of which the 1:4 and 1:2 splits are instances.
+// The blossom is symmetric, so the j steps at t2 and then i steps at t1 are shared between
+// control points; only the last n - i - j steps at t0 are per point.
 template <class T>
 TriangleNet<T> sub_triangle(const TriangleNet<T>& net, const ParamTriangle& t) {
+  const int n = net.degree();
+  const auto b1 = barycentric(t[1]);
+  const auto b2 = barycentric(t[2]);
+  auto out = TriangleNet<T>::filled(n, T{});
+  TriangleNet<T> after_t2 = net;  // j steps at t2
+  for (int j = 0; j <= n; ++j) {
+    if (j > 0) after_t2 = casteljau_step(after_t2, b2);
+    TriangleNet<T> after_t1 = after_t2;  // then i steps at t1
+    for (int i = 0; i + j <= n; ++i) {
+      if (i > 0) after_t1 = casteljau_step(after_t1, b1);
+      out.at(i, j) = evaluate(after_t1, t[0]);
+    }
+  }
+  return out;
+}
+
+// The same net from one full blossom per control point: slow, kept as the line-by-line
+// reference that sub_triangle is tested against.
+template <class T>
+TriangleNet<T> sub_triangle_by_blossoms(const TriangleNet<T>& net, const ParamTriangle& t) {
   const int n = net.degree();
   auto out = TriangleNet<T>::filled(n, T{});
   for_each_triangle_index(n, [&](int i, int j) {
     std::vector<ParamPoint> args;
-    args.reserve(static_cast<std::size_t>(n));
     for (int s = 0; s < n - i - j; ++s) args.push_back(t[0]);
     for (int s = 0; s < i; ++s) args.push_back(t[1]);
     for (int s = 0; s < j; ++s) args.push_back(t[2]);

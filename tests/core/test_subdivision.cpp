@@ -67,6 +67,13 @@ TEST_CASE("the sub-patch over a parameter triangle reproduces the surface there"
   }));
 }
 
+TEST_CASE("the shared-step sub-triangle equals one blossom per control point") {
+  CHECK(rc::check("sub_triangle = sub_triangle_by_blossoms", [](const BezierTriangle& p) {
+    const ParamTriangle t = *gen::param_triangle();
+    RC_ASSERT(sub_triangle(p, t) == sub_triangle_by_blossoms(p, t));
+  }));
+}
+
 TEST_CASE("the sub-patch over the whole domain is the patch itself") {
   CHECK(rc::check("sub_triangle(P, unit) = P", [](const BezierTriangle& p) {
     RC_ASSERT(sub_triangle(p, unit_param_triangle()) == p);
