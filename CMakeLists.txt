@@ -40,6 +40,17 @@ add_library(bzg_io STATIC
 bzg_project_target(bzg_io)
 target_link_libraries(bzg_io PUBLIC bzg_gmp)
 
+# bzg_certify: the independent certifier. Never links or includes reference/.
+find_path(FLINT_INCLUDE_DIR flint/fmpz.h REQUIRED)
+find_library(FLINT_LIBRARY flint REQUIRED)
+add_library(bzg_certify STATIC
+  certify/bernstein/subdivision.cpp
+  certify/bernstein/evaluate.cpp
+  certify/checks/regularity.cpp)
+bzg_project_target(bzg_certify)
+target_include_directories(bzg_certify SYSTEM PUBLIC ${FLINT_INCLUDE_DIR})
+target_link_libraries(bzg_certify PUBLIC bzg_io ${FLINT_LIBRARY})
+
 # bzg_core: the exact Bezier core of reference/ (Sec. 3.1-3.2).
 add_library(bzg_core STATIC
   reference/core/vec3.cpp

@@ -35,4 +35,14 @@ bzg_test_suite(test_patches
   patches/test_input_patches.cpp
   patches/test_patch_mesh.cpp)
 
+# The certifier's own suite links only the certifier (and bzg_io), like its users.
+add_executable(test_certify
+  certify/test_jacobian.cpp
+  certify/test_regularity.cpp)
+bzg_project_target(test_certify)
+target_include_directories(test_certify PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_certify PRIVATE bzg_test_main bzg_certify rapidcheck)
+target_compile_definitions(test_certify PRIVATE BZG_FIXTURES="${PROJECT_SOURCE_DIR}/fixtures")
+doctest_discover_tests(test_certify TEST_PREFIX "test_certify:")
+
 add_subdirectory(cli)

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// BoundedDouble: a double with a running forward-error bound, for the certifier's
+// floating-point filter. Written down and tested (proofs_notes/appendix_a_regularity.md):
+//
+// Every value carries (value, magnitude, depth). For a quantity q that is a sum of products of
+// exact inputs, `magnitude` is the same computation on absolute values (so it bounds sum |terms|)
+// and `depth` bounds the number of roundings on any path from an input to q. The standard
+// result (Higham, Accuracy and Stability, Lemma 3.1 and 3.3) gives
+//     |value - q| <= gamma(depth) * |terms|,  gamma(d) = d u / (1 - d u),  u = 2^-53,
+// as long as nothing overflows or underflows. The filter keeps inputs in a range where neither
+// can happen and decides a sign only when |value| > 1.25 * depth * u * magnitude (sign_if_certain).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace bzg::certify {
+
+struct BoundedDouble {
+  double value = 0;
+  double magnitude = 0;
+  int depth = 0;
+
+  BoundedDouble() = default;
+  // An exactly representable input (a small integer): no rounding yet.
+  BoundedDouble(long exact)  // NOLINT: implicit, like the integers it stands for
+      : value(static_cast<double>(exact)), magnitude(std::fabs(static_cast<double>(exact))) {}
+  // A rounded input: GMP's get_d truncates, an error below 1 ulp, i.e. two roundings' worth.
+  static BoundedDouble rounded(double v) { return BoundedDouble(v, std::fabs(v), 2); }
+
+  BoundedDouble& operator+=(const BoundedDouble& o) {
+    value += o.value;
+    magnitude += o.magnitude;
+    depth = std::max(depth, o.depth) + 1;
+    return *this;
+  }
+  BoundedDouble& operator-=(const BoundedDouble& o) {
+    value -= o.value;
+    magnitude += o.magnitude;
+    depth = std::max(depth, o.depth) + 1;
+    return *this;
+  }
+  BoundedDouble& operator*=(const BoundedDouble& o) {
+    value *= o.value;
+    magnitude *= o.magnitude;
+    depth = depth + o.depth + 1;
+    return *this;
+  }
+  void add_product(const BoundedDouble& a, const BoundedDouble& b) {
+    BoundedDouble p = a;
+    p *= b;
+    *this += p;
+  }
+  friend BoundedDouble operator*(BoundedDouble a, const BoundedDouble& b) { return a *= b; }
+  friend BoundedDouble operator-(BoundedDouble a, const BoundedDouble& b) { return a -= b; }
+  friend BoundedDouble operator+(BoundedDouble a, const BoundedDouble& b) { return a += b; }
+
+  // +1 or -1 when the exact quantity certainly has that sign; nothing when the bound cannot
+  // tell (including an exact zero). The 1.25 covers gamma(d) / (1 - gamma(d)) <= 1.0205 d u for
+  // d u <= 1/100 and the roundings of the threshold itself.
+  std::optional<int> sign_if_certain() const {
+    constexpr double u = 0x1p-53;
+    if (!std::isfinite(value) || !std::isfinite(magnitude) || depth * u > 0.01) return std::nullopt;
+    const double threshold = 1.25 * depth * u * magnitude;
+    if (value > threshold) return 1;
+    if (value < -threshold) return -1;
+    return std::nullopt;
+  }
+
+ private:
+  BoundedDouble(double v, double m, int d) : value(v), magnitude(m), depth(d) {}
+};
+
+}  // namespace bzg::certify

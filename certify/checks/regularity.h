@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Exact regularity of one Bezier tetrahedron (paper, Appendix A; Sec. 3.1.1): is det J > 0 on
+// the whole closed element?
+//
+// Bounds: with det J = sum d_gamma B_gamma, min det J >= min d_gamma (the Bernstein basis is
+// non-negative and sums to 1) and min det J <= min over corners d_(N e_p) (corner
+// interpolation). So: all d > 0 proves Regular on the (sub)domain; a corner d <= 0 is a point
+// where det J <= 0, a witness of Irregular; otherwise bisect and recurse. A floating-point
+// filter (bounded_double.h) decides first where its error bound allows.
+#pragma once
+
+#include <gmpxx.h>
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "certify/checks/element.h"
+
+namespace bzg::certify {
+
+enum class Verdict { Regular, Irregular, Inconclusive };
+
+const char* to_string(Verdict v);
+
+struct Witness {
+  std::array<mpq_class, 3> point;  // (u, v, w) in the reference tetrahedron
+  mpq_class det_j;                 // det J there, exactly; <= 0
+};
+
+struct RegularityOptions {
+  int max_depth = 24;                   // bisection levels below the element
+  std::size_t max_subdomains = 200000;  // sub-tetrahedra examined, per element
+  bool use_filter = true;
+};
+
+struct RegularityResult {
+  Verdict verdict = Verdict::Inconclusive;
+  std::optional<Witness> witness;  // for Irregular
+  bool by_filter = false;          // decided by the floating-point filter alone
+  std::size_t subdomains = 0;      // sub-tetrahedra examined by the exact path
+  int depth = 0;                   // deepest bisection level reached
+  std::string reason;              // for Inconclusive: which limit stopped it
+};
+
+// Precondition: 1 <= degree <= kMaxCertifyDegree and points.size() == simplex3_count(degree);
+// throws std::invalid_argument otherwise.
+RegularityResult certify_regularity(const ElementNet& element, const RegularityOptions& options = {});
+
+// The floating-point filter alone: Regular, Irregular (with witness) or nothing.
+std::optional<RegularityResult> filter_regularity(const ElementNet& element);
+// The exact path alone (no filter).
+RegularityResult exact_regularity(const ElementNet& element, const RegularityOptions& options);
+
+}  // namespace bzg::certify
