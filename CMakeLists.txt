@@ -33,12 +33,14 @@ function(bzg_project_target target)
 endfunction()
 
 # bzg_io: file formats only, no geometry; the one library reference/ and certify/ share.
+find_library(GMSH_LIBRARY gmsh REQUIRED)
 add_library(bzg_io STATIC
   certify/io/exact_number.cpp
   certify/io/token_stream.cpp
-  certify/io/patch_file.cpp)
+  certify/io/patch_file.cpp
+  certify/io/msh_file.cpp)
 bzg_project_target(bzg_io)
-target_link_libraries(bzg_io PUBLIC bzg_gmp)
+target_link_libraries(bzg_io PUBLIC bzg_gmp PRIVATE ${GMSH_LIBRARY})
 
 # bzg_certify: the independent certifier. Never links or includes reference/.
 find_path(FLINT_INCLUDE_DIR flint/fmpz.h REQUIRED)
@@ -46,10 +48,20 @@ find_library(FLINT_LIBRARY flint REQUIRED)
 add_library(bzg_certify STATIC
   certify/bernstein/subdivision.cpp
   certify/bernstein/evaluate.cpp
-  certify/checks/regularity.cpp)
+  certify/checks/regularity.cpp
+  certify/checks/lagrange.cpp
+  certify/checks/mesh_regularity.cpp)
 bzg_project_target(bzg_certify)
 target_include_directories(bzg_certify SYSTEM PUBLIC ${FLINT_INCLUDE_DIR})
-target_link_libraries(bzg_certify PUBLIC bzg_io ${FLINT_LIBRARY})
+find_package(Threads REQUIRED)
+target_link_libraries(bzg_certify PUBLIC bzg_io ${FLINT_LIBRARY} Threads::Threads)
+
+add_executable(bzg-certify
+  certify/cli/bzg_certify_main.cpp
+  certify/cli/report.cpp)
+bzg_project_target(bzg-certify)
+target_compile_definitions(bzg-certify PRIVATE BZG_VERSION="${PROJECT_VERSION}")
+target_link_libraries(bzg-certify PRIVATE bzg_certify CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # bzg_core: the exact Bezier core of reference/ (Sec. 3.1-3.2).
 add_library(bzg_core STATIC

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Lagrange nodes -> Bezier control points, exactly. A complete Lagrange tetrahedron of order n
+// interpolates its nodes at the lattice points (i, j, k)/n of the reference element; its
+// Bezier control points c solve M c = X with M[node][alpha] = B_alpha(node position), an exact
+// rational matrix. We invert M once per element type, from the reference node coordinates the
+// mesh generator reports (for Gmsh, getElementProperties), not from a manual's node order.
+#pragma once
+
+#include <flint/fmpz_mat.h>
+
+#include <string>
+#include <vector>
+
+#include "certify/bernstein/simplex.h"
+#include "certify/checks/element.h"
+
+namespace bzg::certify {
+
+class LagrangeToBernstein {
+ public:
+  // local_coords: num_nodes by 3 reference coordinates (u, v, w) of the nodes, in the element's
+  // node order. Each must be a lattice point (i, j, k)/order: its lattice index is the nearest
+  // integer to order * coordinate, and every lattice point must occur exactly once, else
+  // std::invalid_argument (an incomplete or unknown element type). The doubles are only used
+  // to identify lattice points; the matrix is built from the exact lattice.
+  LagrangeToBernstein(int order, const std::vector<double>& local_coords);
+  ~LagrangeToBernstein();
+  LagrangeToBernstein(const LagrangeToBernstein&) = delete;
+  LagrangeToBernstein& operator=(const LagrangeToBernstein&) = delete;
+
+  int order() const { return order_; }
+  std::size_t num_nodes() const { return lattice_.size(); }
+  // The Bezier net of the element whose node k is at nodes[k] (exact).
+  ElementNet convert(const std::vector<RawPoint>& nodes) const;
+  // The lattice index (i, j, k, l) of local node k.
+  const Index4& lattice(std::size_t node) const { return lattice_[node]; }
+
+ private:
+  int order_;
+  std::vector<Index4> lattice_;
+  fmpz_mat_t inverse_numerators_;  // M^-1 = inverse_numerators_ / inverse_denominator_
+  fmpz_t inverse_denominator_;
+};
+
+}  // namespace bzg::certify

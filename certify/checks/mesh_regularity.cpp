@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "certify/checks/mesh_regularity.h"
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "certify/bernstein/jacobian.h"
+#include "certify/checks/lagrange.h"
+
+namespace bzg::certify {
+
+namespace {
+
+struct Job {
+  const MshTetrahedra* block;
+  const LagrangeToBernstein* conversion;
+  std::size_t element;  // index within the block
+};
+
+std::unique_ptr<LagrangeToBernstein> conversion_for(const MshElementType& t) {
+  if (t.order > kMaxCertifyDegree)
+    throw std::invalid_argument("Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
+                                ") has order " + std::to_string(t.order) + "; the certifier supports up to " +
+                                std::to_string(kMaxCertifyDegree));
+  if (static_cast<std::size_t>(t.num_nodes) != simplex3_count(t.order))
+    throw std::invalid_argument("Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
+                                ") is an incomplete (serendipity) tetrahedron; only complete Lagrange "
+                                "tetrahedra are supported");
+  try {
+    return std::make_unique<LagrangeToBernstein>(t.order, t.local_coords);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
+                                "): " + e.what());
+  }
+}
+
+RegularityResult certify_job(const MshFile& mesh, const Job& job, const RegularityOptions& options) {
+  const auto n = static_cast<std::size_t>(job.block->type.num_nodes);
+  std::vector<RawPoint> nodes;
+  nodes.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) nodes.push_back(mesh.points[job.block->nodes[job.element * n + k]]);
+  return certify_regularity(job.conversion->convert(nodes), options);
+}
+
+}  // namespace
+
+MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularityOptions& options) {
+  std::vector<std::unique_ptr<LagrangeToBernstein>> conversions;
+  std::vector<Job> jobs;
+  std::set<int> orders;
+  for (const MshTetrahedra& block : mesh.tetrahedra) {
+    conversions.push_back(conversion_for(block.type));
+    orders.insert(block.type.order);
+    for (std::size_t e = 0; e < block.tags.size(); ++e) jobs.push_back(Job{&block, conversions.back().get(), e});
+  }
+  std::vector<RegularityResult> results(jobs.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      results[i] = certify_job(mesh, jobs[i], options.element);
+      ++done;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::max(1u, options.threads); ++t) pool.emplace_back(worker);
+  if (options.progress) {
+    std::thread main_worker(worker);
+    auto last = std::chrono::steady_clock::now();
+    while (done < jobs.size()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (std::chrono::steady_clock::now() - last < std::chrono::seconds(1)) continue;
+      last = std::chrono::steady_clock::now();
+      options.progress(done, jobs.size());
+    }
+    main_worker.join();
+  } else {
+    worker();
+  }
+  for (std::thread& t : pool) t.join();
+
+  MeshRegularity out;
+  out.elements = jobs.size();
+  out.orders.assign(orders.begin(), orders.end());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const RegularityResult& r = results[i];
+    out.by_filter += r.by_filter ? 1 : 0;
+    if (r.verdict == Verdict::Regular) {
+      ++out.regular;
+      continue;
+    }
+    ++(r.verdict == Verdict::Irregular ? out.irregular : out.inconclusive);
+    out.failures.push_back(ElementFailure{jobs[i].block->tags[jobs[i].element], r});
+  }
+  return out;
+}
+
+}  // namespace bzg::certify

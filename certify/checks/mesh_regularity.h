@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Regularity of every tetrahedron of a mesh from any tool: Lagrange nodes -> exact Bezier
+// control points (lagrange.h), then certify_regularity per element, on K threads.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "certify/checks/regularity.h"
+#include "certify/io/msh_file.h"
+
+namespace bzg::certify {
+
+struct ElementFailure {
+  std::size_t tag = 0;  // the element's tag in the input file
+  RegularityResult result;
+};
+
+struct MeshRegularity {
+  std::size_t elements = 0;
+  std::vector<int> orders;  // distinct element orders present
+  std::size_t regular = 0, irregular = 0, inconclusive = 0;
+  std::size_t by_filter = 0;              // decided by the floating-point filter alone
+  std::vector<ElementFailure> failures;   // every non-regular element, in file order
+};
+
+struct MeshRegularityOptions {
+  RegularityOptions element;
+  unsigned threads = 1;
+  // Called now and then from the calling thread with (done, total); may be empty.
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+// Throws std::invalid_argument for element types that are not complete Lagrange tetrahedra
+// (serendipity types) or whose order exceeds kMaxCertifyDegree, naming the Gmsh type.
+MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularityOptions& options);
+
+}  // namespace bzg::certify

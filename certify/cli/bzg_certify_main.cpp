@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// bzg-certify MESH [--patches FILE.bv] [--report FILE.json] [--max-depth D] [--threads K]
+// Exact regularity of every element of a curved tetrahedral mesh from any tool (Appendix A).
+// Exit codes: 0 certified, 1 a violation found, 2 unreadable input or usage, 3 only
+// inconclusive elements stand between the mesh and a certificate.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "certify/cli/report.h"
+#include "certify/io/exit_code.h"
+#include "certify/io/input_error.h"
+#include "certify/io/msh_file.h"
+#include "certify/io/patch_file.h"
+
+namespace {
+
+struct Options {
+  std::string mesh, patches, report;
+  int max_depth = bzg::certify::RegularityOptions{}.max_depth;
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  bool quiet = false;
+};
+
+bzg::ExitCode exit_code(const bzg::certify::CertifyReport& r) {
+  if (bzg::certify::certified(r)) return bzg::ExitCode::Success;
+  if (r.regularity.irregular > 0) return bzg::ExitCode::CheckFailed;
+  return bzg::ExitCode::LimitReached;
+}
+
+int run(const Options& o) {
+  const auto start = std::chrono::steady_clock::now();
+  bzg::certify::CertifyReport report;
+  report.input = o.mesh;
+  bzg::certify::MeshRegularityOptions options;
+  options.element.max_depth = o.max_depth;
+  options.threads = o.threads;
+  if (!o.quiet)
+    options.progress = [](std::size_t done, std::size_t total) {
+      std::cerr << "bzg-certify: " << done << " of " << total << " elements\n";
+    };
+  try {
+    if (!o.patches.empty()) {
+      bzg::read_patch_file(o.patches);  // readable now; conformance comes with Certifier II
+      report.checks.conformance = "not-checked";
+    }
+    const bzg::MshFile mesh = bzg::read_msh(o.mesh);
+    report.regularity = bzg::certify::certify_mesh_regularity(mesh, options);
+  } catch (const bzg::InputError& e) {
+    std::cerr << "bzg-certify: " << e.what() << '\n';
+    return bzg::to_int(bzg::ExitCode::Usage);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "bzg-certify: " << o.mesh << ": " << e.what() << '\n';
+    return bzg::to_int(bzg::ExitCode::Usage);
+  }
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.report.empty()) {
+    std::ofstream out(o.report);
+    bzg::certify::write_json(out, report);
+    if (!out) {
+      std::cerr << "bzg-certify: " << o.report << ": cannot write the report\n";
+      return bzg::to_int(bzg::ExitCode::Usage);
+    }
+  }
+  bzg::certify::write_summary(std::cout, report);
+  return bzg::to_int(exit_code(report));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bzg-certify: exact certificate of a curved tetrahedral mesh (Gmsh .msh)"};
+  app.set_version_flag("--version", std::string("bzg-certify ") + BZG_VERSION);
+  Options o;
+  app.add_option("MESH", o.mesh, "mesh file: Gmsh .msh 2.2 or 4.1, ASCII or binary")->required();
+  app.add_option("--patches", o.patches, "input patches (.bv/.bpt) for the conformance check");
+  app.add_option("--report", o.report, "write the JSON report to this file");
+  app.add_option("--max-depth", o.max_depth, "bisection levels per element before Inconclusive")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
+  app.add_option("--threads", o.threads, "worker threads")->check(CLI::Range(1u, 256u))->capture_default_str();
+  app.add_flag("--quiet", o.quiet, "no progress messages on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "bzg-certify: " << e.what() << " (see bzg-certify --help)\n";
+    return bzg::to_int(bzg::ExitCode::Usage);
+  }
+  try {
+    return run(o);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "bzg-certify: out of memory\n";
+    return bzg::to_int(bzg::ExitCode::LimitReached);
+  }
+}

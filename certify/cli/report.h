@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The certificate report of bzg-certify: a human summary and the JSON report.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "certify/checks/mesh_regularity.h"
+
+namespace bzg::certify {
+
+// What the mesh-level checks found; "not-checked" until Certifier II fills them in.
+struct MeshChecks {
+  std::string facet_errors = "not-checked";
+  std::string overlaps = "not-checked";
+  std::string conformance = "not-checked";
+};
+
+struct CertifyReport {
+  std::string input;
+  MeshRegularity regularity;
+  MeshChecks checks;
+  double seconds = 0;
+};
+
+// Certified: every element regular and no mesh-level check failed.
+bool certified(const CertifyReport& r);
+
+void write_summary(std::ostream& out, const CertifyReport& r);
+void write_json(std::ostream& out, const CertifyReport& r);
+
+// The report's first failures, at most this many in the JSON and the summary.
+constexpr std::size_t kMaxReportedFailures = 100;
+constexpr std::size_t kMaxSummaryFailures = 10;
+
+}  // namespace bzg::certify

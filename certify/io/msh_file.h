@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Gmsh .msh files (2.2 and 4.1, ASCII and binary) read with the Gmsh SDK, as raw data: node
+// coordinates as exact rationals (a double is a rational), tetrahedra with their node lists
+// in Gmsh's order, and each element type's reference node coordinates as Gmsh reports them
+// (getElementProperties). No geometry: turning Lagrange nodes into Bezier control points is
+// the certifier's job (certify/checks/lagrange.h).
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "certify/io/patch_file.h"
+
+namespace bzg {
+
+struct MshElementType {
+  int gmsh_type = 0;
+  std::string name;                  // Gmsh's, e.g. "Tetrahedron 20"
+  int order = 1;
+  int num_nodes = 0;
+  std::vector<double> local_coords;  // num_nodes by 3: reference (u, v, w) of each local node
+};
+
+struct MshTetrahedra {
+  MshElementType type;
+  std::vector<std::size_t> tags;   // element tags in the file
+  std::vector<std::size_t> nodes;  // tags.size() by type.num_nodes node indices (into points)
+};
+
+struct MshFile {
+  std::string path;
+  std::vector<RawPoint> points;  // every node, exactly
+  std::vector<MshTetrahedra> tetrahedra;  // one block per tetrahedron type present
+  std::size_t surface_triangles = 0;      // 2D triangle elements of any order
+};
+
+// Throws InputError when the file is missing, unreadable, or holds no tetrahedra. Not thread
+// safe: the Gmsh SDK is a global state; MshSession serializes through initialize/finalize.
+MshFile read_msh(const std::string& path);
+
+// RAII for gmsh::initialize / finalize, quiet by default.
+class GmshSession {
+ public:
+  GmshSession();
+  ~GmshSession();
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+};
+
+// Reads the current Gmsh model (after gmsh::open or after meshing in memory).
+MshFile current_gmsh_model(const std::string& name);
+
+}  // namespace bzg
