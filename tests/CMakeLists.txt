@@ -45,4 +45,18 @@ target_link_libraries(test_certify PRIVATE bzg_test_main bzg_certify rapidcheck)
 target_compile_definitions(test_certify PRIVATE BZG_FIXTURES="${PROJECT_SOURCE_DIR}/fixtures")
 doctest_discover_tests(test_certify TEST_PREFIX "test_certify:")
 
+# Against Gmsh: meshes made with the Gmsh SDK in the test itself. Labelled slow.
+find_library(GMSH_LIB gmsh REQUIRED)
+add_library(bzg_test_gmsh STATIC certify/gmsh_meshes.cpp)
+bzg_project_target(bzg_test_gmsh)
+target_link_libraries(bzg_test_gmsh PUBLIC ${GMSH_LIB})
+add_executable(test_certify_gmsh certify/test_gmsh.cpp)
+bzg_project_target(test_certify_gmsh)
+target_link_libraries(test_certify_gmsh PRIVATE bzg_test_main bzg_certify bzg_test_gmsh)
+doctest_discover_tests(test_certify_gmsh TEST_PREFIX "test_certify_gmsh:" PROPERTIES LABELS slow)
+
+add_executable(make_gmsh_fixtures certify/make_gmsh_fixtures.cpp)
+bzg_project_target(make_gmsh_fixtures)
+target_link_libraries(make_gmsh_fixtures PRIVATE bzg_io bzg_test_gmsh)
+
 add_subdirectory(cli)

@@ -21,12 +21,23 @@ std::string one_line(std::string s) {
 }
 }  // namespace
 
+// The Gmsh SDK is one process-wide state (initialize/finalize), and Gmsh 4.8 has no
+// isInitialized(); so sessions nest through this count, and only the outermost one
+// initializes and finalizes.
+static int& open_sessions() {
+  static int count = 0;
+  return count;
+}
+
 GmshSession::GmshSession() {
+  if (open_sessions()++ > 0) return;
   gmsh::initialize(0, nullptr, false);
   gmsh::option::setNumber("General.Terminal", 0);
 }
 
-GmshSession::~GmshSession() { gmsh::finalize(); }
+GmshSession::~GmshSession() {
+  if (--open_sessions() == 0) gmsh::finalize();
+}
 
 MshFile current_gmsh_model(const std::string& name) {
   MshFile out;

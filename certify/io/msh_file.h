@@ -37,10 +37,12 @@ struct MshFile {
 };
 
 // Throws InputError when the file is missing, unreadable, or holds no tetrahedra. Not thread
-// safe: the Gmsh SDK is a global state; MshSession serializes through initialize/finalize.
+// safe: the Gmsh SDK is one global state. Inside an open GmshSession it replaces the current
+// model; otherwise it opens and closes a session of its own.
 MshFile read_msh(const std::string& path);
 
-// RAII for gmsh::initialize / finalize, quiet by default.
+// RAII for gmsh::initialize / finalize, quiet by default. Sessions nest: only the outermost
+// initializes and finalizes.
 class GmshSession {
  public:
   GmshSession();

@@ -50,3 +50,34 @@ bzg_cli_test(info_bicubic 0 "2 Bezier triangles of degree 6" info ${fx}/bicubic.
 bzg_cli_test(info_mixed 0 "2 Bezier triangles of degree 3" info ${fx}/mixed_degrees.bv)
 bzg_cli_test(info_teapot_lens 0 "64 Bezier triangles of degree 6" info --allow-lens ${fx}/teapot.bpt)
 bzg_cli_test(info_teapot_lens_count 0 "14 lens pairs" info --allow-lens ${fx}/teapot.bpt)
+
+# bzg-certify on meshes written by the installed Gmsh (made once per test run).
+set(gm ${CMAKE_CURRENT_BINARY_DIR}/gmsh_fixtures)
+add_test(NAME cli:gmsh_fixtures COMMAND ${CMAKE_COMMAND} -E make_directory ${gm})
+add_test(NAME cli:gmsh_fixtures_write COMMAND $<TARGET_FILE:make_gmsh_fixtures> ${gm})
+set_tests_properties(cli:gmsh_fixtures PROPERTIES FIXTURES_SETUP gmsh_dir)
+set_tests_properties(cli:gmsh_fixtures_write PROPERTIES FIXTURES_SETUP gmsh_meshes FIXTURES_REQUIRED gmsh_dir)
+
+function(bzg_certify_test name code pattern)
+  add_test(NAME cli:certify_${name} COMMAND ${expect} ${code} ${pattern} $<TARGET_FILE:bzg-certify> --quiet ${ARGN})
+  set_tests_properties(cli:certify_${name} PROPERTIES FIXTURES_REQUIRED gmsh_meshes)
+endfunction()
+
+bzg_certify_test(torus_invalid 1 "NOT CERTIFIED: 31 irregular, 0 inconclusive" ${gm}/torus_order3.msh)
+bzg_certify_test(torus_optimized 0 "CERTIFIED: every element is regular" ${gm}/torus_order3_optimized.msh)
+bzg_certify_test(bump_subdivision 0 "CERTIFIED" ${gm}/bump_order3.msh)
+bzg_certify_test(bump_depth0 3 "inconclusive   1" ${gm}/bump_order3.msh --max-depth 0)
+bzg_certify_test(serendipity 2 "Tetrahedron 16) is an incomplete (serendipity) tetrahedron" ${gm}/box_serendipity.msh)
+bzg_certify_test(missing 2 "no_such.msh: cannot open" ${gm}/no_such.msh)
+bzg_certify_test(not_a_mesh 2 "Gmsh could not read it" ${fx}/malformed/letters.bv)
+bzg_certify_test(no_tetrahedra 2 "bicubic.bv" ${fx}/bicubic.bv)
+bzg_certify_test(bad_depth 2 "--max-depth" ${gm}/torus_order3.msh --max-depth -1)
+bzg_certify_test(no_input 2 "MESH is required")
+bzg_certify_test(version 0 "bzg-certify ${PROJECT_VERSION}" --version)
+bzg_certify_test(unwritable_report 2 "cannot write the report" ${gm}/torus_order3_optimized.msh --report /nonexistent/dir/r.json)
+
+# The JSON report lists failures by element tag.
+add_test(NAME cli:certify_report_json
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_report.sh $<TARGET_FILE:bzg-certify> ${gm}/torus_order3.msh
+                 ${CMAKE_CURRENT_BINARY_DIR}/torus_report.json)
+set_tests_properties(cli:certify_report_json PROPERTIES FIXTURES_REQUIRED gmsh_meshes)

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The certifier on meshes made by Gmsh: reading (orders 1-6, .msh 2.2 and 4.1, ASCII and
+// binary), the exact Lagrange-to-Bernstein conversion, and agreement with Gmsh's own Jacobian
+// bound (AnalyseMeshQuality) where that bound is clearly positive or clearly negative.
+#include <doctest/doctest.h>
+
+#include <gmsh.h>
+
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "certify/bernstein/evaluate.h"
+#include "certify/checks/lagrange.h"
+#include "certify/checks/mesh_regularity.h"
+#include "certify/io/msh_file.h"
+#include "tests/certify/gmsh_meshes.h"
+
+using namespace bzg;
+using namespace bzg::certify;
+using test::MeshSpec;
+using test::Shape;
+
+namespace {
+
+// Gmsh's minJ/maxJ is a double-precision estimate; only values this far from zero count as
+// "clearly" positive or negative in the comparison. A test-side margin, not a certifier one.
+constexpr double kGmshClearMargin = 0.01;
+
+std::map<std::size_t, Verdict> verdicts(const MshFile& mesh) {
+  MeshRegularityOptions options;
+  options.threads = 2;
+  const MeshRegularity r = certify_mesh_regularity(mesh, options);
+  std::map<std::size_t, Verdict> out;
+  for (const MshTetrahedra& block : mesh.tetrahedra)
+    for (std::size_t tag : block.tags) out[tag] = Verdict::Regular;
+  for (const ElementFailure& f : r.failures) out[f.tag] = f.result.verdict;
+  return out;
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("bzg_test_" + name)).string();
+}
+
+}  // namespace
+
+TEST_CASE("Gmsh tetrahedra of orders 1-6 convert exactly to Bezier nets") {
+  GmshSession session;
+  const int expected_type[] = {0, 4, 11, 29, 30, 31, 71};
+  for (int order = 1; order <= 6; ++order) {
+    CAPTURE(order);
+    test::make_mesh(MeshSpec{Shape::Sphere, order, false, 0.7, false});
+    const MshFile mesh = current_gmsh_model("sphere");
+    REQUIRE(mesh.tetrahedra.size() == 1);
+    const MshTetrahedra& block = mesh.tetrahedra.front();
+    CHECK(block.type.gmsh_type == expected_type[order]);
+    const LagrangeToBernstein conversion(order, block.type.local_coords);
+    const auto n = static_cast<std::size_t>(block.type.num_nodes);
+    for (std::size_t e = 0; e < std::min<std::size_t>(block.tags.size(), 8); ++e) {
+      std::vector<RawPoint> nodes;
+      for (std::size_t k = 0; k < n; ++k) nodes.push_back(mesh.points[block.nodes[e * n + k]]);
+      const ElementNet net = conversion.convert(nodes);
+      for (std::size_t k = 0; k < n; ++k) {
+        const Index4& a = conversion.lattice(k);
+        const Barycentric b{mpq_class(a[0], order), mpq_class(a[1], order), mpq_class(a[2], order),
+                            mpq_class(a[3], order)};
+        Barycentric c = b;
+        for (auto& x : c) x.canonicalize();
+        CHECK(evaluate_tet(net.points, order, c) == nodes[k]);
+      }
+    }
+  }
+}
+
+TEST_CASE("the four .msh variants read the same mesh") {
+  GmshSession session;
+  test::make_mesh(MeshSpec{Shape::Torus, 2, false, 0.4, false});
+  const MshFile memory = current_gmsh_model("torus");
+  const auto expected = verdicts(memory);
+  for (const auto& [version, binary] : {std::pair{4.1, false}, std::pair{4.1, true},
+                                        std::pair{2.2, false}, std::pair{2.2, true}}) {
+    CAPTURE(version);
+    CAPTURE(binary);
+    const std::string path = temp_path("variant.msh");
+    test::write_msh(path, version, binary);
+    const MshFile read = read_msh(path);
+    std::filesystem::remove(path);
+    REQUIRE(read.tetrahedra.size() == 1);
+    CHECK(read.tetrahedra.front().tags == memory.tetrahedra.front().tags);
+    CHECK(read.points.size() == memory.points.size());
+    CHECK(read.surface_triangles > 0);
+    CHECK(verdicts(read) == expected);
+  }
+}
+
+TEST_CASE("incomplete (serendipity) tetrahedra are rejected by name") {
+  GmshSession session;
+  test::make_mesh(MeshSpec{Shape::FilletedBox, 3, false, 0.5, true});
+  const MshFile mesh = current_gmsh_model("box");
+  try {
+    certify_mesh_regularity(mesh, {});
+    FAIL("expected std::invalid_argument");
+  } catch (const std::invalid_argument& e) {
+    CHECK(std::string(e.what()).find("Tetrahedron 16") != std::string::npos);
+    CHECK(std::string(e.what()).find("serendipity") != std::string::npos);
+  }
+}
+
+TEST_CASE("an unoptimized order-3 torus has invalid elements; the optimized one certifies") {
+  GmshSession session;
+  test::make_mesh(MeshSpec{Shape::Torus, 3, false, 0.3, false});
+  MeshRegularityOptions options;
+  options.threads = 2;
+  const MeshRegularity raw = certify_mesh_regularity(current_gmsh_model("torus"), options);
+  CHECK(raw.irregular > 0);
+  for (const ElementFailure& f : raw.failures)
+    if (f.result.verdict == Verdict::Irregular) CHECK(f.result.witness->det_j <= 0);
+  test::make_mesh(MeshSpec{Shape::Torus, 3, true, 0.3, false});
+  const MeshRegularity optimized = certify_mesh_regularity(current_gmsh_model("torus"), options);
+  CHECK(optimized.irregular == 0);
+  CHECK(optimized.inconclusive == 0);
+  CHECK(optimized.regular == optimized.elements);
+  MESSAGE("torus order 3: " << raw.irregular << " of " << raw.elements
+                            << " irregular unoptimized, 0 of " << optimized.elements << " optimized");
+}
+
+// For each order 2-4, without and with optimization: where Gmsh's minJ/maxJ is clearly
+// positive our verdict must be Regular, where clearly negative Irregular.
+static void compare_with_gmsh(Shape shape) {
+  GmshSession session;
+  const std::string name = test::shape_name(shape);
+  for (int order : {2, 3, 4}) {
+    for (bool optimize : {false, true}) {
+      CAPTURE(name);
+      CAPTURE(order);
+      CAPTURE(optimize);
+      test::make_mesh(MeshSpec{shape, order, optimize, 0.4, false});
+      const auto ratio = test::gmsh_jacobian_ratio();
+      const auto ours = verdicts(current_gmsh_model("m"));
+      std::size_t clear = 0, invalid = 0, unclear = 0;
+      std::ostringstream disagreements;
+      for (const auto& [tag, verdict] : ours) {
+        const double r = ratio.at(tag);
+        invalid += verdict != Verdict::Regular;
+        if (r > -kGmshClearMargin && r < kGmshClearMargin) {
+          ++unclear;
+          continue;
+        }
+        ++clear;
+        const Verdict gmsh = r > 0 ? Verdict::Regular : Verdict::Irregular;
+        if (gmsh != verdict) disagreements << " " << tag << "(gmsh " << r << ", ours " << to_string(verdict) << ")";
+      }
+      MESSAGE(name << " order " << order << std::string(optimize ? " optimized" : "") << ": "
+                   << ours.size() << " elements, " << invalid << " not regular, " << clear
+                   << " clear in Gmsh, " << unclear << " unclear");
+      CHECK_MESSAGE(disagreements.str().empty(), "disagreements:" << disagreements.str());
+    }
+  }
+}
+
+TEST_CASE("verdicts agree with Gmsh's Jacobian bound: sphere") { compare_with_gmsh(Shape::Sphere); }
+TEST_CASE("verdicts agree with Gmsh's Jacobian bound: torus") { compare_with_gmsh(Shape::Torus); }
+TEST_CASE("verdicts agree with Gmsh's Jacobian bound: spherical shell") {
+  compare_with_gmsh(Shape::SphericalShell);
+}
+TEST_CASE("verdicts agree with Gmsh's Jacobian bound: filleted box") {
+  compare_with_gmsh(Shape::FilletedBox);
+}
