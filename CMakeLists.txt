@@ -16,7 +16,7 @@ find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 add_library(bzg_gmp INTERFACE)
-target_include_directories(bzg_gmp SYSTEM INTERFACE ${GMPXX_INCLUDE_DIR})
+target_include_directories(bzg_gmp SYSTEM INTERFACE $<BUILD_INTERFACE:${GMPXX_INCLUDE_DIR}>)
 target_link_libraries(bzg_gmp INTERFACE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 
 find_package(CLI11 REQUIRED)
@@ -29,7 +29,8 @@ function(bzg_project_target target)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(${target} PRIVATE -Wno-restrict)
   endif()
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:include/bzg>)
 endfunction()
 
 # bzg_io: file formats only, no geometry; the one library reference/ and certify/ share.
@@ -52,7 +53,7 @@ add_library(bzg_certify STATIC
   certify/checks/lagrange.cpp
   certify/checks/mesh_regularity.cpp)
 bzg_project_target(bzg_certify)
-target_include_directories(bzg_certify SYSTEM PUBLIC ${FLINT_INCLUDE_DIR})
+target_include_directories(bzg_certify SYSTEM PUBLIC $<BUILD_INTERFACE:${FLINT_INCLUDE_DIR}>)
 find_package(Threads REQUIRED)
 target_link_libraries(bzg_certify PUBLIC bzg_io ${FLINT_LIBRARY} Threads::Threads)
 
@@ -92,6 +93,24 @@ add_executable(bzg_bench_core tests/bench/bench_core.cpp)
 bzg_project_target(bzg_bench_core)
 target_link_libraries(bzg_bench_core PRIVATE bzg_reference nlohmann_json::nlohmann_json)
 target_compile_definitions(bzg_bench_core PRIVATE BZG_FIXTURES="${PROJECT_SOURCE_DIR}/fixtures")
+
+# Installation: the certifier as a package other tools link (find_package(bzg), bzg::certify).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(bzg_certify PROPERTIES EXPORT_NAME certify)
+set_target_properties(bzg_io PROPERTIES EXPORT_NAME io)
+set_target_properties(bzg_gmp PROPERTIES EXPORT_NAME gmp)
+install(TARGETS bzg_certify bzg_io bzg_gmp EXPORT bzgTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS bzg bzg-certify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY certify/ DESTINATION include/bzg/certify FILES_MATCHING PATTERN "*.h")
+install(EXPORT bzgTargets NAMESPACE bzg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bzg)
+configure_package_config_file(cmake/bzgConfig.cmake.in ${CMAKE_BINARY_DIR}/bzgConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bzg)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/bzgConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/bzgConfig.cmake ${CMAKE_BINARY_DIR}/bzgConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bzg)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -38,7 +38,8 @@ bzg_test_suite(test_patches
 # The certifier's own suite links only the certifier (and bzg_io), like its users.
 add_executable(test_certify
   certify/test_jacobian.cpp
-  certify/test_regularity.cpp)
+  certify/test_regularity.cpp
+  certify/test_lagrange.cpp)
 bzg_project_target(test_certify)
 target_include_directories(test_certify PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_certify PRIVATE bzg_test_main bzg_certify rapidcheck)
@@ -58,5 +59,9 @@ doctest_discover_tests(test_certify_gmsh TEST_PREFIX "test_certify_gmsh:" PROPER
 add_executable(make_gmsh_fixtures certify/make_gmsh_fixtures.cpp)
 bzg_project_target(make_gmsh_fixtures)
 target_link_libraries(make_gmsh_fixtures PRIVATE bzg_io bzg_test_gmsh)
+
+add_executable(bzg_bench_certify bench/bench_certify.cpp)
+bzg_project_target(bzg_bench_certify)
+target_link_libraries(bzg_bench_certify PRIVATE bzg_certify bzg_test_gmsh nlohmann_json::nlohmann_json)
 
 add_subdirectory(cli)

@@ -26,8 +26,11 @@ struct BoundedDouble {
   // An exactly representable input (a small integer): no rounding yet.
   BoundedDouble(long exact)  // NOLINT: implicit, like the integers it stands for
       : value(static_cast<double>(exact)), magnitude(std::fabs(static_cast<double>(exact))) {}
-  // A rounded input: GMP's get_d truncates, an error below 1 ulp, i.e. two roundings' worth.
+  // A rounded input: GMP's and FLINT's get_d truncate, an error below 1 ulp, i.e. two
+  // roundings' worth.
   static BoundedDouble rounded(double v) { return BoundedDouble(v, std::fabs(v), 2); }
+  // An input that is exactly this double (a node coordinate read as a double).
+  static BoundedDouble exact(double v) { return BoundedDouble(v, std::fabs(v), 0); }
 
   BoundedDouble& operator+=(const BoundedDouble& o) {
     value += o.value;
@@ -71,5 +74,13 @@ struct BoundedDouble {
  private:
   BoundedDouble(double v, double m, int d) : value(v), magnitude(m), depth(d) {}
 };
+
+// Filter inputs stay where neither overflow nor underflow can occur in the Jacobian
+// computation (degree <= 7, so at most 10^6 terms of triple products with weights < 2^60):
+// every coordinate 0 or of magnitude in [2^-60, 2^60].
+inline bool in_filter_range(double x) {
+  const double a = std::fabs(x);
+  return a == 0 || (a >= 0x1p-60 && a <= 0x1p60);
+}
 
 }  // namespace bzg::certify

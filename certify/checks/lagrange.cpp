@@ -71,7 +71,12 @@ LagrangeToBernstein::LagrangeToBernstein(int order, const std::vector<double>& l
   const int invertible = fmpq_mat_inv(inv, m);
   fmpz_mat_init(inverse_numerators_, rows, rows);
   fmpz_init(inverse_denominator_);
-  if (invertible) fmpq_mat_get_fmpz_mat_matwise(inverse_numerators_, inverse_denominator_, inv);
+  if (invertible) {
+    fmpq_mat_get_fmpz_mat_matwise(inverse_numerators_, inverse_denominator_, inv);
+    for (slong r = 0; r < rows; ++r)
+      for (slong c = 0; c < rows; ++c)
+        inverse_approx_.push_back(BoundedDouble::rounded(fmpq_get_d(fmpq_mat_entry(inv, r, c))));
+  }
   fmpq_mat_clear(m);
   fmpq_mat_clear(inv);
   if (!invertible) {

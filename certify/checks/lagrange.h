@@ -8,9 +8,12 @@
 
 #include <flint/fmpz_mat.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "certify/bernstein/bounded_double.h"
+#include "certify/bernstein/jacobian.h"
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/element.h"
 
@@ -32,6 +35,24 @@ class LagrangeToBernstein {
   std::size_t num_nodes() const { return lattice_.size(); }
   // The Bezier net of the element whose node k is at nodes[k] (exact).
   ElementNet convert(const std::vector<RawPoint>& nodes) const;
+  // The filter's version: control points from the nodes' doubles (exact inputs) times the
+  // inverse matrix rounded to doubles, with error bounds (bounded_double.h). Nothing when a
+  // coordinate is outside the filter's range. node(k) returns local node k's coordinates.
+  template <class NodeAt>
+  std::optional<Coords<BoundedDouble>> convert_bounded(NodeAt&& node) const {
+    const std::size_t n = lattice_.size();
+    Coords<BoundedDouble> out;
+    for (auto& c : out) c.assign(n, BoundedDouble(0));
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::array<double, 3>& x = node(k);
+      for (std::size_t d = 0; d < 3; ++d) {
+        if (!in_filter_range(x[d])) return std::nullopt;
+        const BoundedDouble xd = BoundedDouble::exact(x[d]);
+        for (std::size_t r = 0; r < n; ++r) out[d][r].add_product(inverse_approx_[r * n + k], xd);
+      }
+    }
+    return out;
+  }
   // The lattice index (i, j, k, l) of local node k.
   const Index4& lattice(std::size_t node) const { return lattice_[node]; }
 
@@ -40,6 +61,7 @@ class LagrangeToBernstein {
   std::vector<Index4> lattice_;
   fmpz_mat_t inverse_numerators_;  // M^-1 = inverse_numerators_ / inverse_denominator_
   fmpz_t inverse_denominator_;
+  std::vector<BoundedDouble> inverse_approx_;  // rows by cols, each entry rounded once
 };
 
 }  // namespace bzg::certify

@@ -38,12 +38,28 @@ std::unique_ptr<LagrangeToBernstein> conversion_for(const MshElementType& t) {
   }
 }
 
+// The filter straight from the nodes' doubles first; the exact conversion and the exact
+// path only for the elements it cannot decide (and for the witnesses of irregular ones).
 RegularityResult certify_job(const MshFile& mesh, const Job& job, const RegularityOptions& options) {
   const auto n = static_cast<std::size_t>(job.block->type.num_nodes);
+  const std::size_t* ids = &job.block->nodes[job.element * n];
+  if (options.use_filter) {
+    const auto coords = job.conversion->convert_bounded(
+        [&](std::size_t k) -> const std::array<double, 3>& { return mesh.coordinates[ids[k]]; });
+    if (coords &&
+        classify_filtered(jacobian_scaled(*coords, job.conversion->order())) == FilterOutcome::Regular) {
+      RegularityResult r;
+      r.verdict = Verdict::Regular;
+      r.by_filter = true;
+      return r;
+    }
+  }
   std::vector<RawPoint> nodes;
   nodes.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) nodes.push_back(mesh.points[job.block->nodes[job.element * n + k]]);
-  return certify_regularity(job.conversion->convert(nodes), options);
+  for (std::size_t k = 0; k < n; ++k) nodes.push_back(mesh.points[ids[k]]);
+  RegularityOptions exact = options;
+  exact.use_filter = false;
+  return certify_regularity(job.conversion->convert(nodes), exact);
 }
 
 }  // namespace

@@ -49,13 +49,6 @@ RegularityResult irregular(const ElementNet& e, const Barycentric& b, bool by_fi
   return r;
 }
 
-// Filter inputs stay where neither overflow nor underflow can occur (bounded_double.h):
-// every coordinate 0 or of magnitude in [2^-60, 2^60].
-bool in_filter_range(double x) {
-  const double a = std::fabs(x);
-  return a == 0 || (a >= 0x1p-60 && a <= 0x1p60);
-}
-
 }  // namespace
 
 const char* to_string(Verdict v) {
@@ -65,6 +58,14 @@ const char* to_string(Verdict v) {
     case Verdict::Inconclusive: return "inconclusive";
   }
   return "?";
+}
+
+FilterOutcome classify_filtered(const TetPoly<BoundedDouble>& s) {
+  for (int corner = 0; corner < 4; ++corner)
+    if (s.corner(corner).sign_if_certain() == std::optional<int>(-1)) return FilterOutcome::NegativeCorner;
+  for (const BoundedDouble& c : s.coeffs)
+    if (c.sign_if_certain() != std::optional<int>(1)) return FilterOutcome::Undecided;
+  return FilterOutcome::Regular;
 }
 
 std::optional<RegularityResult> filter_regularity(const ElementNet& e) {
@@ -78,19 +79,23 @@ std::optional<RegularityResult> filter_regularity(const ElementNet& e) {
     }
   }
   const TetPoly<BoundedDouble> s = jacobian_scaled(p, e.degree);
-  const SubDomain ref = reference_domain();
-  for (int corner = 0; corner < 4; ++corner) {
-    if (s.corner(corner).sign_if_certain() == std::optional<int>(-1)) {
-      RegularityResult r = irregular(e, ref[static_cast<std::size_t>(corner)], true);
-      if (r.witness->det_j < 0) return r;  // the exact value confirms the filter's sign
+  switch (classify_filtered(s)) {
+    case FilterOutcome::Regular: {
+      RegularityResult r;
+      r.verdict = Verdict::Regular;
+      r.by_filter = true;
+      return r;
     }
+    case FilterOutcome::NegativeCorner:
+      for (int corner = 0; corner < 4; ++corner) {
+        if (s.corner(corner).sign_if_certain() != std::optional<int>(-1)) continue;
+        RegularityResult r = irregular(e, reference_domain()[static_cast<std::size_t>(corner)], true);
+        if (r.witness->det_j < 0) return r;  // the exact value confirms the filter's sign
+      }
+      return std::nullopt;
+    case FilterOutcome::Undecided: return std::nullopt;
   }
-  for (const BoundedDouble& c : s.coeffs)
-    if (c.sign_if_certain() != std::optional<int>(1)) return std::nullopt;
-  RegularityResult r;
-  r.verdict = Verdict::Regular;
-  r.by_filter = true;
-  return r;
+  return std::nullopt;
 }
 
 RegularityResult exact_regularity(const ElementNet& e, const RegularityOptions& options) {

@@ -48,6 +48,14 @@ struct RegularityResult {
 // throws std::invalid_argument otherwise.
 RegularityResult certify_regularity(const ElementNet& element, const RegularityOptions& options = {});
 
+// What the filter's bounded coefficients prove: all positive (Regular), a corner certainly
+// negative (Irregular; the exact path then computes the witness), or nothing.
+enum class FilterOutcome { Regular, NegativeCorner, Undecided };
+template <class Num>
+struct TetPoly;
+struct BoundedDouble;
+FilterOutcome classify_filtered(const TetPoly<BoundedDouble>& scaled_jacobian);
+
 // The floating-point filter alone: Regular, Irregular (with witness) or nothing.
 std::optional<RegularityResult> filter_regularity(const ElementNet& element);
 // The exact path alone (no filter).

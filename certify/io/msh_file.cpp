@@ -50,6 +50,7 @@ MshFile current_gmsh_model(const std::string& name) {
     index[node_tags[i]] = i;
     out.points.push_back(RawPoint{mpq_class(coords[3 * i]), mpq_class(coords[3 * i + 1]),
                                   mpq_class(coords[3 * i + 2])});
+    out.coordinates.push_back({coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]});
   }
   std::vector<int> types;
   std::vector<std::vector<std::size_t>> tags, nodes;

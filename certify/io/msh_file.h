@@ -6,6 +6,7 @@
 // the certifier's job (certify/checks/lagrange.h).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <map>
 #include <string>
@@ -32,6 +33,7 @@ struct MshTetrahedra {
 struct MshFile {
   std::string path;
   std::vector<RawPoint> points;  // every node, exactly
+  std::vector<std::array<double, 3>> coordinates;  // the same nodes as Gmsh's doubles
   std::vector<MshTetrahedra> tetrahedra;  // one block per tetrahedron type present
   std::size_t surface_triangles = 0;      // 2D triangle elements of any order
 };

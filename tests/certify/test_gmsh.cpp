@@ -113,6 +113,13 @@ TEST_CASE("an unoptimized order-3 torus has invalid elements; the optimized one 
   options.threads = 2;
   const MeshRegularity raw = certify_mesh_regularity(current_gmsh_model("torus"), options);
   CHECK(raw.irregular > 0);
+  MeshRegularityOptions exact_only = options;
+  exact_only.element.use_filter = false;
+  const MeshRegularity exact = certify_mesh_regularity(current_gmsh_model("torus"), exact_only);
+  CHECK(exact.by_filter == 0);
+  CHECK(exact.irregular == raw.irregular);
+  REQUIRE(exact.failures.size() == raw.failures.size());
+  for (std::size_t i = 0; i < exact.failures.size(); ++i) CHECK(exact.failures[i].tag == raw.failures[i].tag);
   for (const ElementFailure& f : raw.failures)
     if (f.result.verdict == Verdict::Irregular) CHECK(f.result.witness->det_j <= 0);
   test::make_mesh(MeshSpec{Shape::Torus, 3, true, 0.3, false});

@@ -81,3 +81,8 @@ add_test(NAME cli:certify_report_json
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_report.sh $<TARGET_FILE:bzg-certify> ${gm}/torus_order3.msh
                  ${CMAKE_CURRENT_BINARY_DIR}/torus_report.json)
 set_tests_properties(cli:certify_report_json PROPERTIES FIXTURES_REQUIRED gmsh_meshes)
+
+# The installed package: find_package(bzg) and the README example.
+add_test(NAME cli:install_and_link_example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli:install_and_link_example PROPERTIES LABELS slow)

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include <doctest/doctest.h>
+#include <rapidcheck.h>
+
+#include <algorithm>
+#include <random>
+
+#include "certify/bernstein/evaluate.h"
+#include "certify/checks/lagrange.h"
+#include "generators/certify_generators.h"
+
+using namespace bzg::certify;
+using bzg::RawPoint;
+
+namespace {
+
+// Reference coordinates (u, v, w) = (i, j, k)/n of the lattice, in storage order, then
+// permuted by `order_of_nodes` (a node order as some tool might use).
+std::vector<double> lattice_coords(int n, const std::vector<std::size_t>& order_of_nodes) {
+  std::vector<Index4> lattice;
+  for_each_index4(n, [&](const Index4& a) { lattice.push_back(a); });
+  std::vector<double> out;
+  for (std::size_t k : order_of_nodes)
+    for (std::size_t c = 0; c < 3; ++c) out.push_back(static_cast<double>(lattice[k][c]) / n);
+  return out;
+}
+
+std::vector<std::size_t> shuffled(std::size_t count, unsigned seed) {
+  std::vector<std::size_t> p(count);
+  for (std::size_t i = 0; i < count; ++i) p[i] = i;
+  std::shuffle(p.begin(), p.end(), std::mt19937(seed));
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("Lagrange nodes of any node order give the Bezier net that interpolates them") {
+  CHECK(rc::check("convert(nodes) evaluated at node k's lattice point = node k, orders 1-6", [] {
+    const ElementNet h = *gen::perturbed_element(1, 6);
+    const int n = h.degree;
+    const auto perm = shuffled(simplex3_count(n), *rc::gen::inRange(0u, 1000u));
+    const LagrangeToBernstein conversion(n, lattice_coords(n, perm));
+    std::vector<RawPoint> nodes;
+    for (std::size_t k = 0; k < perm.size(); ++k) {
+      const Index4& a = conversion.lattice(k);
+      nodes.push_back(evaluate_tet(h.points, n,
+                                   {gen::rational(a[0], n), gen::rational(a[1], n),
+                                    gen::rational(a[2], n), gen::rational(a[3], n)}));
+    }
+    const ElementNet net = conversion.convert(nodes);
+    RC_ASSERT(net.points == h.points);  // interpolation at the lattice is unique
+  }));
+}
+
+TEST_CASE("the filter's conversion brackets the exact control points") {
+  CHECK(rc::check("|bounded - exact| <= 1.25 d u magnitude", [] {
+    const int n = *rc::gen::inRange(1, 6);
+    const auto perm = shuffled(simplex3_count(n), 7);
+    const LagrangeToBernstein conversion(n, lattice_coords(n, perm));
+    std::vector<std::array<double, 3>> doubles;
+    std::vector<RawPoint> exact;
+    for (std::size_t k = 0; k < perm.size(); ++k) {
+      const RawPoint p = *gen::small_point(64, 16);
+      doubles.push_back({p[0].get_d(), p[1].get_d(), p[2].get_d()});
+      exact.push_back(p);  // p/16 is exactly representable, so the doubles are exact
+    }
+    const auto bounded = conversion.convert_bounded([&](std::size_t k) -> const std::array<double, 3>& {
+      return doubles[k];
+    });
+    RC_ASSERT(bounded.has_value());
+    const ElementNet net = conversion.convert(exact);
+    for (std::size_t r = 0; r < net.points.size(); ++r)
+      for (std::size_t d = 0; d < 3; ++d) {
+        const BoundedDouble& b = (*bounded)[d][r];
+        const mpq_class err = abs(mpq_class(b.value) - net.points[r][d]);
+        RC_ASSERT(err <= mpq_class(1.25 * b.depth * 0x1p-53 * b.magnitude));
+      }
+  }));
+}
+
+TEST_CASE("reference nodes that are not a complete lattice are rejected") {
+  std::vector<double> coords = lattice_coords(2, shuffled(10, 1));
+  CHECK_THROWS_AS(LagrangeToBernstein(2, std::vector<double>(coords.begin(), coords.end() - 3)),
+                  std::invalid_argument);
+  std::copy(coords.begin(), coords.begin() + 3, coords.begin() + 3);  // a node twice
+  CHECK_THROWS_AS(LagrangeToBernstein(2, coords), std::invalid_argument);
+  CHECK_THROWS_AS(LagrangeToBernstein(1, {0, 0, 0, 1, 0, 0, 0, 1, 0, 2, 2, 2}), std::invalid_argument);
+}
