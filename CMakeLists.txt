@@ -39,7 +39,8 @@ add_library(bzg_io STATIC
   certify/io/exact_number.cpp
   certify/io/token_stream.cpp
   certify/io/patch_file.cpp
-  certify/io/msh_file.cpp)
+  certify/io/msh_file.cpp
+  certify/io/msh_writer.cpp)
 bzg_project_target(bzg_io)
 target_link_libraries(bzg_io PUBLIC bzg_gmp PRIVATE ${GMSH_LIBRARY})
 
@@ -78,13 +79,20 @@ target_link_libraries(bzg_core PUBLIC bzg_gmp)
 # bzg_reference: the stages of the mesher that follow the paper (patch mesh so far).
 add_library(bzg_reference STATIC
   reference/patches/input_patches.cpp
-  reference/patches/patch_mesh.cpp)
+  reference/patches/patch_mesh.cpp
+  reference/guard/half_space.cpp
+  reference/guard/guardability.cpp
+  reference/guard/guard_region.cpp
+  reference/elements/element_kind.cpp
+  reference/elements/face_element.cpp
+  reference/elements/lagrange_nodes.cpp)
 bzg_project_target(bzg_reference)
 target_link_libraries(bzg_reference PUBLIC bzg_core bzg_io)
 
 add_executable(bzg
   reference/cli/bzg_main.cpp
-  reference/cli/info_command.cpp)
+  reference/cli/info_command.cpp
+  reference/cli/curved_layer_command.cpp)
 bzg_project_target(bzg)
 target_compile_definitions(bzg PRIVATE BZG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bzg PRIVATE bzg_reference CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -35,6 +35,15 @@ bzg_test_suite(test_patches
   patches/test_input_patches.cpp
   patches/test_patch_mesh.cpp)
 
+# Guardability and face elements; the certifier is the oracle.
+bzg_test_suite(test_elements
+  guard/test_half_space.cpp
+  guard/test_guardability.cpp
+  elements/test_face_element.cpp
+  elements/test_curved_layer.cpp
+  ${PROJECT_SOURCE_DIR}/reference/cli/curved_layer_command.cpp)
+target_link_libraries(test_elements PRIVATE bzg_certify)
+
 # The certifier's own suite links only the certifier (and bzg_io), like its users.
 add_executable(test_certify
   certify/test_jacobian.cpp

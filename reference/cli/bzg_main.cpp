@@ -6,6 +6,7 @@
 #include <new>
 
 #include "certify/io/exit_code.h"
+#include "reference/cli/curved_layer_command.h"
 #include "reference/cli/info_command.h"
 
 namespace {
@@ -31,13 +32,21 @@ int main(int argc, char** argv) {
   info_cmd->add_flag("--allow-lens", info.allow_lenses,
                      "accept two different edges between the same two corners (default: error)");
 
+  bzg::CurvedLayerOptions layer;
+  CLI::App* layer_cmd = app.add_subcommand(
+      "curved-layer", "Face elements (both sides) of every strongly guardable patch, as PREFIX.msh");
+  layer_cmd->add_option("INPUT", layer.input, "patch file (.bv, .bpt)")->required();
+  layer_cmd->add_option("-o,--output", layer.prefix, "output prefix: writes PREFIX.msh")->required();
+  layer_cmd->add_option("--mu", layer.mu, "tip height factor of Algorithm 2 (exact, e.g. 1/10)")
+      ->capture_default_str();
+
   const auto is_command = [&](const std::string& name) {
     for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
       if (sub->get_name() == name) return true;
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
-    std::cerr << "bzg: unknown command '" << argv[1] << "' (commands: info; see bzg --help)\n";
+    std::cerr << "bzg: unknown command '" << argv[1] << "' (commands: info, curved-layer; see bzg --help)\n";
     return bzg::to_int(bzg::ExitCode::Usage);
   }
   try {
@@ -47,6 +56,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (info_cmd->parsed()) return bzg::to_int(bzg::run_info(info, std::cout, std::cerr));
+    if (layer_cmd->parsed()) return bzg::to_int(bzg::run_curved_layer(layer, std::cout, std::cerr));
   } catch (const std::bad_alloc&) {
     std::cerr << "bzg: out of memory\n";
     return bzg::to_int(bzg::ExitCode::LimitReached);

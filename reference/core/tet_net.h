@@ -34,7 +34,9 @@ class TetNet {
   int degree() const { return degree_; }
   const T& at(int i, int j, int k) const { return points_[tet_index(degree_, i, j, k)]; }
   T& at(int i, int j, int k) { return points_[tet_index(degree_, i, j, k)]; }
-  const std::vector<T>& points() const { return points_; }
+  // By value on temporaries, so `for (auto& p : blue_vectors(t).points())` cannot dangle.
+  const std::vector<T>& points() const& { return points_; }
+  std::vector<T> points() && { return std::move(points_); }
 
   friend bool operator==(const TetNet& a, const TetNet& b) {
     return a.degree_ == b.degree_ && a.points_ == b.points_;

@@ -35,7 +35,9 @@ class TriangleNet {
   int degree() const { return degree_; }
   const T& at(int i, int j) const { return points_[triangle_index(degree_, i, j)]; }
   T& at(int i, int j) { return points_[triangle_index(degree_, i, j)]; }
-  const std::vector<T>& points() const { return points_; }
+  // By value on temporaries, so `for (auto& p : blue_vectors(t).points())` cannot dangle.
+  const std::vector<T>& points() const& { return points_; }
+  std::vector<T> points() && { return std::move(points_); }
 
   // The three corner control points p_00, p_n0, p_0n (corners c0, c1, c2).
   std::array<T, 3> corners() const { return {at(0, 0), at(degree_, 0), at(0, degree_)}; }

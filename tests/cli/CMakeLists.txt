@@ -32,6 +32,15 @@ bzg_cli_test(directory 2 "malformed: is a directory" info ${fx}/malformed)
 bzg_cli_test(mismatched_edge 1 "patch 0 (record 0 at line 1) and patch 1 (record 1 at line 8) share the corners of an edge but not its inner control points" info ${fx}/invalid/mismatched_edge.bv)
 bzg_cli_test(teapot_lens_rejected 1 "patch 24 (record 12 at line 206) and patch 26 (record 13 at line 223)" info ${fx}/teapot.bpt)
 
+# curved-layer: face elements of strongly guardable patches.
+set(out_prefix ${CMAKE_CURRENT_BINARY_DIR}/layer)
+bzg_cli_test(layer_octahedron 0 "16 (both sides) written to ${out_prefix}_octahedron.msh" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_octahedron)
+bzg_cli_test(layer_teapot 0 "not strongly guardable 48" curved-layer ${fx}/teapot.bpt -o ${out_prefix}_teapot)
+bzg_cli_test(layer_mu 0 "strongly guardable     8" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_mu --mu 1/10)
+bzg_cli_test(layer_bad_mu 2 "--mu must be a positive number" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_bad --mu -1)
+bzg_cli_test(layer_missing 2 "no_such.bv: cannot open" curved-layer ${fx}/no_such.bv -o ${out_prefix}_missing)
+bzg_cli_test(layer_no_output 2 "--output" curved-layer ${fx}/octahedron_quadratic.bv)
+
 # Usage errors: exit 2.
 bzg_cli_test(no_subcommand 2 "subcommand" )
 bzg_cli_test(unknown_subcommand 2 "frobnicate" frobnicate)

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "certify/io/msh_writer.h"
+
+#include <gmsh.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "certify/io/msh_file.h"
+
+namespace bzg {
+
+namespace {
+constexpr int kVolume = 3;
+
+int tetrahedron_type(int order) {
+  const int type = gmsh::model::mesh::getElementType("Tetrahedron", order);
+  if (type <= 0) throw std::invalid_argument("Gmsh has no tetrahedron of order " + std::to_string(order));
+  return type;
+}
+}  // namespace
+
+std::vector<std::array<int, 3>> gmsh_tetrahedron_lattice(int order) {
+  GmshSession session;
+  std::string name;
+  int dim = 0, got_order = 0, num_nodes = 0, primary = 0;
+  std::vector<double> local;
+  gmsh::model::mesh::getElementProperties(tetrahedron_type(order), name, dim, got_order, num_nodes,
+                                          local, primary);
+  std::vector<std::array<int, 3>> out;
+  for (int k = 0; k < num_nodes; ++k)  // Gmsh's reference nodes are the lattice points / order
+    out.push_back({static_cast<int>(std::lround(local[3 * k] * order)),
+                   static_cast<int>(std::lround(local[3 * k + 1] * order)),
+                   static_cast<int>(std::lround(local[3 * k + 2] * order))});
+  return out;
+}
+
+void write_msh_tetrahedra(const std::string& path, int order, const std::vector<MshNodes>& elements) {
+  GmshSession session;
+  try {
+    gmsh::model::add("bzg");
+    gmsh::model::addDiscreteEntity(kVolume, 1);
+    std::vector<std::size_t> node_tags, element_tags, element_nodes;
+    std::vector<double> coords;
+    for (std::size_t e = 0; e < elements.size(); ++e) {
+      element_tags.push_back(e + 1);
+      for (const auto& x : elements[e]) {
+        node_tags.push_back(node_tags.size() + 1);
+        element_nodes.push_back(node_tags.back());
+        coords.insert(coords.end(), x.begin(), x.end());
+      }
+    }
+    gmsh::model::mesh::addNodes(kVolume, 1, node_tags, coords);
+    gmsh::model::mesh::addElementsByType(1, tetrahedron_type(order), element_tags, element_nodes);
+    gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+    // Binary: Gmsh's ASCII writer prints 16 significant digits, which does not round-trip
+    // every double; binary keeps the rounded Lagrange nodes bit for bit.
+    gmsh::option::setNumber("Mesh.Binary", 1);
+    gmsh::write(path);
+    gmsh::model::remove();
+  } catch (const std::string& message) {
+    throw std::runtime_error("Gmsh could not write " + path + ": " + message);
+  }
+}
+
+}  // namespace bzg

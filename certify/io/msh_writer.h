@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Writing tetrahedra to Gmsh .msh 4.1 (binary, so every double is kept exactly) with the
+// Gmsh SDK. No geometry: callers give each
+// element's Lagrange nodes, already in Gmsh's node order (gmsh_tetrahedron_lattice).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace bzg {
+
+// The reference lattice point (i, j, k), i.e. (u, v, w) = (i, j, k) / order, of each local
+// node of Gmsh's complete tetrahedron of this order, in Gmsh's node order, as Gmsh itself
+// reports it (getElementProperties). Throws std::invalid_argument for an unknown order.
+std::vector<std::array<int, 3>> gmsh_tetrahedron_lattice(int order);
+
+// One element: its nodes' coordinates in Gmsh's node order.
+using MshNodes = std::vector<std::array<double, 3>>;
+
+// Writes the elements (all of one order) as one volume entity, element tags 1, 2, ...
+// Throws std::runtime_error if Gmsh cannot write the file.
+void write_msh_tetrahedra(const std::string& path, int order, const std::vector<MshNodes>& elements);
+
+}  // namespace bzg

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Face elements (Sec. 4.2, Algorithm 2): a Bezier tetrahedron on one side of a Bezier
+// triangle P whose base is P exactly and which is regular by construction (Lemma 2). One
+// function per step of Algorithm 2; face_element runs them in order. Exact rationals.
+//
+// Side: the element lies on the side of the base normal n = (p_n0 - p_00) x (p_0n - p_00);
+// the element on the other side is the face element of reverse(P).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "reference/core/bezier_tet.h"
+#include "reference/elements/element_kind.h"
+#include "reference/guard/guard_region.h"
+
+namespace bzg {
+
+using Corners = std::array<Vec3, 3>;  // p_000, p_n00, p_0n0
+
+// Step "lowest point x of G_P": the vertex of G_P of least height over the base, if G_P has
+// vertices and the height is bounded below on it (n in the cone of the region's normals);
+// ties go to the first vertex in the order of the plane triples. Nothing otherwise (for
+// instance a planar triangle, whose G_P is a half-space): then Algorithm 2 uses L_c.
+std::optional<Vec3> lowest_point(const std::vector<HalfSpace>& region, const Vec3& n);
+
+// Step "x in the interior of prism M": strictly inside the infinite prism over the base
+// triangle along n.
+bool in_prism_interior(const Corners& c, const Vec3& n, const Vec3& x);
+
+// Step "x <- highest intersection of L_c with the extreme planes": L_c runs through the
+// centroid of the corners along n. Precondition: every normal m of the region has m.n > 0.
+Vec3 center_line_point(const std::vector<HalfSpace>& region, const Corners& c, const Vec3& n);
+
+// Step "p_00n <- x + mu h_x n", with h_x n-hat = ((x - p_000).n / n.n) n (Sec. 4.7: no square
+// root). When h_x = 0 (planar), h_x n-hat is replaced by n / 2, a height equal to the base
+// triangle's area ("proportional to the base triangle area").
+Vec3 tip_point(const Vec3& x, const Corners& c, const Vec3& n, const Scalar& mu);
+
+// Step "p <- highest intersection of the side edges tip-p with the extreme planes", as the
+// fraction s of the way from the tip down the side edges (all three edges reach the height
+// of p at the same s). Precondition: the tip is inside the region.
+Scalar highest_side_exit(const std::vector<HalfSpace>& region, const Vec3& tip, const Corners& c);
+
+// Step "place layers k > 0 above q": layer 0 is P; layers k >= 1 are the uniform (affine)
+// lattice of degree n - 1 of the tetrahedron (q0, q1, q2, tip), q_i = tip + s (c_i - tip),
+// with layer 1 on the plane Q_1 and layer n the tip (Fig. 7).
+BezierTet place_layers(const BezierTriangle& p, const Vec3& tip, const Scalar& s);
+
+// What Algorithm 2 computed, for tests and teaching.
+struct FaceElementSteps {
+  Vec3 normal;
+  std::vector<HalfSpace> region;
+  std::optional<Vec3> lowest;
+  bool used_center_line = false;
+  Vec3 x, tip;
+  Scalar exit_fraction;  // s of highest_side_exit
+};
+
+struct FaceElement {
+  BezierTet net;
+  ElementKind kind = ElementKind::Face;
+  std::vector<int> rotations;  // index rotations whose tangent planes bound the guard region
+  FaceElementSteps steps;
+};
+
+struct FaceElementOptions {
+  Scalar mu = 1;  // tip height over x, relative to h_x (Fig. 20)
+};
+
+// Algorithm 2 with the guard region of the given rotations: {0} (Lemma 2; P must be
+// orthogonally guardable) or two rotations in which P is orthogonally guardable (Lemma 4).
+// Nothing if a rotation has no tangent planes or a tangent plane does not support n (then P
+// is not orthogonally guardable in that rotation).
+std::optional<FaceElement> face_element(const BezierTriangle& p, const std::vector<int>& rotations,
+                                        const FaceElementOptions& options = {});
+
+// The face element for Algorithm 1: two orientations when P is strongly guardable (the first
+// two orthogonally guardable rotations), so that all three side facets are guardable.
+std::optional<FaceElement> strong_face_element(const BezierTriangle& p,
+                                               const FaceElementOptions& options = {});
+
+// The three side facets of a tetrahedron as Bezier triangles: {p_0jk} indexed (j, k),
+// {p_i0k} indexed (i, k) (the two through p_000, Lemma 3), and the facet i + j + k = n
+// {p_(n-j-k)jk} indexed (j, k).
+std::array<BezierTriangle, 3> side_facets(const BezierTet& h);
+
+}  // namespace bzg

@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Lagrange nodes of a Bezier tetrahedron: H evaluated exactly at the lattice points
+// (i, j, k) / n, in a given node order (for Gmsh: gmsh_tetrahedron_lattice), then rounded to
+// doubles only for output.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "reference/core/bezier_tet.h"
+
+namespace bzg {
+
+std::vector<Vec3> lagrange_nodes(const BezierTet& h, const std::vector<std::array<int, 3>>& lattice);
+std::vector<std::array<double, 3>> rounded(const std::vector<Vec3>& points);
+
+}  // namespace bzg

@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Face elements (Sec. 4.2, Algorithm 2) and the lemmas about them, with the certifier as the
+// regularity oracle.
+#include <doctest/doctest.h>
+#include <rapidcheck.h>
+
+#include <iostream>
+#include <map>
+
+#include "generators/guard_generators.h"
+#include "reference/core/subdivision.h"
+#include "reference/elements/face_element.h"
+#include "reference/guard/guardability.h"
+#include "tests/support/certify_oracle.h"
+
+using namespace bzg;
+using certify::Verdict;
+
+namespace {
+
+const std::vector<Scalar> kBumps{rational(1, 16), rational(1, 4), Scalar(1)};
+
+// An orthogonally guardable triangle, built directly: a graph triangle with a small bump is
+// orthogonally guardable; if the draw is not, its 1:4 sub-triangles are tried (Lemma 9).
+BezierTriangle orthogonally_guardable_triangle() {
+  BezierTriangle t = *gen::graph_triangle(1, 5, {rational(1, 16), rational(1, 8)});
+  for (int level = 0; level < 6 && !is_orthogonally_guardable(t); ++level)
+    t = split_1to4(whole_patch(0, t))[0].net;
+  RC_ASSERT(is_orthogonally_guardable(t));
+  return t;
+}
+
+BezierTriangle strongly_guardable_triangle() {
+  BezierTriangle t = *gen::graph_triangle(1, 5, {rational(1, 16), rational(1, 8)});
+  for (int level = 0; level < 6 && !is_strongly_guardable(t); ++level)
+    t = split_1to4(whole_patch(0, t))[3].net;
+  RC_ASSERT(is_strongly_guardable(t));
+  return t;
+}
+
+bool guardable_in_some_rotation(const BezierTriangle& t) {
+  return is_guardable(t) || is_guardable(rotated(t, 1)) || is_guardable(rotated(t, 2));
+}
+
+}  // namespace
+
+TEST_CASE("Lemma 1: G_P is non-empty and lines along n meet its boundary once") {
+  CHECK(rc::check("t* = max (c - m.y)/(m.n): above inside, below outside", [] {
+    const BezierTriangle t = orthogonally_guardable_triangle();
+    const auto region = guard_region(t, {0});
+    RC_ASSERT(region.has_value());
+    const Vec3 n = base_normal(t);
+    for (const HalfSpace& h : *region) RC_ASSERT(dot(h.normal, n) > 0);
+    const auto c = t.corners();
+    const ParamPoint b = *gen::param_point();
+    const Vec3 y = (1 - b.u - b.v) * c[0] + b.u * c[1] + b.v * c[2] + *gen::small_vec3();
+    std::optional<Scalar> t_star;
+    for (const HalfSpace& h : *region) {
+      const Scalar ti = (h.offset - dot(h.normal, y)) / dot(h.normal, n);
+      if (!t_star || ti > *t_star) t_star = ti;
+    }
+    const Scalar delta = rational(1, *rc::gen::inRange(1, 1000));
+    RC_ASSERT(in_region(*region, y + (*t_star + delta) * n));
+    RC_ASSERT(in_region(*region, y + *t_star * n));
+    RC_ASSERT(!in_region(*region, y + (*t_star - delta) * n));
+  }));
+}
+
+TEST_CASE("Lemma 2: the face element is regular and its base is P exactly") {
+  CHECK(rc::check("certifier: Regular; base(H) = P; both sides", [] {
+    const BezierTriangle t = orthogonally_guardable_triangle();
+    for (const BezierTriangle& side : {t, reverse(t)}) {
+      const auto h = face_element(side, {0});
+      RC_ASSERT(h.has_value());
+      RC_ASSERT(h->kind == ElementKind::Face);
+      RC_ASSERT(base(h->net) == side);
+      RC_ASSERT(test::certified_verdict(h->net) == Verdict::Regular);
+      RC_ASSERT(in_region(h->steps.region, h->steps.tip));
+    }
+  }));
+}
+
+TEST_CASE("Lemma 2 for mu in {0.1, 1, 3} (Fig. 20's parameter)") {
+  CHECK(rc::check("regular for every mu", [] {
+    const BezierTriangle t = orthogonally_guardable_triangle();
+    for (const Scalar& mu : {rational(1, 10), Scalar(1), Scalar(3)}) {
+      const auto h = face_element(t, {0}, FaceElementOptions{mu});
+      RC_ASSERT(h.has_value());
+      RC_ASSERT(test::certified_verdict(h->net) == Verdict::Regular);
+    }
+  }));
+}
+
+TEST_CASE("Lemma 3: the two side facets through p_000 are guardable") {
+  CHECK(rc::check("side facets {p_0jk}, {p_i0k} satisfy Def. 3", [] {
+    const BezierTriangle t = orthogonally_guardable_triangle();
+    const auto h = face_element(t, {0});
+    RC_ASSERT(h.has_value());
+    const auto facets = side_facets(h->net);
+    RC_ASSERT(is_guardable(facets[0]));
+    RC_ASSERT(is_guardable(facets[1]));
+  }));
+}
+
+TEST_CASE("Lemma 4: with two orientations all three side facets are guardable") {
+  CHECK(rc::check("strongly guardable: regular, and every side facet guardable", [] {
+    const BezierTriangle t = strongly_guardable_triangle();
+    const auto h = strong_face_element(t);
+    RC_ASSERT(h.has_value());
+    RC_ASSERT(h->rotations.size() == 2u);
+    RC_ASSERT(h->steps.region.size() == 8u);
+    RC_ASSERT(base(h->net) == t);
+    RC_ASSERT(test::certified_verdict(h->net) == Verdict::Regular);
+    for (const BezierTriangle& f : side_facets(h->net)) RC_ASSERT(guardable_in_some_rotation(f));
+  }));
+}
+
+TEST_CASE("a planar triangle: G_P is a half-space, x on L_c, tip at a height set by the area") {
+  const BezierTriangle t(2, {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(0, 1, 0),
+                             Vec3(1, 1, 0), Vec3(0, 2, 0)});
+  const auto h = face_element(t, {0});
+  REQUIRE(h);
+  CHECK(h->steps.used_center_line);
+  CHECK(h->steps.x == Vec3(rational(2, 3), rational(2, 3), 0));
+  CHECK(h->steps.tip == Vec3(rational(2, 3), rational(2, 3), 2));  // n = (0, 0, 4), mu = 1
+  CHECK(test::certified_verdict(h->net) == Verdict::Regular);
+}
+
+TEST_CASE("not orthogonally guardable: no face element") {
+  const BezierTriangle t(2, {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 1), Vec3(0, 1, 0),
+                             Vec3(2, 0, 0), Vec3(0, 2, 0)});
+  CHECK_FALSE(face_element(t, {0}).has_value());
+  CHECK_FALSE(strong_face_element(t).has_value());
+}
+
+TEST_CASE("Lemma 9, measured: regular triangles become strongly guardable under 1:4 splits") {
+  // Random regular triangles (graphs with bumps up to their own size), split 1:4 level by
+  // level until every piece is strongly guardable.
+  constexpr int kMaxLevel = 4;
+  std::map<int, int> levels;
+  CHECK(rc::check("every piece strongly guardable within 4 levels", [&] {
+    const BezierTriangle t = *gen::graph_triangle(2, 4, kBumps);
+    std::vector<SubPatch> pieces{whole_patch(0, t)};
+    int level = 0;
+    const auto all_strong = [&] {
+      for (const SubPatch& s : pieces)
+        if (!is_strongly_guardable(s.net)) return false;
+      return true;
+    };
+    while (!all_strong() && level < kMaxLevel) {
+      std::vector<SubPatch> next;
+      for (const SubPatch& s : pieces)
+        for (const SubPatch& c : split_1to4(s)) next.push_back(c);
+      pieces = std::move(next);
+      ++level;
+    }
+    RC_ASSERT(all_strong());
+    ++levels[level];
+  }));
+  std::cout << "Lemma 9: levels of 1:4 subdivision until strongly guardable:";
+  for (const auto& [level, count] : levels) std::cout << " " << level << ":" << count;
+  std::cout << "\n";
+}

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include <doctest/doctest.h>
+#include <rapidcheck.h>
+
+#include "generators/guard_generators.h"
+#include "reference/guard/guard_region.h"
+#include "reference/guard/guardability.h"
+
+using namespace bzg;
+
+namespace {
+
+const std::vector<Scalar> kBumps{rational(1, 16), rational(1, 4), Scalar(1)};
+
+bool face_element_possible(const BezierTriangle& t) { return tangent_planes(t).has_value(); }
+
+BezierTriangle quadratic(const std::array<Vec3, 6>& p) { return BezierTriangle(2, {p.begin(), p.end()}); }
+
+}  // namespace
+
+TEST_CASE("a flat linear triangle is guardable in every sense") {
+  const BezierTriangle t(1, {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)});
+  CHECK(is_guardable(t));
+  CHECK(is_orthogonally_guardable(t));
+  CHECK(orthogonally_guardable_rotations(t) == std::array<bool, 3>{true, true, true});
+  CHECK(is_strongly_guardable(t));
+}
+
+TEST_CASE("overlapping blue and red cones: no separating plane") {
+  // The red vector p_11 - p_10 = (1, 0, 0) is also a blue vector.
+  const auto t = quadratic({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 1), Vec3(0, 1, 0),
+                            Vec3(2, 0, 0), Vec3(0, 2, 0)});
+  CHECK_FALSE(is_guardable(t));
+  CHECK_FALSE(is_orthogonally_guardable(t));
+}
+
+TEST_CASE("blue and red vectors summing to zero: no supporting plane") {
+  // Gamma^0_00 = (1, 0, 0), Gamma^0_10 = (-1, 1, 1) and Gamma^1_00 = (0, -1, -1) add up to 0.
+  const auto t = quadratic({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 1), Vec3(0, -1, -1),
+                            Vec3(1, -1, 0), Vec3(1, -2, -1)});
+  CHECK_FALSE(guard_planes(t).has_value());
+  CHECK_FALSE(is_orthogonally_guardable(t));
+}
+
+// The next two nets were found by an exhaustive search over small integer perturbations of a
+// quadratic lattice triangle; the assertions are the facts that make them test cases.
+TEST_CASE("guardable, but not with planes orthogonal to the base plane") {
+  const auto t = quadratic({Vec3(0, 0, -2), Vec3(4, -1, 2), Vec3(4, 0, -1), Vec3(2, 2, 2),
+                            Vec3(3, 1, -2), Vec3(0, 4, 1)});
+  CHECK(is_guardable(t));
+  CHECK_FALSE(is_orthogonally_guardable(t));
+}
+
+TEST_CASE("a triangle orthogonally guardable in exactly one rotation") {
+  const auto t = quadratic({Vec3(0, 0, 0), Vec3(2, 1, -1), Vec3(4, 0, -1), Vec3(0, 4, -1),
+                            Vec3(1, 4, -1), Vec3(0, 4, 1)});
+  CHECK(orthogonally_guardable_rotations(t) == std::array<bool, 3>{true, false, false});
+  CHECK(is_orthogonally_guardable(t));
+  CHECK_FALSE(is_strongly_guardable(t));
+  CHECK(face_element_possible(t));
+}
+
+TEST_CASE("orthogonal guardability = four tangent planes that support the base normal") {
+  CHECK(rc::check("Sec. 4.1.1: T++, T--, T-+, T+- support n iff orthogonally guardable",
+                  [] {
+                    const BezierTriangle t = *gen::graph_triangle(1, 5, kBumps);
+                    const Vec3 n = base_normal(t);
+                    const auto planes = tangent_planes(t);
+                    bool all_support = planes.has_value();
+                    if (planes)
+                      for (const Vec3& m : planes->normals()) all_support = all_support && dot(m, n) > 0;
+                    RC_TAG(is_orthogonally_guardable(t) ? "orthogonally guardable" : "not");
+                    RC_ASSERT(all_support == is_orthogonally_guardable(t));
+                  }));
+}
+
+TEST_CASE("guardability does not depend on the side: reversal keeps it") {
+  CHECK(rc::check("Def. 3-5 are invariant under reverse", [] {
+    const BezierTriangle t = *gen::graph_triangle(1, 5, kBumps);
+    RC_ASSERT(is_guardable(t) == is_guardable(reverse(t)));
+    RC_ASSERT(is_orthogonally_guardable(t) == is_orthogonally_guardable(reverse(t)));
+    RC_ASSERT(is_strongly_guardable(t) == is_strongly_guardable(reverse(t)));
+  }));
+}
