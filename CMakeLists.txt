@@ -85,14 +85,20 @@ add_library(bzg_reference STATIC
   reference/guard/guard_region.cpp
   reference/elements/element_kind.cpp
   reference/elements/face_element.cpp
-  reference/elements/lagrange_nodes.cpp)
+  reference/elements/lagrange_nodes.cpp
+  reference/validate/normal_net.cpp
+  reference/validate/separation.cpp
+  reference/validate/pair_check.cpp
+  reference/validate/degeneracy.cpp
+  reference/validate/validate.cpp)
 bzg_project_target(bzg_reference)
 target_link_libraries(bzg_reference PUBLIC bzg_core bzg_io)
 
 add_executable(bzg
   reference/cli/bzg_main.cpp
   reference/cli/info_command.cpp
-  reference/cli/curved_layer_command.cpp)
+  reference/cli/curved_layer_command.cpp
+  reference/cli/validate_command.cpp)
 bzg_project_target(bzg)
 target_compile_definitions(bzg PRIVATE BZG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bzg PRIVATE bzg_reference CLI11::CLI11 nlohmann_json::nlohmann_json)

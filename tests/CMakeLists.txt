@@ -44,6 +44,9 @@ bzg_test_suite(test_elements
   ${PROJECT_SOURCE_DIR}/reference/cli/curved_layer_command.cpp)
 target_link_libraries(test_elements PRIVATE bzg_certify)
 
+# The input conditions of Sec. 3.2 (bzg validate).
+bzg_test_suite(test_validate validate/test_validate.cpp)
+
 # The certifier's own suite links only the certifier (and bzg_io), like its users.
 add_executable(test_certify
   certify/test_jacobian.cpp

@@ -8,6 +8,7 @@
 #include "certify/io/exit_code.h"
 #include "reference/cli/curved_layer_command.h"
 #include "reference/cli/info_command.h"
+#include "reference/cli/validate_command.h"
 
 namespace {
 
@@ -40,13 +41,22 @@ int main(int argc, char** argv) {
   layer_cmd->add_option("--mu", layer.mu, "tip height factor of Algorithm 2 (exact, e.g. 1/10)")
       ->capture_default_str();
 
+  bzg::ValidateOptions validate;
+  CLI::App* validate_cmd = app.add_subcommand(
+      "validate", "Check the input conditions of Sec. 3.2: no irregularity, intersection, degeneracy");
+  validate_cmd->add_option("INPUT", validate.input, "patch file (.bv, .bpt)")->required();
+  validate_cmd->add_flag("--json", validate.json, "print a JSON report instead of text");
+  validate_cmd->add_option("--max-depth", validate.max_depth, "subdivision levels per check")
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
+
   const auto is_command = [&](const std::string& name) {
     for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
       if (sub->get_name() == name) return true;
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
-    std::cerr << "bzg: unknown command '" << argv[1] << "' (commands: info, curved-layer; see bzg --help)\n";
+    std::cerr << "bzg: unknown command '" << argv[1] << "' (commands: info, validate, curved-layer; see bzg --help)\n";
     return bzg::to_int(bzg::ExitCode::Usage);
   }
   try {
@@ -56,6 +66,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (info_cmd->parsed()) return bzg::to_int(bzg::run_info(info, std::cout, std::cerr));
+    if (validate_cmd->parsed()) return bzg::to_int(bzg::run_validate(validate, std::cout, std::cerr));
     if (layer_cmd->parsed()) return bzg::to_int(bzg::run_curved_layer(layer, std::cout, std::cerr));
   } catch (const std::bad_alloc&) {
     std::cerr << "bzg: out of memory\n";

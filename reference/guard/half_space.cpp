@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/guard/half_space.h"
 
+#include <cmath>
+
 namespace bzg {
 
 namespace {
@@ -51,11 +53,44 @@ std::optional<Vec2> open_half_plane_normal(const std::vector<Vec2>& vs) {
   return Vec2{-a[1] + b[1], a[0] - b[0]};
 }
 
+// The perceptron finds a strictly supporting m in finitely many steps whenever one exists
+// (Novikoff), but the number depends on the margin, so it runs a bounded number of rounds.
+std::optional<Vec3> find_half_space_normal(const std::vector<Vec3>& vs, std::size_t rounds) {
+  Vec3 m;
+  for (const Vec3& v : vs) m += v;
+  for (std::size_t round = 0; round < rounds; ++round) {
+    bool changed = false;
+    for (const Vec3& v : vs) {
+      if (dot(m, v) > 0) continue;
+      const Scalar l1 = abs(v.x) + abs(v.y) + abs(v.z);
+      if (l1 == 0) return std::nullopt;  // a zero vector is never strictly supported
+      m += (1 / l1) * v;
+      changed = true;
+    }
+    if (!changed) return m;
+  }
+  return std::nullopt;
+}
+
+std::optional<Vec3> find_half_space_normal(const std::vector<Vec3>& vs, const Vec3& hint) {
+  if (auto m = find_half_space_normal(vs)) return m;
+  if (hint == kZero) return std::nullopt;
+  const Vec3 e1 = cross(hint, std::abs(hint.x.get_d()) < std::abs(hint.z.get_d()) ? Vec3(1, 0, 0) : Vec3(0, 0, 1));
+  if (e1 == kZero) return std::nullopt;
+  const Vec3 e2 = cross(hint, e1);
+  std::vector<Vec2> projected;
+  for (const Vec3& v : vs) projected.push_back({dot(v, e1), dot(v, e2)});
+  const auto m2 = open_half_plane_normal(projected);
+  if (!m2) return std::nullopt;
+  const Vec3 m = (*m2)[0] * e1 + (*m2)[1] * e2;
+  if (!strictly_supports(m, vs)) return std::nullopt;
+  return m;
+}
+
 std::optional<Vec3> open_half_space_normal(const std::vector<Vec3>& vs) {
   if (vs.empty()) return Vec3(1, 0, 0);
-  Vec3 sum;
-  for (const Vec3& v : vs) sum += v;
-  if (strictly_supports(sum, vs)) return sum;  // the common case, O(m)
+  constexpr std::size_t kPerceptronRounds = 32;
+  if (auto m = find_half_space_normal(vs, kPerceptronRounds)) return m;  // the common case
   std::vector<Vec3> candidates;
   Vec3 plane_normal;  // a normal of span(vs) when it is a plane
   for (std::size_t i = 0; i < vs.size(); ++i)

@@ -23,4 +23,16 @@ std::optional<Vec2> open_half_plane_normal(const std::vector<Vec2>& vs);
 // candidates that lie in the closure is then interior, i.e. a witness. O(m^3).
 std::optional<Vec3> open_half_space_normal(const std::vector<Vec3>& vs);
 
+// A quick, one-sided version for certificates that subdivide when they fail: the perceptron
+// (m <- m + v/|v|_1 for each violated v, starting from the sum) for a bounded number of
+// rounds. A returned m strictly supports every v (checked exactly); nothing means "not
+// found", not "none exists".
+std::optional<Vec3> find_half_space_normal(const std::vector<Vec3>& vs, std::size_t rounds = 32);
+
+// The same, then, for vectors that lie close to a plane with normal `hint` (where the
+// perceptron needs many rounds because the margin is thin), the exact 2D test on their
+// projections onto that plane: a normal found there, lifted, supports the vectors in 3D since
+// m.v depends only on v's projection when m is orthogonal to hint.
+std::optional<Vec3> find_half_space_normal(const std::vector<Vec3>& vs, const Vec3& hint);
+
 }  // namespace bzg

@@ -41,6 +41,18 @@ bzg_cli_test(layer_bad_mu 2 "--mu must be a positive number" curved-layer ${fx}/
 bzg_cli_test(layer_missing 2 "no_such.bv: cannot open" curved-layer ${fx}/no_such.bv -o ${out_prefix}_missing)
 bzg_cli_test(layer_no_output 2 "--output" curved-layer ${fx}/octahedron_quadratic.bv)
 
+# validate: the input conditions of Sec. 3.2.
+bzg_cli_test(validate_octahedron 0 "octahedron_quadratic.bv: valid: 8 patches, 0 problems" validate ${fx}/octahedron_quadratic.bv)
+bzg_cli_test(validate_teapot_body 0 "valid: 16 patches, 0 problems" validate ${fx}/teapot_body.bpt)
+bzg_cli_test(validate_teapot 1 "irregular (invalid): patch 40 (record 20 at line 342): N = 0 at (u, v) = (0, 0), the point (0, 0, 3.15)" validate ${fx}/teapot.bpt)
+bzg_cli_test(validate_teapot_handle 1 "intersection (inconclusive): patch 11 (record 5 at line 87) and patch 27 (record 13 at line 223)" validate ${fx}/teapot.bpt)
+bzg_cli_test(validate_collapsed 1 "collapsed_edge.bv: irregular (invalid): patch 0" validate ${fx}/invalid/collapsed_edge.bv)
+bzg_cli_test(validate_crossing 3 "crossing.bv: intersection (inconclusive): patch 0" validate ${fx}/invalid/crossing.bv)
+bzg_cli_test(validate_zero_angle 1 "degenerate (invalid)" validate ${fx}/invalid/zero_angle.bv)
+bzg_cli_test(validate_json 1 "\"check\": \"irregular\"" validate --json ${fx}/invalid/collapsed_edge.bv)
+bzg_cli_test(validate_unreadable 2 "nan.bv:3:" validate ${fx}/malformed/nan.bv)
+bzg_cli_test(validate_bad_depth 2 "--max-depth" validate --max-depth 99 ${fx}/cubic_triangle.bv)
+
 # Usage errors: exit 2.
 bzg_cli_test(no_subcommand 2 "subcommand" )
 bzg_cli_test(unknown_subcommand 2 "frobnicate" frobnicate)

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "reference/cli/validate_command.h"
+
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+
+#include "certify/io/input_error.h"
+#include "reference/patches/input_patches.h"
+#include "reference/validate/validate.h"
+
+namespace bzg {
+
+namespace {
+
+std::string patches_text(const PatchFile& file, const InputPatches& in, const InputProblem& p) {
+  std::string s;
+  for (std::size_t i : p.patches) s += (s.empty() ? "" : " and ") + describe_patch(file, in, i);
+  return s;
+}
+
+}  // namespace
+
+ExitCode run_validate(const ValidateOptions& options, std::ostream& out, std::ostream& err) {
+  PatchFile file;
+  try {
+    file = read_patch_file(options.input);
+  } catch (const InputError& e) {
+    err << "bzg validate: " << e.what() << '\n';
+    return ExitCode::Usage;
+  }
+  const InputPatches in = input_patches(file);
+  std::vector<BezierTriangle> nets;
+  for (const InputPatch& p : in.patches) nets.push_back(p.net);
+  const PatchMesh mesh = build_patch_mesh(nets, LensPolicy::AllowLenses);
+  const Validation v = validate_patches(nets, mesh, ValidationOptions{options.max_depth});
+  if (options.json) {
+    nlohmann::ordered_json problems = nlohmann::ordered_json::array();
+    for (const InputProblem& p : v.problems)
+      problems.push_back({{"check", to_string(p.check)}, {"verdict", to_string(p.verdict)},
+                          {"patches", p.patches}, {"description", patches_text(file, in, p)},
+                          {"location", p.location}});
+    out << nlohmann::ordered_json{{"input", file.path}, {"patches", nets.size()}, {"verdict", to_string(v.verdict)},
+                                  {"pairs_checked", v.pairs_checked}, {"pairs_skipped", v.pairs_skipped},
+                                  {"problems", problems}}
+               .dump(2)
+        << '\n';
+  } else {
+    for (const InputProblem& p : v.problems)
+      out << file.path << ": " << to_string(p.check) << " (" << to_string(p.verdict) << "): "
+          << patches_text(file, in, p) << ": " << p.location << '\n';
+    out << file.path << ": " << to_string(v.verdict) << ": " << nets.size() << " patches, "
+        << v.problems.size() << " problems, " << v.pairs_checked << " pairs checked for intersections";
+    if (v.pairs_skipped > 0) out << ", " << v.pairs_skipped << " pairs with an irregular patch not checked";
+    out << '\n';
+  }
+  switch (v.verdict) {
+    case Validity::Valid: return ExitCode::Success;
+    case Validity::Invalid: return ExitCode::CheckFailed;
+    case Validity::Inconclusive: return ExitCode::LimitReached;
+  }
+  return ExitCode::LimitReached;
+}
+
+}  // namespace bzg

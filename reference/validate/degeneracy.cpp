@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "reference/validate/degeneracy.h"
+
+#include <vector>
+
+#include "reference/guard/half_space.h"
+
+namespace bzg {
+
+namespace {
+
+bool opposite(const Vec3& a, const Vec3& b) { return cross(a, b) == Vec3{} && dot(a, b) < 0; }
+
+// De Casteljau at 1/2 on a univariate net: the two halves.
+std::pair<std::vector<Vec3>, std::vector<Vec3>> halves(std::vector<Vec3> c) {
+  std::vector<Vec3> left, right(c.size());
+  const std::size_t n = c.size() - 1;
+  for (std::size_t level = 0; level <= n; ++level) {
+    left.push_back(c.front());
+    right[n - level] = c[n - level];
+    for (std::size_t i = 0; i + level < n; ++i) c[i] = rational(1, 2) * (c[i] + c[i + 1]);
+  }
+  return {left, right};
+}
+
+}  // namespace
+
+EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const BezierTriangle& q, int eq,
+                                     int max_depth) {
+  const auto np = edge_control_points(normal_net(p), ep);
+  auto nq = edge_control_points(normal_net(q), eq);
+  if (edge_control_points(p, ep) != edge_control_points(q, eq)) std::reverse(nq.begin(), nq.end());
+  struct Piece {
+    std::vector<Vec3> a, b;
+    Scalar t0, t1;
+    int depth;
+  };
+  std::vector<Piece> stack{Piece{np, nq, 0, 1, 0}};
+  EdgeDegeneracy result;
+  while (!stack.empty()) {
+    Piece piece = std::move(stack.back());
+    stack.pop_back();
+    if (opposite(piece.a.front(), piece.b.front())) return EdgeDegeneracy{Validity::Invalid, piece.t0};
+    if (opposite(piece.a.back(), piece.b.back())) return EdgeDegeneracy{Validity::Invalid, piece.t1};
+    std::vector<Vec3> both = piece.a;
+    both.insert(both.end(), piece.b.begin(), piece.b.end());
+    if (find_half_space_normal(both)) continue;
+    if (piece.depth >= max_depth) {
+      result.verdict = Validity::Inconclusive;
+      continue;
+    }
+    auto [a0, a1] = halves(piece.a);
+    auto [b0, b1] = halves(piece.b);
+    const Scalar mid = (piece.t0 + piece.t1) / 2;
+    stack.push_back(Piece{a1, b1, mid, piece.t1, piece.depth + 1});
+    stack.push_back(Piece{a0, b0, piece.t0, mid, piece.depth + 1});
+  }
+  return result;
+}
+
+bool opposite_normals_at_corner(const BezierTriangle& p, int cp, const BezierTriangle& q, int cq) {
+  return opposite(normal_net(p).corners()[static_cast<std::size_t>(cp)],
+                  normal_net(q).corners()[static_cast<std::size_t>(cq)]);
+}
+
+}  // namespace bzg

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "reference/validate/pair_check.h"
+
+#include <map>
+
+#include "reference/validate/separation.h"
+
+namespace bzg {
+
+namespace {
+
+// Local edge e of the unit parameter triangle: v = 0, u + v = 1, u = 0 (triangle_net.h).
+bool on_param_edge(const ParamPoint& x, int e) {
+  if (e == 0) return x.v == 0;
+  if (e == 1) return x.u + x.v == 1;
+  return x.u == 0;
+}
+
+bool is_param_corner(const ParamPoint& x, int c) { return x == unit_param_triangle()[static_cast<std::size_t>(c)]; }
+
+// Is the parameter point of the root patch on the boundary the pair may share?
+bool allowed(const ParamPoint& x, const SharedBoundary& s, bool first) {
+  for (const auto& [ep, eq] : s.edges)
+    if (on_param_edge(x, first ? ep : eq)) return true;
+  for (const auto& [cp, cq] : s.corners)
+    if (is_param_corner(x, first ? cp : cq)) return true;
+  return false;
+}
+
+bool edge_allowed(const SubPatch& a, int e, const SharedBoundary& s, bool first) {
+  const ParamPoint& x = a.domain[static_cast<std::size_t>(e)];
+  const ParamPoint& y = a.domain[static_cast<std::size_t>((e + 1) % 3)];
+  for (const auto& [ep, eq] : s.edges) {
+    const int root_edge = first ? ep : eq;
+    if (on_param_edge(x, root_edge) && on_param_edge(y, root_edge)) return true;
+  }
+  return false;
+}
+
+// a and b meet only where they may: on an allowed shared sub-edge or at an allowed corner.
+bool touching_certified(const SubPatch& a, const SubPatch& b, const SharedBoundary& s) {
+  for (int ea = 0; ea < 3; ++ea) {
+    if (!edge_allowed(a, ea, s, true)) continue;
+    const auto edge = edge_control_points(a.net, ea);
+    for (int eb = 0; eb < 3; ++eb) {
+      auto other = edge_control_points(b.net, eb);
+      std::vector<Vec3> backwards(other.rbegin(), other.rend());
+      if ((other == edge || backwards == edge) && edge_allowed(b, eb, s, false))
+        return shared_edge_certificate(a.net, ea, b.net);
+    }
+  }
+  const auto ca = a.net.corners(), cb = b.net.corners();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (ca[static_cast<std::size_t>(i)] == cb[static_cast<std::size_t>(j)] &&
+          allowed(a.domain[static_cast<std::size_t>(i)], s, true) &&
+          allowed(b.domain[static_cast<std::size_t>(j)], s, false))
+        return shared_corner_certificate(a.net, i, b.net, j);
+  return false;
+}
+
+// The 1:4 children of each piece, computed once: a piece is split once for all its partners.
+class SplitCache {
+ public:
+  const std::array<SubPatch, 4>& children(const SubPatch& s) {
+    auto it = cache_.find(key(s));
+    if (it == cache_.end()) it = cache_.emplace(key(s), split_1to4(s)).first;
+    return it->second;
+  }
+
+ private:
+  static std::vector<Scalar> key(const SubPatch& s) {
+    std::vector<Scalar> k{Scalar(static_cast<long>(s.parent))};
+    for (const ParamPoint& p : s.domain) k.insert(k.end(), {p.u, p.v});
+    return k;
+  }
+  std::map<std::vector<Scalar>, std::array<SubPatch, 4>> cache_;
+};
+
+}  // namespace
+
+PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const SharedBoundary& shared,
+                     const PairCheckOptions& options) {
+  struct Node {
+    SubPatch a, b;
+    int depth;
+  };
+  std::vector<Node> stack{Node{whole_patch(0, p), whole_patch(1, q), 0}};
+  PairCheck result;
+  SplitCache cache;
+  while (!stack.empty()) {
+    Node node = std::move(stack.back());
+    stack.pop_back();
+    ++result.pieces;
+    if (hulls_separated(node.a.net, node.b.net)) continue;
+    if (!shared.empty() && touching_certified(node.a, node.b, shared)) continue;
+    if (node.depth >= options.max_depth || result.pieces >= options.max_pieces) {
+      // Nothing below can turn this into a proof either way: report the first such pair.
+      result.verdict = Validity::Inconclusive;
+      result.unseparated = std::pair{node.a.domain, node.b.domain};
+      return result;
+    }
+    const auto& as = cache.children(node.a);
+    const auto& bs = cache.children(node.b);
+    for (const SubPatch& x : as)
+      for (const SubPatch& y : bs) stack.push_back(Node{x, y, node.depth + 1});
+  }
+  return result;
+}
+
+}  // namespace bzg

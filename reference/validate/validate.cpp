@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "reference/validate/validate.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "reference/validate/degeneracy.h"
+#include "reference/validate/pair_check.h"
+
+namespace bzg {
+
+namespace {
+
+struct Box {
+  Vec3 lo, hi;
+};
+
+Box box_of(const BezierTriangle& t) {
+  Box b{t.points().front(), t.points().front()};
+  for (const Vec3& p : t.points()) {
+    b.lo = Vec3(std::min(b.lo.x, p.x), std::min(b.lo.y, p.y), std::min(b.lo.z, p.z));
+    b.hi = Vec3(std::max(b.hi.x, p.x), std::max(b.hi.y, p.y), std::max(b.hi.z, p.z));
+  }
+  return b;
+}
+
+bool boxes_meet(const Box& a, const Box& b) {
+  return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y &&
+         a.lo.z <= b.hi.z && b.lo.z <= a.hi.z;
+}
+
+// Pairs of patches whose control-point boxes meet (closed), by a sweep along x.
+std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(const std::vector<Box>& boxes) {
+  std::vector<std::size_t> order(boxes.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return boxes[a].lo.x < boxes[b].lo.x; });
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (std::size_t j = i + 1; j < order.size() && boxes[order[j]].lo.x <= boxes[order[i]].hi.x; ++j)
+      if (boxes_meet(boxes[order[i]], boxes[order[j]]))
+        out.emplace_back(std::min(order[i], order[j]), std::max(order[i], order[j]));
+  return out;
+}
+
+SharedBoundary shared_boundary(const PatchMesh& mesh, std::size_t p, std::size_t q) {
+  SharedBoundary s;
+  for (int ep = 0; ep < 3; ++ep) {
+    const MeshEdge& e = mesh.edges[mesh.patch_edges[p][static_cast<std::size_t>(ep)]];
+    for (const EdgeUse& use : e.uses)
+      if (use.patch == q) s.edges.emplace_back(ep, use.local_edge);
+  }
+  for (int cp = 0; cp < 3; ++cp)
+    for (int cq = 0; cq < 3; ++cq)
+      if (mesh.patch_vertices[p][static_cast<std::size_t>(cp)] == mesh.patch_vertices[q][static_cast<std::size_t>(cq)])
+        s.corners.emplace_back(cp, cq);
+  return s;
+}
+
+std::string point_text(const Vec3& x) {
+  std::ostringstream os;
+  os << '(' << x.x.get_d() << ", " << x.y.get_d() << ", " << x.z.get_d() << ')';
+  return os.str();
+}
+
+std::string param_text(const ParamPoint& x) {
+  std::ostringstream os;
+  os << "(u, v) = (" << x.u << ", " << x.v << ')';
+  return os.str();
+}
+
+std::string triangle_text(const ParamTriangle& t) {
+  std::ostringstream os;
+  os << '[' << t[0].u << ' ' << t[0].v << "; " << t[1].u << ' ' << t[1].v << "; " << t[2].u << ' '
+     << t[2].v << ']';
+  return os.str();
+}
+
+std::optional<InputProblem> regularity_problem(const BezierTriangle& t, std::size_t index, int depth) {
+  const PatchRegularity r = check_patch_regularity(t, depth);
+  if (r.verdict == Validity::Valid) return std::nullopt;
+  InputProblem p{InputCheck::Irregularity, r.verdict, {index}, ""};
+  if (r.zero_at)
+    p.location = "N = 0 at " + param_text(*r.zero_at) + ", the point " + point_text(evaluate(t, *r.zero_at));
+  else if (r.sign_change)
+    p.location = "N changes direction between " + param_text((*r.sign_change)[0]) + " and " +
+                 param_text((*r.sign_change)[1]) + ", so it vanishes between them";
+  else
+    p.location = "N != 0 not proven at depth " + std::to_string(depth);
+  return p;
+}
+
+void check_degeneracy(const BezierTriangle& p, const BezierTriangle& q, std::size_t i, std::size_t j,
+                      const SharedBoundary& s, int depth, std::vector<InputProblem>& out) {
+  for (const auto& [ep, eq] : s.edges) {
+    const EdgeDegeneracy d = check_edge_degeneracy(p, ep, q, eq, depth);
+    if (d.verdict == Validity::Valid) continue;
+    InputProblem prob{InputCheck::Degeneracy, d.verdict, {i, j}, ""};
+    if (d.at) {
+      const std::vector<Vec3> edge = edge_control_points(p, ep);
+      prob.location = "normals opposite (zero angle) on their shared edge at t = " + d.at->get_str() +
+                      " along patch " + std::to_string(i) + "'s edge " + std::to_string(ep);
+    } else {
+      prob.location = "normals not proven non-opposite along their shared edge at depth " + std::to_string(depth);
+    }
+    out.push_back(prob);
+  }
+  for (const auto& [cp, cq] : s.corners) {
+    bool on_shared_edge = false;  // already covered by the edge check
+    for (const auto& [ep, eq] : s.edges) on_shared_edge = on_shared_edge || cp == ep || cp == (ep + 1) % 3;
+    if (!on_shared_edge && opposite_normals_at_corner(p, cp, q, cq))
+      out.push_back(InputProblem{InputCheck::Degeneracy, Validity::Invalid, {i, j},
+                                 "normals opposite (zero angle) at their shared corner " +
+                                     point_text(p.corners()[static_cast<std::size_t>(cp)])});
+  }
+}
+
+}  // namespace
+
+const char* to_string(InputCheck c) {
+  switch (c) {
+    case InputCheck::Irregularity: return "irregular";
+    case InputCheck::Intersection: return "intersection";
+    case InputCheck::Degeneracy: return "degenerate";
+  }
+  return "?";
+}
+
+Validation validate_patches(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
+                            const ValidationOptions& options) {
+  Validation out;
+  std::vector<bool> irregular(patches.size(), false);
+  for (std::size_t i = 0; i < patches.size(); ++i) {
+    if (auto prob = regularity_problem(patches[i], i, options.max_depth)) {
+      irregular[i] = true;
+      out.problems.push_back(*prob);
+    }
+  }
+  std::vector<Box> boxes;
+  for (const BezierTriangle& t : patches) boxes.push_back(box_of(t));
+  for (const auto& [i, j] : candidate_pairs(boxes)) {
+    if (irregular[i] || irregular[j]) {
+      ++out.pairs_skipped;
+      continue;
+    }
+    ++out.pairs_checked;
+    const SharedBoundary s = shared_boundary(mesh, i, j);
+    const PairCheck c = check_pair(patches[i], patches[j], s, PairCheckOptions{options.max_depth, 20000});
+    if (c.verdict != Validity::Valid) {
+      InputProblem prob{InputCheck::Intersection, c.verdict, {i, j}, ""};
+      prob.location = "sub-patches over " + triangle_text(c.unseparated->first) + " and " +
+                      triangle_text(c.unseparated->second) + " could not be separated at depth " +
+                      std::to_string(options.max_depth) + ", near " +
+                      point_text(evaluate(patches[i], map_to(c.unseparated->first, ParamPoint{rational(1, 3), rational(1, 3)})));
+      out.problems.push_back(prob);
+    }
+    check_degeneracy(patches[i], patches[j], i, j, s, options.max_depth, out.problems);
+  }
+  for (const InputProblem& p : out.problems) {
+    if (p.verdict == Validity::Invalid) out.verdict = Validity::Invalid;
+    if (p.verdict == Validity::Inconclusive && out.verdict == Validity::Valid) out.verdict = Validity::Inconclusive;
+  }
+  return out;
+}
+
+}  // namespace bzg

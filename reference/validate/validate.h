@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The input conditions of Sec. 3.2 for a whole patch set: no irregularity, no intersection, no
+// degeneracy. Three-valued like the certifier: Valid, Invalid (with a witness), Inconclusive.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reference/core/param_domain.h"
+#include "reference/patches/patch_mesh.h"
+#include "reference/validate/normal_net.h"
+
+namespace bzg {
+
+enum class InputCheck { Irregularity, Intersection, Degeneracy };
+const char* to_string(InputCheck c);
+
+struct InputProblem {
+  InputCheck check = InputCheck::Irregularity;
+  Validity verdict = Validity::Invalid;  // Invalid or Inconclusive
+  std::vector<std::size_t> patches;      // one (irregularity) or two
+  std::string location;                  // where, in parameters and space
+};
+
+struct ValidationOptions {
+  int max_depth = 6;  // subdivision levels per check
+};
+
+struct Validation {
+  Validity verdict = Validity::Valid;
+  std::vector<InputProblem> problems;
+  std::size_t pairs_checked = 0;        // candidate pairs (overlapping boxes)
+  std::size_t pairs_skipped = 0;        // pairs with an irregular patch: not checked further
+};
+
+// Precondition: all patches have the same degree; mesh is their patch mesh (lenses allowed).
+Validation validate_patches(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
+                            const ValidationOptions& options);
+
+}  // namespace bzg

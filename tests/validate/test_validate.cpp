@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The input conditions of Sec. 3.2: valid inputs validate, each kind of invalid input is
+// recognised by the right check with the right patches.
+#include <doctest/doctest.h>
+#include <rapidcheck.h>
+
+#include <set>
+
+#include "certify/io/patch_file.h"
+#include "generators/guard_generators.h"
+#include "reference/core/subdivision.h"
+#include "reference/patches/input_patches.h"
+#include "reference/validate/normal_net.h"
+#include "reference/validate/validate.h"
+
+using namespace bzg;
+
+namespace {
+
+std::vector<BezierTriangle> nets_of(const std::string& fixture) {
+  std::vector<BezierTriangle> nets;
+  for (const InputPatch& p : input_patches(read_patch_file(std::string(BZG_FIXTURES) + "/" + fixture)).patches)
+    nets.push_back(p.net);
+  return nets;
+}
+
+Validation validate(const std::vector<BezierTriangle>& nets, int depth = 6) {
+  return validate_patches(nets, build_patch_mesh(nets, LensPolicy::AllowLenses), ValidationOptions{depth});
+}
+
+Validation validate(const std::string& fixture) { return validate(nets_of(fixture)); }
+
+bool has_problem(const Validation& v, InputCheck check, Validity verdict, std::vector<std::size_t> patches) {
+  for (const InputProblem& p : v.problems)
+    if (p.check == check && p.verdict == verdict && p.patches == patches) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("the normal net is the cross product of the partial derivatives") {
+  CHECK(rc::check("N(x) = P_u(x) x P_v(x)", [](const BezierTriangle& p, const ParamPoint& x) {
+    RC_ASSERT(evaluate(normal_net(p), x) == cross(evaluate(partial_u(p), x), evaluate(partial_v(p), x)));
+  }));
+}
+
+TEST_CASE("valid fixtures validate") {
+  for (const char* f : {"octahedron_quadratic.bv", "two_quadratic.bv", "cubic_triangle.bv", "bicubic.bv",
+                        "three_on_an_edge.bv", "polyhedron_quad.bv", "mixed_degrees.bv",
+                        "biquadratic_kind4.bv", "teapot_body.bpt"}) {
+    CAPTURE(f);
+    const Validation v = validate(f);
+    CHECK(v.verdict == Validity::Valid);
+    CHECK(v.problems.empty());
+  }
+}
+
+TEST_CASE("a collapsed edge is irregular: N = 0 at a corner") {
+  const Validation v = validate("invalid/collapsed_edge.bv");
+  CHECK(v.verdict == Validity::Invalid);
+  CHECK(has_problem(v, InputCheck::Irregularity, Validity::Invalid, {0}));
+}
+
+TEST_CASE("a self-folding patch is irregular: N changes sign along a line") {
+  const Validation v = validate("invalid/self_fold.bv");
+  CHECK(v.verdict == Validity::Invalid);
+  CHECK(has_problem(v, InputCheck::Irregularity, Validity::Invalid, {0}));
+}
+
+TEST_CASE("a zero-angle crease is degenerate") {
+  const Validation v = validate("invalid/zero_angle.bv");
+  CHECK(v.verdict == Validity::Invalid);
+  CHECK(has_problem(v, InputCheck::Degeneracy, Validity::Invalid, {0, 1}));
+}
+
+TEST_CASE("crossing and touching patches are never validated; the intersection check names them") {
+  for (const char* f : {"invalid/crossing.bv", "invalid/touching_point.bv", "invalid/crossing_near_edge.bv"}) {
+    CAPTURE(f);
+    const Validation v = validate(f);
+    CHECK(v.verdict != Validity::Valid);
+    CHECK(has_problem(v, InputCheck::Intersection, Validity::Inconclusive, {0, 1}));
+  }
+}
+
+TEST_CASE("the teapot: collapsed lid and bottom, handle and spout against the body") {
+  const Validation v = validate("teapot.bpt");
+  CHECK(v.verdict == Validity::Invalid);
+  std::set<std::size_t> irregular, touching_body;
+  for (const InputProblem& p : v.problems) {
+    if (p.check == InputCheck::Irregularity) irregular.insert(p.patches[0]);
+    if (p.check == InputCheck::Intersection) {
+      // Triangles 8-23 are the body (records 4-11), 24-31 the handle, 32-39 the spout.
+      CHECK(p.patches[0] >= 8);
+      CHECK(p.patches[0] < 24);
+      CHECK(p.patches[1] >= 24);
+      CHECK(p.patches[1] < 40);
+      touching_body.insert(p.patches[1] < 32 ? 0 : 1);
+    }
+  }
+  // The lid's top (records 20-23) and the bottom (records 28-31) meet in one point each.
+  std::set<std::size_t> collapsed;
+  for (std::size_t t = 40; t < 48; ++t) collapsed.insert(t);
+  for (std::size_t t = 56; t < 64; ++t) collapsed.insert(t);
+  CHECK(irregular == collapsed);
+  CHECK(touching_body == std::set<std::size_t>{0, 1});  // both handle and spout
+}
+
+TEST_CASE("regular patch sets from the generators validate") {
+  CHECK(rc::check("the four pieces of a 1:4 split of a regular graph triangle", [] {
+    const BezierTriangle t = *gen::graph_triangle(1, 3, {rational(1, 16), rational(1, 4)});
+    std::vector<BezierTriangle> pieces;
+    for (const SubPatch& s : split_1to4(whole_patch(0, t))) pieces.push_back(s.net);
+    const Validation v = validate(pieces, 5);
+    RC_ASSERT(v.verdict == Validity::Valid);
+  }));
+}
+
+TEST_CASE("disjoint pairs validate; the same pair moved into each other does not") {
+  CHECK(rc::check("translate Q far away: valid; so that Q(1/3,1/3) = P(1/3,1/3): not valid", [] {
+    const BezierTriangle p = *gen::graph_triangle(1, 2, {rational(1, 16), rational(1, 4)});
+    const BezierTriangle q0 = *gen::graph_triangle(1, 2, {rational(1, 16), rational(1, 4)});
+    const auto moved = [&](const Vec3& d) {
+      BezierTriangle q = elevate_to(q0, std::max(p.degree(), q0.degree()));
+      for_each_triangle_index(q.degree(), [&](int i, int j) { q.at(i, j) += d; });
+      return q;
+    };
+    const int n = std::max(p.degree(), q0.degree());
+    const BezierTriangle pn = elevate_to(p, n);
+    RC_ASSERT(validate({pn, moved(Vec3(100, 0, 0))}, 4).verdict == Validity::Valid);
+    const ParamPoint third{rational(1, 3), rational(1, 3)};
+    const BezierTriangle touching = moved(evaluate(p, third) - evaluate(q0, third));
+    RC_ASSERT(validate({pn, touching}, 4).verdict != Validity::Valid);
+  }));
+}
