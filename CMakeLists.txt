@@ -40,7 +40,8 @@ add_library(bzg_io STATIC
   certify/io/token_stream.cpp
   certify/io/patch_file.cpp
   certify/io/msh_file.cpp
-  certify/io/msh_writer.cpp)
+  certify/io/msh_writer.cpp
+  certify/io/exact_mesh.cpp)
 bzg_project_target(bzg_io)
 target_link_libraries(bzg_io PUBLIC bzg_gmp PRIVATE ${GMSH_LIBRARY})
 
@@ -52,7 +53,11 @@ add_library(bzg_certify STATIC
   certify/bernstein/evaluate.cpp
   certify/checks/regularity.cpp
   certify/checks/lagrange.cpp
-  certify/checks/mesh_regularity.cpp)
+  certify/checks/mesh_regularity.cpp
+  certify/checks/facets.cpp
+  certify/checks/overlaps.cpp
+  certify/checks/mesh_checks.cpp
+  certify/checks/conformance.cpp)
 bzg_project_target(bzg_certify)
 target_include_directories(bzg_certify SYSTEM PUBLIC $<BUILD_INTERFACE:${FLINT_INCLUDE_DIR}>)
 find_package(Threads REQUIRED)

@@ -41,6 +41,7 @@ bzg_test_suite(test_elements
   guard/test_guardability.cpp
   elements/test_face_element.cpp
   elements/test_curved_layer.cpp
+  elements/test_conformance.cpp
   ${PROJECT_SOURCE_DIR}/reference/cli/curved_layer_command.cpp)
 target_link_libraries(test_elements PRIVATE bzg_certify)
 
@@ -51,10 +52,13 @@ bzg_test_suite(test_validate validate/test_validate.cpp)
 add_executable(test_certify
   certify/test_jacobian.cpp
   certify/test_regularity.cpp
-  certify/test_lagrange.cpp)
+  certify/test_lagrange.cpp
+  certify/test_mesh_checks.cpp)
 bzg_project_target(test_certify)
 target_include_directories(test_certify PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(test_certify PRIVATE bzg_test_main bzg_certify rapidcheck)
+find_library(TETGEN_LIB tet REQUIRED)
+target_link_libraries(test_certify PRIVATE bzg_test_main bzg_certify rapidcheck ${TETGEN_LIB})
+target_compile_definitions(test_certify PRIVATE TETLIBRARY)
 target_compile_definitions(test_certify PRIVATE BZG_FIXTURES="${PROJECT_SOURCE_DIR}/fixtures")
 doctest_discover_tests(test_certify TEST_PREFIX "test_certify:")
 

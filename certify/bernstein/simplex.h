@@ -30,6 +30,11 @@ constexpr std::size_t simplex3_index(int n, int i, int j, int k) {
   return before_layer + static_cast<std::size_t>(j * (m + 1) - j * (j - 1) / 2 + i);
 }
 
+// Position of (i, j) in a triangle net of degree n: j outer, i inner (row-ascending).
+constexpr std::size_t simplex2_index(int n, int i, int j) {
+  return static_cast<std::size_t>(j * (n + 1) - j * (j - 1) / 2 + i);
+}
+
 constexpr std::size_t simplex3_index(int n, const Index4& a) { return simplex3_index(n, a[0], a[1], a[2]); }
 
 // Calls f(Index4{i, j, k, l}) for every multi-index of degree n, in storage order.

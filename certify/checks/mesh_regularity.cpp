@@ -62,7 +62,82 @@ RegularityResult certify_job(const MshFile& mesh, const Job& job, const Regulari
   return certify_regularity(job.conversion->convert(nodes), exact);
 }
 
+
+// Runs job(i) for i < count on the pool, reporting progress from the calling thread.
+template <class Job>
+std::vector<RegularityResult> run_jobs(std::size_t count, const MeshRegularityOptions& options, Job&& job) {
+  std::vector<RegularityResult> results(count);
+  std::atomic<std::size_t> next{0}, done{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < count; i = next++) {
+      results[i] = job(i);
+      ++done;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::max(1u, options.threads); ++t) pool.emplace_back(worker);
+  if (options.progress) {
+    std::thread main_worker(worker);
+    auto last = std::chrono::steady_clock::now();
+    while (done < count) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (std::chrono::steady_clock::now() - last < std::chrono::seconds(1)) continue;
+      last = std::chrono::steady_clock::now();
+      options.progress(done, count);
+    }
+    main_worker.join();
+  } else {
+    worker();
+  }
+  for (std::thread& t : pool) t.join();
+  return results;
+}
+
+MeshRegularity summarize(const std::vector<RegularityResult>& results, const std::vector<std::size_t>& tags,
+                         std::vector<int> orders) {
+  MeshRegularity out;
+  out.elements = results.size();
+  out.orders = std::move(orders);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const RegularityResult& r = results[i];
+    out.by_filter += r.by_filter ? 1 : 0;
+    if (r.verdict == Verdict::Regular) {
+      ++out.regular;
+      continue;
+    }
+    ++(r.verdict == Verdict::Irregular ? out.irregular : out.inconclusive);
+    out.failures.push_back(ElementFailure{tags[i], r});
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<ElementNet> exact_nets(const MshFile& mesh, std::vector<std::size_t>& tags) {
+  std::vector<ElementNet> out;
+  tags.clear();
+  for (const MshTetrahedra& block : mesh.tetrahedra) {
+    const auto conversion = conversion_for(block.type);
+    const auto n = static_cast<std::size_t>(block.type.num_nodes);
+    for (std::size_t e = 0; e < block.tags.size(); ++e) {
+      std::vector<RawPoint> nodes;
+      for (std::size_t k = 0; k < n; ++k) nodes.push_back(mesh.points[block.nodes[e * n + k]]);
+      out.push_back(conversion->convert(nodes));
+      tags.push_back(block.tags[e]);
+    }
+  }
+  return out;
+}
+
+MeshRegularity certify_nets(const std::vector<ElementNet>& nets, const std::vector<std::size_t>& tags,
+                            const MeshRegularityOptions& options) {
+  std::set<int> orders;
+  for (const ElementNet& e : nets) orders.insert(e.degree);
+  const auto results = run_jobs(nets.size(), options, [&](std::size_t i) {
+    return certify_regularity(nets[i], options.element);
+  });
+  return summarize(results, tags, std::vector<int>(orders.begin(), orders.end()));
+}
 
 MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularityOptions& options) {
   std::vector<std::unique_ptr<LagrangeToBernstein>> conversions;
@@ -73,45 +148,12 @@ MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularity
     orders.insert(block.type.order);
     for (std::size_t e = 0; e < block.tags.size(); ++e) jobs.push_back(Job{&block, conversions.back().get(), e});
   }
-  std::vector<RegularityResult> results(jobs.size());
-  std::atomic<std::size_t> next{0}, done{0};
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      results[i] = certify_job(mesh, jobs[i], options.element);
-      ++done;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < std::max(1u, options.threads); ++t) pool.emplace_back(worker);
-  if (options.progress) {
-    std::thread main_worker(worker);
-    auto last = std::chrono::steady_clock::now();
-    while (done < jobs.size()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (std::chrono::steady_clock::now() - last < std::chrono::seconds(1)) continue;
-      last = std::chrono::steady_clock::now();
-      options.progress(done, jobs.size());
-    }
-    main_worker.join();
-  } else {
-    worker();
-  }
-  for (std::thread& t : pool) t.join();
-
-  MeshRegularity out;
-  out.elements = jobs.size();
-  out.orders.assign(orders.begin(), orders.end());
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const RegularityResult& r = results[i];
-    out.by_filter += r.by_filter ? 1 : 0;
-    if (r.verdict == Verdict::Regular) {
-      ++out.regular;
-      continue;
-    }
-    ++(r.verdict == Verdict::Irregular ? out.irregular : out.inconclusive);
-    out.failures.push_back(ElementFailure{jobs[i].block->tags[jobs[i].element], r});
-  }
-  return out;
+  const auto results = run_jobs(jobs.size(), options, [&](std::size_t i) {
+    return certify_job(mesh, jobs[i], options.element);
+  });
+  std::vector<std::size_t> tags;
+  for (const Job& j : jobs) tags.push_back(j.block->tags[j.element]);
+  return summarize(results, tags, std::vector<int>(orders.begin(), orders.end()));
 }
 
 }  // namespace bzg::certify

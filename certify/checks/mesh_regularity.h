@@ -38,4 +38,11 @@ struct MeshRegularityOptions {
 // (serendipity types) or whose order exceeds kMaxCertifyDegree, naming the Gmsh type.
 MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularityOptions& options);
 
+// Every tetrahedron of the mesh as an exact Bezier net, with its tag (same order).
+std::vector<ElementNet> exact_nets(const MshFile& mesh, std::vector<std::size_t>& tags);
+
+// The same regularity report for nets given directly (the exact mesh format).
+MeshRegularity certify_nets(const std::vector<ElementNet>& nets, const std::vector<std::size_t>& tags,
+                            const MeshRegularityOptions& options);
+
 }  // namespace bzg::certify

@@ -10,7 +10,9 @@
 #include <iostream>
 #include <thread>
 
+#include "certify/checks/conformance.h"
 #include "certify/cli/report.h"
+#include "certify/io/exact_mesh.h"
 #include "certify/io/exit_code.h"
 #include "certify/io/input_error.h"
 #include "certify/io/msh_file.h"
@@ -25,9 +27,15 @@ struct Options {
   bool quiet = false;
 };
 
+bool is_exact_format(const std::string& path) {
+  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".bzg") == 0;
+}
+
 bzg::ExitCode exit_code(const bzg::certify::CertifyReport& r) {
   if (bzg::certify::certified(r)) return bzg::ExitCode::Success;
-  if (r.regularity.irregular > 0) return bzg::ExitCode::CheckFailed;
+  if (r.regularity.irregular > 0 || r.checks.facet_errors == "failed" || r.checks.overlaps == "failed" ||
+      r.checks.conformance == "failed")
+    return bzg::ExitCode::CheckFailed;
   return bzg::ExitCode::LimitReached;
 }
 
@@ -43,12 +51,34 @@ int run(const Options& o) {
       std::cerr << "bzg-certify: " << done << " of " << total << " elements\n";
     };
   try {
-    if (!o.patches.empty()) {
-      bzg::read_patch_file(o.patches);  // readable now; conformance comes with Certifier II
-      report.checks.conformance = "not-checked";
+    bzg::PatchFile patch_file;
+    if (!o.patches.empty()) patch_file = bzg::read_patch_file(o.patches);
+    std::vector<bzg::certify::ElementNet> nets;
+    std::vector<std::size_t> tags;
+    std::vector<bool> pairwise;
+    if (is_exact_format(o.mesh)) {
+      const bzg::ExactMesh exact = bzg::read_exact_mesh(o.mesh);
+      for (const bzg::ExactElement& e : exact.elements) {
+        nets.push_back(bzg::certify::ElementNet{exact.degree, e.points});
+        tags.push_back(e.tag);
+      }
+      // Face, edge and straight elements: their union is that of their linear versions.
+      pairwise.assign(nets.size(), true);
+      report.regularity = bzg::certify::certify_nets(nets, tags, options);
+      if (!o.patches.empty()) {
+        const auto c = bzg::certify::check_conformance(exact, nets, bzg::certify::patch_triangles(patch_file));
+        report.checks.conformance = c.verdict;
+        report.conformance_problems = c.problems;
+      }
+    } else {
+      const bzg::MshFile mesh = bzg::read_msh(o.mesh);
+      report.regularity = bzg::certify::certify_mesh_regularity(mesh, options);
+      nets = bzg::certify::exact_nets(mesh, tags);
+      for (const auto& e : nets) pairwise.push_back(bzg::certify::is_straight(e));
     }
-    const bzg::MshFile mesh = bzg::read_msh(o.mesh);
-    report.regularity = bzg::certify::certify_mesh_regularity(mesh, options);
+    bzg::certify::set_mesh_checks(
+        report, bzg::certify::check_mesh(nets, tags, pairwise,
+                                         report.regularity.regular == report.regularity.elements));
   } catch (const bzg::InputError& e) {
     std::cerr << "bzg-certify: " << e.what() << '\n';
     return bzg::to_int(bzg::ExitCode::Usage);
@@ -75,7 +105,8 @@ int main(int argc, char** argv) {
   CLI::App app{"bzg-certify: exact certificate of a curved tetrahedral mesh (Gmsh .msh)"};
   app.set_version_flag("--version", std::string("bzg-certify ") + BZG_VERSION);
   Options o;
-  app.add_option("MESH", o.mesh, "mesh file: Gmsh .msh 2.2 or 4.1, ASCII or binary")->required();
+  app.add_option("MESH", o.mesh, "mesh file: Gmsh .msh (2.2 or 4.1, ASCII or binary) or the exact format .bzg")
+      ->required();
   app.add_option("--patches", o.patches, "input patches (.bv/.bpt) for the conformance check");
   app.add_option("--report", o.report, "write the JSON report to this file");
   app.add_option("--max-depth", o.max_depth, "bisection levels per element before Inconclusive")

@@ -36,10 +36,21 @@ nlohmann::ordered_json failure_json(const ElementFailure& f) {
 
 }  // namespace
 
+void set_mesh_checks(CertifyReport& r, MeshCheckResult mesh) {
+  r.checks.facet_errors = mesh.facets.failures.empty() ? "ok" : "failed";
+  if (!mesh.overlaps.empty() || (mesh.boundary.planar && mesh.boundary.closed && !mesh.boundary.embedded))
+    r.checks.overlaps = "failed";
+  else if (mesh.injectivity.rfind("certified", 0) == 0)
+    r.checks.overlaps = "ok";
+  else
+    r.checks.overlaps = "not-checked";
+  r.mesh = std::move(mesh);
+}
+
 bool certified(const CertifyReport& r) {
   const auto failed = [](const std::string& s) { return s != "ok" && s != "not-checked"; };
-  return r.regularity.regular == r.regularity.elements && !failed(r.checks.facet_errors) &&
-         !failed(r.checks.overlaps) && !failed(r.checks.conformance);
+  return r.regularity.regular == r.regularity.elements && r.checks.facet_errors == "ok" &&
+         r.checks.overlaps == "ok" && !failed(r.checks.conformance);
 }
 
 void write_summary(std::ostream& out, const CertifyReport& r) {
@@ -51,16 +62,29 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
       << "inconclusive   " << m.inconclusive << '\n'
       << "filter         decided " << m.by_filter << " of " << m.elements
       << " elements; the others by exact Bernstein bounds and subdivision\n"
-      << "facets         " << r.checks.facet_errors << '\n'
-      << "overlaps       " << r.checks.overlaps << '\n'
+      << "facets         " << r.checks.facet_errors << " (" << r.mesh.facets.interior << " interior, "
+      << r.mesh.facets.boundary.size() << " boundary)\n"
+      << "overlaps       " << r.checks.overlaps << " (" << r.mesh.pairwise_elements
+      << " straight or linear elements tested pairwise)\n"
+      << "injectivity    " << r.mesh.injectivity << '\n'
       << "conformance    " << r.checks.conformance << '\n'
       << "time           " << r.seconds << " s\n";
   if (certified(r)) {
-    out << "verdict        CERTIFIED: every element is regular (exact)\n";
+    out << "verdict        CERTIFIED: every element is regular, facets conform, no overlaps (exact)\n";
   } else {
     out << "verdict        NOT CERTIFIED: " << m.irregular << " irregular, " << m.inconclusive
-        << " inconclusive\n";
+        << " inconclusive, " << r.mesh.facets.failures.size() << " facet errors, " << r.mesh.overlaps.size()
+        << " overlapping pairs\n";
   }
+  for (std::size_t i = 0; i < r.mesh.facets.failures.size() && i < kMaxSummaryFailures; ++i) {
+    const FacetFailure& f = r.mesh.facets.failures[i];
+    out << "  elements " << f.element << " and " << f.other << ": " << f.what << '\n';
+  }
+  for (std::size_t i = 0; i < r.conformance_problems.size() && i < kMaxSummaryFailures; ++i)
+    out << "  conformance: " << r.conformance_problems[i] << '\n';
+  for (std::size_t i = 0; i < r.mesh.overlaps.size() && i < kMaxSummaryFailures; ++i)
+    out << "  elements " << r.mesh.overlaps[i].first << " and " << r.mesh.overlaps[i].second
+        << ": interiors intersect\n";
   std::size_t shown = 0;
   for (const ElementFailure& f : m.failures) {
     if (shown++ == kMaxSummaryFailures) {
@@ -80,8 +104,19 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
 void write_json(std::ostream& out, const CertifyReport& r) {
   const MeshRegularity& m = r.regularity;
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < m.failures.size() && i < kMaxReportedFailures; ++i)
+  for (std::size_t i = 0; i < m.failures.size() && failures.size() < kMaxReportedFailures; ++i)
     failures.push_back(failure_json(m.failures[i]));
+  for (const FacetFailure& f : r.mesh.facets.failures)
+    if (failures.size() < kMaxReportedFailures)
+      failures.push_back({{"element", f.element}, {"check", "facet"},
+                          {"witness", {{"other_element", f.other}, {"facet", f.facet}, {"problem", f.what}}}});
+  for (const std::string& what : r.conformance_problems)
+    if (failures.size() < kMaxReportedFailures)
+      failures.push_back({{"element", nullptr}, {"check", "conformance"}, {"witness", {{"problem", what}}}});
+  for (const OverlapPair& p : r.mesh.overlaps)
+    if (failures.size() < kMaxReportedFailures)
+      failures.push_back({{"element", p.first}, {"check", "overlap"},
+                          {"witness", {{"other_element", p.second}, {"problem", "interiors intersect"}}}});
   const nlohmann::ordered_json j = {
       {"input", r.input},
       {"elements", m.elements},
@@ -94,6 +129,16 @@ void write_json(std::ostream& out, const CertifyReport& r) {
       {"facet_errors", r.checks.facet_errors},
       {"overlaps", r.checks.overlaps},
       {"conformance", r.checks.conformance},
+      {"interior_facets", r.mesh.facets.interior},
+      {"boundary_facets", r.mesh.facets.boundary.size()},
+      {"pairwise_checked", r.mesh.pairwise_elements},
+      {"injectivity",
+       {{"verdict", r.mesh.injectivity},
+        {"boundary_closed", r.mesh.boundary.closed},
+        {"boundary_components", r.mesh.boundary.components},
+        {"boundary_planar", r.mesh.boundary.planar},
+        {"boundary_embedded", r.mesh.boundary.planar ? nlohmann::ordered_json(r.mesh.boundary.embedded)
+                                                     : nlohmann::ordered_json("assumed")}}},
       {"certified", certified(r)},
       {"seconds", r.seconds},
       {"failures", failures}};

@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_regularity.h"
 
 namespace bzg::certify {
@@ -20,8 +21,16 @@ struct CertifyReport {
   std::string input;
   MeshRegularity regularity;
   MeshChecks checks;
+  MeshCheckResult mesh;  // facets, overlaps, boundary, injectivity
+  std::vector<std::string> conformance_problems;
   double seconds = 0;
 };
+
+// Fills checks.facet_errors and checks.overlaps from mesh: "ok" or "failed"; overlaps is
+// "not-checked" when the injectivity certificate cannot be established for another reason
+// (an irregular element, an open boundary), since pairwise tests alone do not cover curved
+// elements.
+void set_mesh_checks(CertifyReport& r, MeshCheckResult mesh);
 
 // Certified: every element regular and no mesh-level check failed.
 bool certified(const CertifyReport& r);

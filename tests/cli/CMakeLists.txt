@@ -107,3 +107,12 @@ set_tests_properties(cli:certify_report_json PROPERTIES FIXTURES_REQUIRED gmsh_m
 add_test(NAME cli:install_and_link_example
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli:install_and_link_example PROPERTIES LABELS slow)
+
+# bzg-certify on the exact format: mesh-level checks.
+bzg_certify_test(exact_cube 0 "injectivity    certified" ${fx}/meshes/cube_kuhn.bzg)
+bzg_certify_test(exact_cube_facets 0 "facets         ok (6 interior, 12 boundary)" ${fx}/meshes/cube_kuhn.bzg)
+bzg_certify_test(exact_overlap 1 "elements 1 and 7: interiors intersect" ${fx}/meshes/cube_overlap.bzg)
+bzg_certify_test(exact_duplicate 1 "facet shared by 3 elements" ${fx}/meshes/cube_duplicate.bzg)
+bzg_certify_test(exact_missing 2 "no_such.bzg: cannot open" ${fx}/meshes/no_such.bzg)
+bzg_certify_test(exact_malformed 2 "letters.bzg:3: expected 'degree'" ${fx}/meshes/malformed/letters.bzg)
+bzg_certify_test(torus_optimized_injective 0 "certified, assuming the curved boundary is embedded" ${gm}/torus_order3_optimized.msh)

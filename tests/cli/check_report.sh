@@ -7,7 +7,7 @@ set -u
 rc=$?
 [ "$rc" -eq 1 ] || { echo "FAIL: exit $rc, expected 1"; exit 1; }
 for key in '"elements"' '"degree": 3' '"regular"' '"irregular": 31' '"inconclusive": 0' \
-           '"facet_errors": "not-checked"' '"overlaps": "not-checked"' '"conformance": "not-checked"' \
+           '"facet_errors": "ok"' '"overlaps": "not-checked"' '"injectivity"' '"conformance": "not-checked"' \
            '"certified": false' '"seconds"' '"failures"' '"element": 424' '"check": "regularity"' \
            '"det_j": "-'; do
   grep -qF -- "$key" "$3" || { echo "FAIL: report lacks $key"; cat "$3"; exit 1; }

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The mesh-level checks that turn per-element verdicts into a certificate (Certifier II):
+// facet conformity, pairwise overlaps of straight elements and linear versions (Sec. 4.6),
+// and the injectivity certificate (proofs_notes/injectivity_certificate.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "certify/checks/facets.h"
+#include "certify/checks/overlaps.h"
+
+namespace bzg::certify {
+
+struct MeshCheckResult {
+  FacetCheck facets;
+  std::vector<OverlapPair> overlaps;  // linear versions whose interiors intersect
+  std::size_t pairwise_elements = 0;  // elements in the pairwise test
+  BoundaryCheck boundary;
+  // The injectivity certificate: "certified", "certified, assuming the curved boundary is
+  // embedded", or "not certified: <first failed assumption>".
+  std::string injectivity;
+  bool ok() const;  // no facet error, no overlap, and the certificate holds
+};
+
+// pairwise[i]: element i takes part in the pairwise overlap test (straight elements, and in
+// the exact format every element's linear version).
+MeshCheckResult check_mesh(const std::vector<ElementNet>& elements, const std::vector<std::size_t>& tags,
+                           const std::vector<bool>& pairwise, bool all_regular);
+
+}  // namespace bzg::certify

@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Certifier II: facet conformity, overlaps and the injectivity certificate, on TetGen meshes
+// of a box and their mutations.
+#include <doctest/doctest.h>
+#include <tetgen.h>
+
+#include "certify/bernstein/simplex.h"
+#include "certify/checks/mesh_checks.h"
+#include "certify/checks/mesh_regularity.h"
+#include "generators/certify_generators.h"
+
+using namespace bzg::certify;
+using bzg::RawPoint;
+
+namespace {
+
+mpq_class det3(const RawPoint& a, const RawPoint& b, const RawPoint& c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+RawPoint minus(const RawPoint& a, const RawPoint& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+
+struct Mesh {
+  std::vector<ElementNet> nets;
+  std::vector<std::size_t> tags;
+};
+
+// The Delaunay tetrahedralization (TetGen) of the unit box's corners and a few dyadic interior
+// points, each tetrahedron as an affine Bezier net of the given degree, positively oriented.
+Mesh box_mesh(int degree) {
+  tetgenio in, out;
+  std::vector<std::array<double, 3>> pts;
+  for (int i = 0; i < 8; ++i) pts.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+  for (const auto& p : std::vector<std::array<double, 3>>{{0.25, 0.375, 0.5}, {0.625, 0.5, 0.3125},
+                                                          {0.5, 0.75, 0.6875}, {0.375, 0.25, 0.8125}})
+    pts.push_back(p);
+  in.numberofpoints = static_cast<int>(pts.size());
+  in.pointlist = new REAL[3 * pts.size()];
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t c = 0; c < 3; ++c) in.pointlist[3 * i + c] = pts[i][c];
+  char switches[] = "Q";
+  tetrahedralize(switches, &in, &out);
+  Mesh m;
+  for (int t = 0; t < out.numberoftetrahedra; ++t) {
+    std::array<RawPoint, 4> c;
+    for (int k = 0; k < 4; ++k) {
+      const int v = out.tetrahedronlist[4 * t + k] - out.firstnumber;
+      c[static_cast<std::size_t>(k)] = RawPoint{mpq_class(out.pointlist[3 * v]), mpq_class(out.pointlist[3 * v + 1]),
+                                                mpq_class(out.pointlist[3 * v + 2])};
+    }
+    if (det3(minus(c[1], c[0]), minus(c[2], c[0]), minus(c[3], c[0])) < 0) std::swap(c[1], c[2]);
+    m.nets.push_back(gen::affine_element(degree, c));
+    m.tags.push_back(static_cast<std::size_t>(t + 1));
+  }
+  return m;
+}
+
+MeshCheckResult checks(const Mesh& m) {
+  const auto reg = certify_nets(m.nets, m.tags, {});
+  return check_mesh(m.nets, m.tags, std::vector<bool>(m.nets.size(), true), reg.regular == reg.elements);
+}
+
+}  // namespace
+
+TEST_CASE("a TetGen Delaunay mesh of a box certifies, with an exact and complete boundary check") {
+  for (int degree : {1, 2}) {
+    const Mesh m = box_mesh(degree);
+    REQUIRE(m.nets.size() > 8);
+    const MeshCheckResult r = checks(m);
+    CHECK(r.facets.failures.empty());
+    CHECK(r.overlaps.empty());
+    CHECK(r.boundary.closed);
+    CHECK(r.boundary.planar);
+    CHECK(r.boundary.embedded);
+    CHECK(r.injectivity == "certified");
+    CHECK(r.ok());
+    CHECK(2 * r.facets.interior + r.facets.boundary.size() == 4 * m.nets.size());
+  }
+}
+
+TEST_CASE("mutation: a duplicated element shares its facets three ways and overlaps its copy") {
+  Mesh m = box_mesh(2);
+  m.nets.push_back(m.nets[3]);
+  m.tags.push_back(999);
+  const MeshCheckResult r = checks(m);
+  CHECK_FALSE(r.facets.failures.empty());
+  CHECK_FALSE(r.overlaps.empty());
+  CHECK_FALSE(r.ok());
+}
+
+TEST_CASE("mutation: a shared facet control point nudged on one side only breaks C0") {
+  Mesh m = box_mesh(2);
+  // p_110 lies on facet 2 (the base) of element 0 and on no other facet of it.
+  m.nets[0].points[simplex3_index(2, 1, 1, 0)][0] += mpq_class(1, 1000);
+  const MeshCheckResult r = checks(m);
+  bool c0 = false;
+  for (const FacetFailure& f : r.facets.failures) c0 = c0 || f.what.find("not C0") != std::string::npos;
+  const bool base_is_boundary = std::any_of(r.facets.boundary.begin(), r.facets.boundary.end(),
+                                            [](const BoundaryFacet& b) { return b.element_index == 0 && b.facet == 2; });
+  // The nudged base is either shared (then not C0) or on the box surface (then no longer flat).
+  CHECK((c0 || (base_is_boundary && !r.boundary.planar)));
+}
+
+TEST_CASE("mutation: two elements overlapping without inverting") {
+  Mesh m = box_mesh(1);
+  // A small positive tetrahedron inside the box overlaps whichever element contains it.
+  const mpq_class a(1, 2), d(1, 16);
+  m.nets.push_back(gen::affine_element(1, {RawPoint{a, a, a}, RawPoint{a + d, a, a}, RawPoint{a, a + d, a},
+                                           RawPoint{a, a, a + d}}));
+  m.tags.push_back(500);
+  const MeshCheckResult r = checks(m);
+  CHECK_FALSE(r.overlaps.empty());
+  CHECK(r.overlaps.front().second == 500);
+}
+
+TEST_CASE("two elements on the same side of a shared facet") {
+  const RawPoint o{0, 0, 0}, x{1, 0, 0}, y{0, 1, 0};
+  const Mesh m{{gen::affine_element(1, {o, x, y, RawPoint{0, 0, 1}}), gen::affine_element(1, {o, x, y, RawPoint{1, 1, 1}})},
+               {1, 2}};
+  const MeshCheckResult r = checks(m);
+  REQUIRE(r.facets.failures.size() == 1);
+  CHECK(r.facets.failures[0].what.find("same side") != std::string::npos);
+  CHECK_FALSE(r.overlaps.empty());
+}
+
+TEST_CASE("triangles meeting only in their common corners, exactly") {
+  const RawPoint o{0, 0, 0}, x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
+  CHECK(meet_only_in_shared_corners({o, x, y}, {o, x, z}));  // a shared edge, different planes
+  CHECK(meet_only_in_shared_corners({o, x, y}, {o, RawPoint{-1, 0, 0}, RawPoint{0, -1, 1}}));  // a shared vertex
+  CHECK_FALSE(meet_only_in_shared_corners({o, x, y}, {RawPoint{mpq_class(1, 4), mpq_class(1, 4), -1},
+                                                      RawPoint{mpq_class(1, 4), mpq_class(1, 4), 1},
+                                                      RawPoint{2, 2, 0}}));  // crossing
+  CHECK_FALSE(meet_only_in_shared_corners({o, x, y}, {o, x, RawPoint{mpq_class(1, 2), mpq_class(1, 2), 0}}));  // folded
+  CHECK_FALSE(meet_only_in_shared_corners({o, x, y}, {o, RawPoint{1, 1, 0}, RawPoint{1, 1, 1}}));  // a vertex and more
+}
