@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Exact reading of numbers from text: a decimal token is the rational it denotes, not the
-// nearest double ("0.1" is exactly 1/10, "1e-3" is 1/1000). "p/q" is accepted as an
+// nearest double ("0.1" is exactly 1/10, and so is "1E-1"). "p/q" is accepted as an
 // extension, so exact files round-trip. NaN, infinities and anything else are rejected.
 #pragma once
 

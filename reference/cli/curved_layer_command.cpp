@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "certify/io/exact_number.h"
-#include "certify/io/input_error.h"
+#include "reference/cli/cli_input.h"
 #include "certify/io/msh_writer.h"
 #include "reference/elements/face_element.h"
 #include "reference/elements/lagrange_nodes.h"
@@ -31,13 +31,9 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
     err << "bzg curved-layer: --mu must be a positive number, got '" << options.mu << "'\n";
     return ExitCode::Usage;
   }
-  PatchFile file;
-  try {
-    file = read_patch_file(options.input);
-  } catch (const InputError& e) {
-    err << "bzg curved-layer: " << e.what() << '\n';
-    return ExitCode::Usage;
-  }
+  const auto input = read_input(options.input, "curved-layer", err);
+  if (!input) return ExitCode::Usage;
+  const PatchFile& file = *input;
   const InputPatches in = input_patches(file);
   std::vector<MshNodes> elements;
   std::vector<std::string> rejected;

@@ -6,7 +6,7 @@
 #include <ostream>
 #include <set>
 
-#include "certify/io/input_error.h"
+#include "reference/cli/cli_input.h"
 #include "certify/io/patch_file.h"
 #include "reference/patches/input_patches.h"
 #include "reference/patches/patch_mesh.h"
@@ -96,21 +96,13 @@ void print_text(std::ostream& out, const PatchFile& file, const InputPatches& in
 }  // namespace
 
 ExitCode run_info(const InfoOptions& options, std::ostream& out, std::ostream& err) {
-  PatchFile file;
-  try {
-    file = read_patch_file(options.input);
-  } catch (const InputError& e) {
-    err << "bzg info: " << e.what() << '\n';
-    return ExitCode::Usage;
-  }
+  const auto input = read_input(options.input, "info", err);
+  if (!input) return ExitCode::Usage;
+  const PatchFile& file = *input;
   const InputPatches in = input_patches(file);
   PatchMesh mesh;
   try {
-    mesh = build_patch_mesh([&] {
-      std::vector<BezierTriangle> nets;
-      for (const InputPatch& p : in.patches) nets.push_back(p.net);
-      return nets;
-    }(), options.allow_lenses ? LensPolicy::AllowLenses : LensPolicy::Reject);
+    mesh = build_patch_mesh(patch_nets(in), options.allow_lenses ? LensPolicy::AllowLenses : LensPolicy::Reject);
   } catch (const AdjacencyError& e) {
     err << "bzg info: " << file.path << ": " << describe_patch(file, in, e.first_patch()) << " and "
         << describe_patch(file, in, e.second_patch())

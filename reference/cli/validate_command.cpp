@@ -5,7 +5,7 @@
 
 #include <ostream>
 
-#include "certify/io/input_error.h"
+#include "reference/cli/cli_input.h"
 #include "reference/patches/input_patches.h"
 #include "reference/validate/validate.h"
 
@@ -22,16 +22,11 @@ std::string patches_text(const PatchFile& file, const InputPatches& in, const In
 }  // namespace
 
 ExitCode run_validate(const ValidateOptions& options, std::ostream& out, std::ostream& err) {
-  PatchFile file;
-  try {
-    file = read_patch_file(options.input);
-  } catch (const InputError& e) {
-    err << "bzg validate: " << e.what() << '\n';
-    return ExitCode::Usage;
-  }
+  const auto input = read_input(options.input, "validate", err);
+  if (!input) return ExitCode::Usage;
+  const PatchFile& file = *input;
   const InputPatches in = input_patches(file);
-  std::vector<BezierTriangle> nets;
-  for (const InputPatch& p : in.patches) nets.push_back(p.net);
+  const std::vector<BezierTriangle> nets = patch_nets(in);
   const PatchMesh mesh = build_patch_mesh(nets, LensPolicy::AllowLenses);
   const Validation v = validate_patches(nets, mesh, ValidationOptions{options.max_depth});
   if (options.json) {

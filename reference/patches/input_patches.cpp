@@ -54,6 +54,12 @@ InputPatches input_patches(const PatchFile& file) {
   return out;
 }
 
+std::vector<BezierTriangle> patch_nets(const InputPatches& in) {
+  std::vector<BezierTriangle> nets;
+  for (const InputPatch& p : in.patches) nets.push_back(p.net);
+  return nets;
+}
+
 std::string describe_patch(const PatchFile& file, const InputPatches& in, std::size_t patch) {
   const InputPatch& p = in.patches[patch];
   std::string s = "patch " + std::to_string(patch) + " (record " + std::to_string(p.record) +

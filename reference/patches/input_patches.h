@@ -29,6 +29,9 @@ struct InputPatches {
 
 InputPatches input_patches(const PatchFile& file);
 
+// The Bezier triangles alone, in patch order.
+std::vector<BezierTriangle> patch_nets(const InputPatches& in);
+
 // "patch 5 (record 3 at line 40, group 1 'body')", for messages.
 std::string describe_patch(const PatchFile& file, const InputPatches& in, std::size_t patch);
 
