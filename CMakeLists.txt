@@ -93,6 +93,7 @@ add_library(bzg_reference STATIC
   reference/elements/lagrange_nodes.cpp
   reference/validate/normal_net.cpp
   reference/validate/separation.cpp
+  reference/validate/flat_triangles.cpp
   reference/validate/pair_check.cpp
   reference/validate/degeneracy.cpp
   reference/validate/validate.cpp)

@@ -3,6 +3,7 @@
 
 #include <map>
 
+#include "reference/validate/flat_triangles.h"
 #include "reference/validate/separation.h"
 
 namespace bzg {
@@ -59,6 +60,13 @@ bool touching_certified(const SubPatch& a, const SubPatch& b, const SharedBounda
   return false;
 }
 
+bool shares_a_corner(const BezierTriangle& a, const BezierTriangle& b) {
+  for (const Vec3& p : a.corners())
+    for (const Vec3& q : b.corners())
+      if (p == q) return true;
+  return false;
+}
+
 // The 1:4 children of each piece, computed once: a piece is split once for all its partners.
 class SplitCache {
  public:
@@ -93,6 +101,16 @@ PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const Sha
     stack.pop_back();
     ++result.pieces;
     if (hulls_separated(node.a.net, node.b.net)) continue;
+    if (is_flat(node.a.net) && is_flat(node.b.net) && !shares_a_corner(node.a.net, node.b.net)) {
+      // Two plane triangles: decided exactly, either way.
+      if (const auto x = common_point(node.a.net.corners(), node.b.net.corners())) {
+        result.verdict = Validity::Invalid;
+        result.intersection = x;
+        result.unseparated = std::pair{node.a.domain, node.b.domain};
+        return result;
+      }
+      continue;
+    }
     if (!shared.empty() && touching_certified(node.a, node.b, shared)) continue;
     if (node.depth >= options.max_depth || result.pieces >= options.max_pieces) {
       // Nothing below can turn this into a proof either way: report the first such pair.

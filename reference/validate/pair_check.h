@@ -25,6 +25,8 @@ struct PairCheck {
   // Inconclusive: the first pair of sub-patch parameter triangles (in P's and in Q's domain)
   // whose hulls could not be separated at the depth limit.
   std::optional<std::pair<ParamTriangle, ParamTriangle>> unseparated;
+  // Invalid: an exact common point of two flat pieces that share no corner.
+  std::optional<Vec3> intersection;
   std::size_t pieces = 0;  // pairs of pieces examined
 };
 

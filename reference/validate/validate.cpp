@@ -62,6 +62,10 @@ std::string point_text(const Vec3& x) {
   return os.str();
 }
 
+std::string exact_text(const Vec3& x) {
+  return "(" + x.x.get_str() + ", " + x.y.get_str() + ", " + x.z.get_str() + ")";
+}
+
 std::string param_text(const ParamPoint& x) {
   std::ostringstream os;
   os << "(u, v) = (" << x.u << ", " << x.v << ')';
@@ -147,7 +151,12 @@ Validation validate_patches(const std::vector<BezierTriangle>& patches, const Pa
     const PairCheck c = check_pair(patches[i], patches[j], s, PairCheckOptions{options.max_depth, 20000});
     if (c.verdict != Validity::Valid) {
       InputProblem prob{InputCheck::Intersection, c.verdict, {i, j}, ""};
-      prob.location = "sub-patches over " + triangle_text(c.unseparated->first) + " and " +
+      if (c.intersection)
+        prob.location = "the patches intersect at " + point_text(*c.intersection) + " (exactly " +
+                        exact_text(*c.intersection) + "), inside the sub-patches over " +
+                        triangle_text(c.unseparated->first) + " and " + triangle_text(c.unseparated->second);
+      else
+        prob.location = "sub-patches over " + triangle_text(c.unseparated->first) + " and " +
                       triangle_text(c.unseparated->second) + " could not be separated at depth " +
                       std::to_string(options.max_depth) + ", near " +
                       point_text(evaluate(patches[i], map_to(c.unseparated->first, ParamPoint{rational(1, 3), rational(1, 3)})));

@@ -73,8 +73,15 @@ TEST_CASE("a zero-angle crease is degenerate") {
   CHECK(has_problem(v, InputCheck::Degeneracy, Validity::Invalid, {0, 1}));
 }
 
-TEST_CASE("crossing and touching patches are never validated; the intersection check names them") {
-  for (const char* f : {"invalid/crossing.bv", "invalid/touching_point.bv", "invalid/crossing_near_edge.bv"}) {
+TEST_CASE("two flat patches crossing: invalid, with an exact common point") {
+  const Validation v = validate("invalid/crossing.bv");
+  CHECK(v.verdict == Validity::Invalid);
+  REQUIRE(has_problem(v, InputCheck::Intersection, Validity::Invalid, {0, 1}));
+  CHECK(v.problems.front().location.find("(exactly (1/4, 1/4, 0))") != std::string::npos);
+}
+
+TEST_CASE("curved patches touching or crossing are never validated; the intersection check names them") {
+  for (const char* f : {"invalid/touching_point.bv", "invalid/crossing_near_edge.bv"}) {
     CAPTURE(f);
     const Validation v = validate(f);
     CHECK(v.verdict != Validity::Valid);
