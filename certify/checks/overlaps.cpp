@@ -5,6 +5,7 @@
 #include <map>
 
 #include "certify/bernstein/simplex.h"
+#include "certify/checks/aabb_tree.h"
 
 namespace bzg::certify {
 
@@ -53,10 +54,6 @@ std::vector<RawPoint> tet_face_normals(const Tet& t) {
   return n;
 }
 
-struct Box {
-  RawPoint lo, hi;
-};
-
 template <class Points>
 Box box_of(const Points& pts) {
   Box b{pts[0], pts[0]};
@@ -68,22 +65,9 @@ Box box_of(const Points& pts) {
   return b;
 }
 
-bool boxes_meet(const Box& a, const Box& b) {
-  for (std::size_t c = 0; c < 3; ++c)
-    if (a.hi[c] < b.lo[c] || b.hi[c] < a.lo[c]) return false;
-  return true;
-}
-
-// Pairs of indices whose boxes meet, by a sweep along x.
-std::vector<std::pair<std::size_t, std::size_t>> sweep(const std::vector<Box>& boxes) {
-  std::vector<std::size_t> order(boxes.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return boxes[a].lo[0] < boxes[b].lo[0]; });
-  std::vector<std::pair<std::size_t, std::size_t>> out;
-  for (std::size_t i = 0; i < order.size(); ++i)
-    for (std::size_t j = i + 1; j < order.size() && boxes[order[j]].lo[0] <= boxes[order[i]].hi[0]; ++j)
-      if (boxes_meet(boxes[order[i]], boxes[order[j]])) out.emplace_back(order[i], order[j]);
-  return out;
+// Pairs of indices whose boxes meet, from the AABB tree (not all pairs).
+std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(const std::vector<Box>& boxes) {
+  return AabbTree(boxes).meeting_pairs();
 }
 
 // Points of segment/polygon clipping: keep the part of `poly` (a convex polygon in the plane
@@ -184,7 +168,7 @@ std::vector<OverlapPair> overlapping_pairs(const std::vector<ElementNet>& elemen
     boxes.push_back(box_of(tets.back()));
   }
   std::vector<OverlapPair> out;
-  for (const auto& [a, b] : sweep(boxes))
+  for (const auto& [a, b] : candidate_pairs(boxes))
     if (!interiors_disjoint(tets[a], tets[b]))
       out.push_back(OverlapPair{tags[ids[std::min(a, b)]], tags[ids[std::max(a, b)]]});
   return out;
@@ -265,7 +249,7 @@ BoundaryCheck check_boundary(const std::vector<ElementNet>& elements, const std:
   std::vector<Box> boxes;
   for (const Tri& t : tris) boxes.push_back(box_of(t));
   out.embedded = true;
-  for (const auto& [a, b] : sweep(boxes))
+  for (const auto& [a, b] : candidate_pairs(boxes))
     if (!meet_only_in_shared_corners(tris[a], tris[b])) {
       out.embedded = false;
       out.problem = "two boundary facets intersect outside their common corners";

@@ -5,7 +5,7 @@
 //     elements, whose union equals the union of the elements, Sec. 4.6): interiors disjoint iff
 //     a plane weakly separates them; by the separating axis theorem for convex polyhedra it can
 //     be taken normal to a facet of either or to the cross product of an edge of each.
-//     Candidate pairs come from a sweep over exact bounding boxes.
+//     Candidate pairs come from an AABB tree of exact bounding boxes (aabb_tree.h).
 // (b) Injectivity (proofs_notes/injectivity_certificate.md): all elements regular, facets
 //     conforming with opposite orientations, and a boundary that is a closed embedded surface.
 #pragma once

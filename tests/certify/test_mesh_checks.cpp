@@ -4,7 +4,12 @@
 #include <doctest/doctest.h>
 #include <tetgen.h>
 
+#include <rapidcheck.h>
+
+#include <algorithm>
+
 #include "certify/bernstein/simplex.h"
+#include "certify/checks/aabb_tree.h"
 #include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_regularity.h"
 #include "generators/certify_generators.h"
@@ -131,4 +136,24 @@ TEST_CASE("triangles meeting only in their common corners, exactly") {
                                                       RawPoint{2, 2, 0}}));  // crossing
   CHECK_FALSE(meet_only_in_shared_corners({o, x, y}, {o, x, RawPoint{mpq_class(1, 2), mpq_class(1, 2), 0}}));  // folded
   CHECK_FALSE(meet_only_in_shared_corners({o, x, y}, {o, RawPoint{1, 1, 0}, RawPoint{1, 1, 1}}));  // a vertex and more
+}
+
+TEST_CASE("the AABB tree finds exactly the pairs of boxes that meet") {
+  CHECK(rc::check("meeting_pairs = brute force over all pairs", [] {
+    const int count = *rc::gen::inRange(0, 60);
+    std::vector<Box> boxes;
+    for (int i = 0; i < count; ++i) {
+      const RawPoint lo = *gen::small_point(16, 4);
+      RawPoint hi = lo;
+      for (auto& x : hi) x += gen::rational(*rc::gen::inRange(0, 8), 4);
+      boxes.push_back(Box{lo, hi});
+    }
+    auto found = AabbTree(boxes).meeting_pairs();
+    std::sort(found.begin(), found.end());
+    std::vector<std::pair<std::size_t, std::size_t>> expected;
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      for (std::size_t j = i + 1; j < boxes.size(); ++j)
+        if (boxes_meet(boxes[i], boxes[j])) expected.emplace_back(i, j);
+    RC_ASSERT(found == expected);
+  }));
 }

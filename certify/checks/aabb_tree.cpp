@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "certify/checks/aabb_tree.h"
+
+#include <algorithm>
+
+namespace bzg::certify {
+
+namespace {
+constexpr std::size_t kLeafSize = 8;
+
+Box merge(const Box& a, const Box& b) {
+  Box out = a;
+  for (std::size_t c = 0; c < 3; ++c) {
+    out.lo[c] = std::min(a.lo[c], b.lo[c]);
+    out.hi[c] = std::max(a.hi[c], b.hi[c]);
+  }
+  return out;
+}
+}  // namespace
+
+bool boxes_meet(const Box& a, const Box& b) {
+  for (std::size_t c = 0; c < 3; ++c)
+    if (a.hi[c] < b.lo[c] || b.hi[c] < a.lo[c]) return false;
+  return true;
+}
+
+AabbTree::AabbTree(std::vector<Box> boxes) : boxes_(std::move(boxes)) {
+  order_.resize(boxes_.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  if (!boxes_.empty()) build(0, boxes_.size());
+}
+
+int AabbTree::build(std::size_t begin, std::size_t end) {
+  Node node;
+  node.box = boxes_[order_[begin]];
+  for (std::size_t i = begin; i < end; ++i) node.box = merge(node.box, boxes_[order_[i]]);
+  node.begin = begin;
+  node.end = end;
+  const int id = static_cast<int>(nodes_.size());
+  nodes_.push_back(node);
+  if (end - begin <= kLeafSize) return id;
+  std::size_t axis = 0;
+  mpq_class widest = -1;
+  for (std::size_t c = 0; c < 3; ++c) {
+    const mpq_class w = node.box.hi[c] - node.box.lo[c];
+    if (w > widest) widest = w, axis = c;
+  }
+  const std::size_t mid = begin + (end - begin) / 2;
+  std::nth_element(order_.begin() + static_cast<long>(begin), order_.begin() + static_cast<long>(mid),
+                   order_.begin() + static_cast<long>(end), [&](std::size_t a, std::size_t b) {
+                     return boxes_[a].lo[axis] + boxes_[a].hi[axis] < boxes_[b].lo[axis] + boxes_[b].hi[axis];
+                   });
+  const int left = build(begin, mid);
+  const int right = build(mid, end);
+  nodes_[static_cast<std::size_t>(id)].left = left;
+  nodes_[static_cast<std::size_t>(id)].right = right;
+  return id;
+}
+
+void AabbTree::pairs(int a, int b, std::vector<std::pair<std::size_t, std::size_t>>& out) const {
+  const Node& na = nodes_[static_cast<std::size_t>(a)];
+  const Node& nb = nodes_[static_cast<std::size_t>(b)];
+  if (!boxes_meet(na.box, nb.box)) return;
+  if (na.left < 0 && nb.left < 0) {
+    for (std::size_t i = na.begin; i < na.end; ++i)
+      for (std::size_t j = nb.begin; j < nb.end; ++j)
+        if (boxes_meet(boxes_[order_[i]], boxes_[order_[j]]))
+          out.emplace_back(std::min(order_[i], order_[j]), std::max(order_[i], order_[j]));
+    return;
+  }
+  if (nb.left < 0 || (na.left >= 0 && na.end - na.begin >= nb.end - nb.begin)) {
+    pairs(na.left, b, out);
+    pairs(na.right, b, out);
+  } else {
+    pairs(a, nb.left, out);
+    pairs(a, nb.right, out);
+  }
+}
+
+void AabbTree::self_pairs(int a, std::vector<std::pair<std::size_t, std::size_t>>& out) const {
+  const Node& n = nodes_[static_cast<std::size_t>(a)];
+  if (n.left < 0) {
+    for (std::size_t i = n.begin; i < n.end; ++i)
+      for (std::size_t j = i + 1; j < n.end; ++j)
+        if (boxes_meet(boxes_[order_[i]], boxes_[order_[j]]))
+          out.emplace_back(std::min(order_[i], order_[j]), std::max(order_[i], order_[j]));
+    return;
+  }
+  self_pairs(n.left, out);
+  self_pairs(n.right, out);
+  pairs(n.left, n.right, out);
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> AabbTree::meeting_pairs() const {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  if (!nodes_.empty()) self_pairs(0, out);
+  return out;
+}
+
+}  // namespace bzg::certify
