@@ -100,7 +100,6 @@ void check_degeneracy(const BezierTriangle& p, const BezierTriangle& q, std::siz
     if (d.verdict == Validity::Valid) continue;
     InputProblem prob{InputCheck::Degeneracy, d.verdict, {i, j}, ""};
     if (d.at) {
-      const std::vector<Vec3> edge = edge_control_points(p, ep);
       prob.location = "normals opposite (zero angle) on their shared edge at t = " + d.at->get_str() +
                       " along patch " + std::to_string(i) + "'s edge " + std::to_string(ep);
     } else {
