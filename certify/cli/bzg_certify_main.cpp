@@ -36,6 +36,9 @@ bzg::ExitCode exit_code(const bzg::certify::CertifyReport& r) {
   if (r.regularity.irregular > 0 || r.checks.facet_errors == "failed" || r.checks.overlaps == "failed" ||
       r.checks.conformance == "failed")
     return bzg::ExitCode::CheckFailed;
+  // Every element regular, yet no injectivity certificate (an open or disconnected boundary):
+  // a failed check, not a limit.
+  if (r.regularity.regular == r.regularity.elements) return bzg::ExitCode::CheckFailed;
   return bzg::ExitCode::LimitReached;
 }
 

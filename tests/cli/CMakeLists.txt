@@ -117,3 +117,9 @@ bzg_certify_test(exact_duplicate 1 "facet shared by 3 elements" ${fx}/meshes/cub
 bzg_certify_test(exact_missing 2 "no_such.bzg: cannot open" ${fx}/meshes/no_such.bzg)
 bzg_certify_test(exact_malformed 2 "letters.bzg:3: expected 'degree'" ${fx}/meshes/malformed/letters.bzg)
 bzg_certify_test(torus_optimized_injective 0 "certified, assuming the curved boundary is embedded" ${gm}/torus_order3_optimized.msh)
+
+# A layer of face elements: every element regular, but an open boundary: exit 1.
+add_test(NAME cli:certify_layer_open
+         COMMAND ${expect} 1 "injectivity    not certified: the boundary is not a closed surface"
+                 $<TARGET_FILE:bzg-certify> --quiet ${out_prefix}_octahedron.msh)
+set_tests_properties(cli:certify_layer_open PROPERTIES DEPENDS cli:layer_octahedron)

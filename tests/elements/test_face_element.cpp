@@ -23,7 +23,7 @@ const std::vector<Scalar> kBumps{rational(1, 16), rational(1, 4), Scalar(1)};
 // An orthogonally guardable triangle, built directly: a graph triangle with a small bump is
 // orthogonally guardable; if the draw is not, its 1:4 sub-triangles are tried (Lemma 9).
 BezierTriangle orthogonally_guardable_triangle() {
-  BezierTriangle t = *gen::graph_triangle(1, 5, {rational(1, 16), rational(1, 8)});
+  BezierTriangle t = *gen::graph_triangle(1, 6, {rational(1, 16), rational(1, 8)});
   for (int level = 0; level < 6 && !is_orthogonally_guardable(t); ++level)
     t = split_1to4(whole_patch(0, t))[0].net;
   RC_ASSERT(is_orthogonally_guardable(t));
@@ -31,7 +31,7 @@ BezierTriangle orthogonally_guardable_triangle() {
 }
 
 BezierTriangle strongly_guardable_triangle() {
-  BezierTriangle t = *gen::graph_triangle(1, 5, {rational(1, 16), rational(1, 8)});
+  BezierTriangle t = *gen::graph_triangle(1, 6, {rational(1, 16), rational(1, 8)});
   for (int level = 0; level < 6 && !is_strongly_guardable(t); ++level)
     t = split_1to4(whole_patch(0, t))[3].net;
   RC_ASSERT(is_strongly_guardable(t));
