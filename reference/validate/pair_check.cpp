@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/validate/pair_check.h"
 
+#include <algorithm>
 #include <map>
 
+#include "reference/validate/crossing_witness.h"
 #include "reference/validate/flat_triangles.h"
 #include "reference/validate/separation.h"
 
@@ -60,6 +62,12 @@ bool touching_certified(const SubPatch& a, const SubPatch& b, const SharedBounda
   return false;
 }
 
+// How far a piece's centroid is from the root's boundary: its least barycentric coordinate.
+Scalar interiority(const ParamTriangle& t) {
+  const ParamPoint c{(t[0].u + t[1].u + t[2].u) / 3, (t[0].v + t[1].v + t[2].v) / 3};
+  return std::min({c.u, c.v, Scalar(1 - c.u - c.v)});
+}
+
 bool shares_a_corner(const BezierTriangle& a, const BezierTriangle& b) {
   for (const Vec3& p : a.corners())
     for (const Vec3& q : b.corners())
@@ -96,6 +104,9 @@ PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const Sha
   std::vector<Node> stack{Node{whole_patch(0, p), whole_patch(1, q), 0}};
   PairCheck result;
   SplitCache cache;
+  constexpr std::size_t kMaxLeaves = 256;
+  constexpr std::size_t kCrossingAttempts = 32;
+  std::vector<Node> leaves;  // unresolved pairs at the depth limit
   while (!stack.empty()) {
     Node node = std::move(stack.back());
     stack.pop_back();
@@ -113,15 +124,36 @@ PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const Sha
     }
     if (!shared.empty() && touching_certified(node.a, node.b, shared)) continue;
     if (node.depth >= options.max_depth || result.pieces >= options.max_pieces) {
-      // Nothing below can turn this into a proof either way: report the first such pair.
+      // Unresolved at the limit: keep it; crossing proofs are tried at the end.
+      if (!result.unseparated) result.unseparated = std::pair{node.a.domain, node.b.domain};
       result.verdict = Validity::Inconclusive;
-      result.unseparated = std::pair{node.a.domain, node.b.domain};
-      return result;
+      leaves.push_back(Node{node.a, node.b, node.depth});
+      if (leaves.size() >= kMaxLeaves || result.pieces >= options.max_pieces) break;
+      continue;
     }
     const auto& as = cache.children(node.a);
     const auto& bs = cache.children(node.b);
     for (const SubPatch& x : as)
       for (const SubPatch& y : bs) stack.push_back(Node{x, y, node.depth + 1});
+  }
+  // A crossing curve runs through many unresolved leaves; the ones deepest inside both
+  // patches are the likeliest to contain a provable crossing point, so they go first.
+  if (result.verdict == Validity::Valid) return result;
+  leaves.insert(leaves.begin(), Node{whole_patch(0, p), whole_patch(1, q), 0});  // tried first
+  std::stable_sort(leaves.begin(), leaves.end(), [](const Node& x, const Node& y) {
+    return std::min(interiority(x.a.domain), interiority(x.b.domain)) >
+           std::min(interiority(y.a.domain), interiority(y.b.domain));
+  });
+  for (std::size_t i = 0; i < leaves.size() && i < kCrossingAttempts; ++i) {
+    const Node& leaf = leaves[i];
+    if (const auto w = prove_crossing(leaf.a.net, leaf.a.domain, leaf.b.net, leaf.b.domain)) {
+      result.verdict = Validity::Invalid;
+      result.intersection = w->near;
+      result.bracketed = true;
+      result.crossing_params = std::pair{map_to(leaf.a.domain, w->a_point), map_to(leaf.b.domain, w->b_point)};
+      result.unseparated = std::pair{leaf.a.domain, leaf.b.domain};
+      return result;
+    }
   }
   return result;
 }

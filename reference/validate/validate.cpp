@@ -66,6 +66,12 @@ std::string exact_text(const Vec3& x) {
   return "(" + x.x.get_str() + ", " + x.y.get_str() + ", " + x.z.get_str() + ")";
 }
 
+std::string approx_param_text(const ParamPoint& x) {
+  std::ostringstream os;
+  os << "(u, v) = (" << x.u.get_d() << ", " << x.v.get_d() << ')';
+  return os.str();
+}
+
 std::string param_text(const ParamPoint& x) {
   std::ostringstream os;
   os << "(u, v) = (" << x.u << ", " << x.v << ')';
@@ -150,7 +156,12 @@ Validation validate_patches(const std::vector<BezierTriangle>& patches, const Pa
     const PairCheck c = check_pair(patches[i], patches[j], s, PairCheckOptions{options.max_depth, 20000});
     if (c.verdict != Validity::Valid) {
       InputProblem prob{InputCheck::Intersection, c.verdict, {i, j}, ""};
-      if (c.intersection)
+      if (c.intersection && c.bracketed)
+        prob.location = "the patches cross near " + point_text(*c.intersection) +
+                        ": a common point is proven (Krawczyk test, exact) within 2^-24 of " +
+                        approx_param_text(c.crossing_params->first) + " on the first and " +
+                        approx_param_text(c.crossing_params->second) + " on the second";
+      else if (c.intersection)
         prob.location = "the patches intersect at " + point_text(*c.intersection) + " (exactly " +
                         exact_text(*c.intersection) + "), inside the sub-patches over " +
                         triangle_text(c.unseparated->first) + " and " + triangle_text(c.unseparated->second);

@@ -80,13 +80,35 @@ TEST_CASE("two flat patches crossing: invalid, with an exact common point") {
   CHECK(v.problems.front().location.find("(exactly (1/4, 1/4, 0))") != std::string::npos);
 }
 
-TEST_CASE("curved patches touching or crossing are never validated; the intersection check names them") {
-  for (const char* f : {"invalid/touching_point.bv", "invalid/crossing_near_edge.bv"}) {
-    CAPTURE(f);
-    const Validation v = validate(f);
-    CHECK(v.verdict != Validity::Valid);
-    CHECK(has_problem(v, InputCheck::Intersection, Validity::Inconclusive, {0, 1}));
-  }
+TEST_CASE("a curved patch crossing its neighbour near their shared edge: invalid, crossing proven") {
+  const Validation v = validate("invalid/crossing_near_edge.bv");
+  CHECK(v.verdict == Validity::Invalid);
+  REQUIRE(has_problem(v, InputCheck::Intersection, Validity::Invalid, {0, 1}));
+  CHECK(v.problems.front().location.find("Krawczyk") != std::string::npos);
+}
+
+TEST_CASE("a curved patch touching another at one interior point is never validated") {
+  // Tangential contact: no crossing to prove, so the honest verdict is Inconclusive.
+  const Validation v = validate("invalid/touching_point.bv");
+  CHECK(v.verdict == Validity::Inconclusive);
+  CHECK(has_problem(v, InputCheck::Intersection, Validity::Inconclusive, {0, 1}));
+}
+
+TEST_CASE("curved patches crossing transversally are invalid") {
+  CHECK(rc::check("a bumpy horizontal and a bumpy vertical triangle through it", [] {
+    const int n = *rc::gen::inRange(2, 4);
+    auto bump = [] { return rational(*rc::gen::inRange(-4, 5), 32); };
+    auto p = BezierTriangle::filled(n, Vec3{}), q = BezierTriangle::filled(n, Vec3{});
+    for_each_triangle_index(n, [&](int i, int j) {
+      p.at(i, j) = Vec3(rational(3 * i, n), rational(3 * j, n), bump());                  // z ~ 0
+      q.at(i, j) = Vec3(rational(3 * i, n), 1 + bump(), rational(3 * j, n) - 1);         // y ~ 1
+    });
+    const Validation v = validate({p, q}, 4);
+    RC_LOG() << p << "\n" << q << "\n";
+    for (const InputProblem& pr : v.problems) RC_LOG() << to_string(pr.verdict) << ": " << pr.location << "\n";
+    RC_ASSERT(v.verdict == Validity::Invalid);
+    RC_ASSERT(has_problem(v, InputCheck::Intersection, Validity::Invalid, {0, 1}));
+  }));
 }
 
 TEST_CASE("the teapot: collapsed lid and bottom, handle and spout against the body") {
