@@ -20,22 +20,23 @@ namespace {
 
 const std::vector<Scalar> kBumps{rational(1, 16), rational(1, 4), Scalar(1)};
 
-// An orthogonally guardable triangle, built directly: a graph triangle with a small bump is
-// orthogonally guardable; if the draw is not, its 1:4 sub-triangles are tried (Lemma 9).
-BezierTriangle orthogonally_guardable_triangle() {
+// A triangle with the property `holds`, built directly: a graph triangle with a small bump
+// usually has it; if the draw does not, its 1:4 piece `piece` is taken, level by level
+// (Lemma 9 says this ends).
+template <class Property>
+BezierTriangle triangle_with(Property holds, std::size_t piece) {
   BezierTriangle t = *gen::graph_triangle(1, 6, {rational(1, 16), rational(1, 8)});
-  for (int level = 0; level < 6 && !is_orthogonally_guardable(t); ++level)
-    t = split_1to4(whole_patch(0, t))[0].net;
-  RC_ASSERT(is_orthogonally_guardable(t));
+  for (int level = 0; level < 6 && !holds(t); ++level) t = split_1to4(whole_patch(0, t))[piece].net;
+  RC_ASSERT(holds(t));
   return t;
 }
 
+BezierTriangle orthogonally_guardable_triangle() {
+  return triangle_with([](const BezierTriangle& t) { return is_orthogonally_guardable(t); }, 0);
+}
+
 BezierTriangle strongly_guardable_triangle() {
-  BezierTriangle t = *gen::graph_triangle(1, 6, {rational(1, 16), rational(1, 8)});
-  for (int level = 0; level < 6 && !is_strongly_guardable(t); ++level)
-    t = split_1to4(whole_patch(0, t))[3].net;
-  RC_ASSERT(is_strongly_guardable(t));
-  return t;
+  return triangle_with([](const BezierTriangle& t) { return is_strongly_guardable(t); }, 3);
 }
 
 bool guardable_in_some_rotation(const BezierTriangle& t) {
