@@ -95,6 +95,8 @@ add_library(bzg_reference STATIC
   reference/validate/normal_net.cpp
   reference/validate/separation.cpp
   reference/validate/flat_triangles.cpp
+  reference/validate/approx_net.cpp
+  reference/validate/common_point.cpp
   reference/validate/crossing_witness.cpp
   reference/validate/pair_check.cpp
   reference/validate/degeneracy.cpp

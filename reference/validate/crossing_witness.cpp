@@ -6,43 +6,21 @@
 #include <vector>
 
 #include "reference/core/de_casteljau.h"
+#include "reference/validate/approx_net.h"
 
 namespace bzg {
 
 namespace {
 
-using D3 = std::array<double, 3>;
-
 struct Interval {
   Scalar lo, hi;
 };
 
-// De Casteljau in doubles, only to find an approximate zero.
-D3 eval_d(const BezierTriangle& t, double u, double v) {
-  const int n = t.degree();
-  std::vector<D3> c;
-  for (const Vec3& p : t.points()) c.push_back({p.x.get_d(), p.y.get_d(), p.z.get_d()});
-  for (int m = n; m > 0; --m) {
-    std::vector<D3> next(triangle_size(m - 1));
-    for (int j = 0; j < m; ++j)
-      for (int i = 0; i + j < m; ++i)
-        for (std::size_t k = 0; k < 3; ++k)
-          next[triangle_index(m - 1, i, j)][k] = (1 - u - v) * c[triangle_index(m, i, j)][k] +
-                                                 u * c[triangle_index(m, i + 1, j)][k] +
-                                                 v * c[triangle_index(m, i, j + 1)][k];
-    c = std::move(next);
-  }
-  return c.front();
-}
-
 // Solves the 3x3 system m x = r in doubles (Cramer); false if singular.
 bool solve3(const std::array<D3, 3>& col, const D3& r, D3& x) {
-  auto det = [](const D3& a, const D3& b, const D3& c) {
-    return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
-  };
-  const double d = det(col[0], col[1], col[2]);
+  const double d = det3(col[0], col[1], col[2]);
   if (!std::isfinite(d) || d == 0) return false;
-  x = {det(r, col[1], col[2]) / d, det(col[0], r, col[2]) / d, det(col[0], col[1], r) / d};
+  x = {det3(r, col[1], col[2]) / d, det3(col[0], r, col[2]) / d, det3(col[0], col[1], r) / d};
   return true;
 }
 
@@ -70,21 +48,28 @@ bool strictly_inside(const ParamTriangle& t) {
   return true;
 }
 
-Scalar magnitude(const Interval& i) { return std::max(abs(i.lo), abs(i.hi)); }
+Scalar magnitude(const Interval& i) {
+  return std::max(abs(i.lo), abs(i.hi));
+}
 
 std::optional<CrossingWitness> try_line(const BezierTriangle& a, const ParamTriangle& a_domain,
-                                        const BezierTriangle& b, const ParamTriangle& b_domain, const ParamPoint& dir) {
+                                        const BezierTriangle& b, const ParamTriangle& b_domain,
+                                        const ParamPoint& dir) {
   const auto au = partial_u(a), av = partial_v(a), bs = partial_u(b), bt = partial_v(b);
   const double du = dir.u.get_d(), dv = dir.v.get_d();
+  const ApproxNet da = approximate(a), db = approximate(b), dau = approximate(au),
+                  dav = approximate(av), dbs = approximate(bs), dbt = approximate(bt);
   // Newton in doubles from the centres.
   D3 x{0, 1.0 / 3, 1.0 / 3};
   for (int it = 0; it < 40; ++it) {
     const double u = 1.0 / 3 + x[0] * du, v = 1.0 / 3 + x[0] * dv;
-    const D3 pa = eval_d(a, u, v), pb = eval_d(b, x[1], x[2]);
+    const D3 pa = evaluate(da, u, v), pb = evaluate(db, x[1], x[2]);
     const D3 f{pa[0] - pb[0], pa[1] - pb[1], pa[2] - pb[2]};
-    const D3 au_ = eval_d(au, u, v), av_ = eval_d(av, u, v), bs_ = eval_d(bs, x[1], x[2]), bt_ = eval_d(bt, x[1], x[2]);
-    const std::array<D3, 3> col{D3{au_[0] * du + av_[0] * dv, au_[1] * du + av_[1] * dv, au_[2] * du + av_[2] * dv},
-                                D3{-bs_[0], -bs_[1], -bs_[2]}, D3{-bt_[0], -bt_[1], -bt_[2]}};
+    const D3 au_ = evaluate(dau, u, v), av_ = evaluate(dav, u, v), bs_ = evaluate(dbs, x[1], x[2]),
+             bt_ = evaluate(dbt, x[1], x[2]);
+    const std::array<D3, 3> col{
+        D3{au_[0] * du + av_[0] * dv, au_[1] * du + av_[1] * dv, au_[2] * du + av_[2] * dv},
+        D3{-bs_[0], -bs_[1], -bs_[2]}, D3{-bt_[0], -bt_[1], -bt_[2]}};
     D3 step;
     if (!solve3(col, D3{-f[0], -f[1], -f[2]}, step)) return std::nullopt;
     for (std::size_t k = 0; k < 3; ++k) x[k] += step[k];
@@ -95,12 +80,16 @@ std::optional<CrossingWitness> try_line(const BezierTriangle& a, const ParamTria
   const Scalar tau(x[0]), s(x[1]), t(x[2]);
   const ParamPoint pa{rational(1, 3) + tau * dir.u, rational(1, 3) + tau * dir.v};
   const ParamPoint pb{s, t};
-  const ParamTriangle seg_a{ParamPoint{pa.u - r * dir.u, pa.v - r * dir.v}, ParamPoint{pa.u + r * dir.u, pa.v + r * dir.v},
+  const ParamTriangle seg_a{ParamPoint{pa.u - r * dir.u, pa.v - r * dir.v},
+                            ParamPoint{pa.u + r * dir.u, pa.v + r * dir.v},
                             ParamPoint{pa.u + r * dir.u, pa.v + r * dir.v}};
-  const ParamTriangle box_b{ParamPoint{s - r, t - r}, ParamPoint{s + 3 * r, t - r}, ParamPoint{s - r, t + 3 * r}};
-  if (!strictly_inside(compose(a_domain, seg_a)) || !strictly_inside(compose(b_domain, box_b))) return std::nullopt;
+  const ParamTriangle box_b{ParamPoint{s - r, t - r}, ParamPoint{s + 3 * r, t - r},
+                            ParamPoint{s - r, t + 3 * r}};
+  if (!strictly_inside(compose(a_domain, seg_a)) || !strictly_inside(compose(b_domain, box_b)))
+    return std::nullopt;
   const Vec3 f = evaluate(a, pa) - evaluate(b, pb);
-  const auto ea_u = enclose(au, seg_a), ea_v = enclose(av, seg_a), eb_s = enclose(bs, box_b), eb_t = enclose(bt, box_b);
+  const auto ea_u = enclose(au, seg_a), ea_v = enclose(av, seg_a), eb_s = enclose(bs, box_b),
+             eb_t = enclose(bt, box_b);
   // J_X columns: (dir.u a_u + dir.v a_v, -b_s, -b_t) as interval vectors.
   std::array<std::array<Interval, 3>, 3> jx;  // jx[row][col]
   for (std::size_t k = 0; k < 3; ++k) {
@@ -133,7 +122,8 @@ std::optional<CrossingWitness> try_line(const BezierTriangle& a, const ParamTria
       for (std::size_t k = 0; k < 3; ++k) {
         const Scalar c = cinv[i][k];
         const Interval& jj = jx[k][j];
-        const Interval cj = c >= 0 ? Interval{c * jj.lo, c * jj.hi} : Interval{c * jj.hi, c * jj.lo};
+        const Interval cj =
+            c >= 0 ? Interval{c * jj.lo, c * jj.hi} : Interval{c * jj.hi, c * jj.lo};
         m = Interval{m.lo - cj.hi, m.hi - cj.lo};
       }
       spread += r * magnitude(m);
@@ -145,8 +135,10 @@ std::optional<CrossingWitness> try_line(const BezierTriangle& a, const ParamTria
 
 }  // namespace
 
-std::optional<CrossingWitness> prove_crossing(const BezierTriangle& a, const ParamTriangle& a_domain,
-                                              const BezierTriangle& b, const ParamTriangle& b_domain) {
+std::optional<CrossingWitness> prove_crossing(const BezierTriangle& a,
+                                              const ParamTriangle& a_domain,
+                                              const BezierTriangle& b,
+                                              const ParamTriangle& b_domain) {
   for (const ParamPoint& dir : {ParamPoint{1, 0}, ParamPoint{0, 1}, ParamPoint{1, -1}})
     if (auto w = try_line(a, a_domain, b, b_domain, dir)) return w;
   return std::nullopt;

@@ -15,16 +15,18 @@
 namespace bzg {
 
 struct CrossingWitness {
-  Vec3 near;               // a(sigma(tau~)), within the proven box's image
-  ParamPoint a_point;      // sigma(tau~) in a's parameter domain
-  ParamPoint b_point;      // (s~, t~) in b's
-  Scalar radius;           // the box half-width in every parameter
+  Vec3 near;           // a(sigma(tau~)), within the proven box's image
+  ParamPoint a_point;  // sigma(tau~) in a's parameter domain
+  ParamPoint b_point;  // (s~, t~) in b's
+  Scalar radius;       // the box half-width in every parameter
 };
 
 // a and b are pieces of two patches over the parameter triangles a_domain, b_domain of those
 // patches; the proven zero must lie strictly inside the patches' domains (it may lie on the
 // pieces' own edges: the pieces' nets are the patches' polynomials).
-std::optional<CrossingWitness> prove_crossing(const BezierTriangle& a, const ParamTriangle& a_domain,
-                                              const BezierTriangle& b, const ParamTriangle& b_domain);
+std::optional<CrossingWitness> prove_crossing(const BezierTriangle& a,
+                                              const ParamTriangle& a_domain,
+                                              const BezierTriangle& b,
+                                              const ParamTriangle& b_domain);
 
 }  // namespace bzg

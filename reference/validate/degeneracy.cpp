@@ -9,7 +9,9 @@ namespace bzg {
 
 namespace {
 
-bool opposite(const Vec3& a, const Vec3& b) { return cross(a, b) == Vec3{} && dot(a, b) < 0; }
+bool opposite(const Vec3& a, const Vec3& b) {
+  return cross(a, b) == Vec3{} && dot(a, b) < 0;
+}
 
 // De Casteljau at 1/2 on a univariate net: the two halves.
 std::pair<std::vector<Vec3>, std::vector<Vec3>> halves(std::vector<Vec3> c) {
@@ -25,8 +27,8 @@ std::pair<std::vector<Vec3>, std::vector<Vec3>> halves(std::vector<Vec3> c) {
 
 }  // namespace
 
-EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const BezierTriangle& q, int eq,
-                                     int max_depth) {
+EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const BezierTriangle& q,
+                                     int eq, int max_depth) {
   const auto np = edge_control_points(normal_net(p), ep);
   auto nq = edge_control_points(normal_net(q), eq);
   if (edge_control_points(p, ep) != edge_control_points(q, eq)) std::reverse(nq.begin(), nq.end());
@@ -40,8 +42,10 @@ EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const Bezi
   while (!stack.empty()) {
     Piece piece = std::move(stack.back());
     stack.pop_back();
-    if (opposite(piece.a.front(), piece.b.front())) return EdgeDegeneracy{Validity::Invalid, piece.t0};
-    if (opposite(piece.a.back(), piece.b.back())) return EdgeDegeneracy{Validity::Invalid, piece.t1};
+    if (opposite(piece.a.front(), piece.b.front()))
+      return EdgeDegeneracy{Validity::Invalid, piece.t0};
+    if (opposite(piece.a.back(), piece.b.back()))
+      return EdgeDegeneracy{Validity::Invalid, piece.t1};
     std::vector<Vec3> both = piece.a;
     both.insert(both.end(), piece.b.begin(), piece.b.end());
     if (find_half_space_normal(both)) continue;

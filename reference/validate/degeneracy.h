@@ -12,15 +12,16 @@ namespace bzg {
 
 struct EdgeDegeneracy {
   Validity verdict = Validity::Valid;
-  std::optional<Scalar> at;  // Invalid: the parameter t along P's edge where the normals are opposite
+  std::optional<Scalar>
+      at;  // Invalid: the parameter t along P's edge where the normals are opposite
 };
 
 // Along P's local edge ep, which Q has as its local edge eq (same control points, either
 // direction): both normals restricted to the edge are univariate Bernstein polynomials; on
 // each sub-interval, a direction with positive dot product with all coefficients of both
 // proves they are never opposite there; else bisect (max_depth levels).
-EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const BezierTriangle& q, int eq,
-                                     int max_depth);
+EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const BezierTriangle& q,
+                                     int eq, int max_depth);
 
 // At a shared corner: the normals there, exactly.
 bool opposite_normals_at_corner(const BezierTriangle& p, int cp, const BezierTriangle& q, int cq);

@@ -38,7 +38,8 @@ std::vector<Vec3> in_plane_of(const Tri& a, const Tri& b) {
   for (std::size_t i = 0; i < 3; ++i) {
     const std::size_t j = (i + 1) % 3;
     if (d[i] == 0) out.push_back(b[i]);
-    if ((d[i] > 0 && d[j] < 0) || (d[i] < 0 && d[j] > 0)) out.push_back(b[i] + (d[i] / (d[i] - d[j])) * (b[j] - b[i]));
+    if ((d[i] > 0 && d[j] < 0) || (d[i] < 0 && d[j] > 0))
+      out.push_back(b[i] + (d[i] / (d[i] - d[j])) * (b[j] - b[i]));
   }
   return out;
 }
@@ -50,13 +51,15 @@ bool is_flat(const BezierTriangle& t) {
   const auto c = t.corners();
   bool flat = true;
   for_each_triangle_index(n, [&](int i, int j) {
-    flat = flat && t.at(i, j) == rational(n - i - j, n) * c[0] + rational(i, n) * c[1] + rational(j, n) * c[2];
+    flat = flat && t.at(i, j) == rational(n - i - j, n) * c[0] + rational(i, n) * c[1] +
+                                     rational(j, n) * c[2];
   });
   return flat;
 }
 
 std::optional<Vec3> common_point(const Tri& a, const Tri& b) {
-  if (cross(a[1] - a[0], a[2] - a[0]) == Vec3{} || cross(b[1] - b[0], b[2] - b[0]) == Vec3{}) return std::nullopt;
+  if (cross(a[1] - a[0], a[2] - a[0]) == Vec3{} || cross(b[1] - b[0], b[2] - b[0]) == Vec3{})
+    return std::nullopt;
   for (const auto& [s, t] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
     const auto points = clip(in_plane_of(*s, *t), *s);
     if (!points.empty()) return points.front();

@@ -16,15 +16,19 @@ Scalar factorial(int n) {
   return Scalar(f);
 }
 
-Scalar trinomial(int m, int i, int j) { return factorial(m) / (factorial(i) * factorial(j) * factorial(m - i - j)); }
+Scalar trinomial(int m, int i, int j) {
+  return factorial(m) / (factorial(i) * factorial(j) * factorial(m - i - j));
+}
 
 // All coefficient vectors parallel to one w (N = f w): returns w, else nothing.
 std::optional<Vec3> common_line(const std::vector<Vec3>& vs) {
   std::optional<Vec3> w;
   for (const Vec3& v : vs) {
     if (v == Vec3{}) continue;
-    if (!w) w = v;
-    else if (!(cross(*w, v) == Vec3{})) return std::nullopt;
+    if (!w)
+      w = v;
+    else if (!(cross(*w, v) == Vec3{}))
+      return std::nullopt;
   }
   return w;
 }
@@ -33,9 +37,12 @@ std::optional<Vec3> common_line(const std::vector<Vec3>& vs) {
 
 const char* to_string(Validity v) {
   switch (v) {
-    case Validity::Valid: return "valid";
-    case Validity::Invalid: return "invalid";
-    case Validity::Inconclusive: return "inconclusive";
+    case Validity::Valid:
+      return "valid";
+    case Validity::Invalid:
+      return "invalid";
+    case Validity::Inconclusive:
+      return "inconclusive";
   }
   return "?";
 }

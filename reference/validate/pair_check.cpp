@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <map>
 
+#include "reference/validate/common_point.h"
 #include "reference/validate/crossing_witness.h"
 #include "reference/validate/flat_triangles.h"
 #include "reference/validate/separation.h"
@@ -19,7 +20,9 @@ bool on_param_edge(const ParamPoint& x, int e) {
   return x.u == 0;
 }
 
-bool is_param_corner(const ParamPoint& x, int c) { return x == unit_param_triangle()[static_cast<std::size_t>(c)]; }
+bool is_param_corner(const ParamPoint& x, int c) {
+  return x == unit_param_triangle()[static_cast<std::size_t>(c)];
+}
 
 // Is the parameter point of the root patch on the boundary the pair may share?
 bool allowed(const ParamPoint& x, const SharedBoundary& s, bool first) {
@@ -136,21 +139,36 @@ PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const Sha
     for (const SubPatch& x : as)
       for (const SubPatch& y : bs) stack.push_back(Node{x, y, node.depth + 1});
   }
-  // A crossing curve runs through many unresolved leaves; the ones deepest inside both
-  // patches are the likeliest to contain a provable crossing point, so they go first.
+  // Unresolved leaves deepest inside both patches go first: a crossing curve runs through
+  // many leaves, and the innermost are the likeliest to contain a provable crossing point.
   if (result.verdict == Validity::Valid) return result;
   leaves.insert(leaves.begin(), Node{whole_patch(0, p), whole_patch(1, q), 0});  // tried first
   std::stable_sort(leaves.begin(), leaves.end(), [](const Node& x, const Node& y) {
     return std::min(interiority(x.a.domain), interiority(x.b.domain)) >
            std::min(interiority(y.a.domain), interiority(y.b.domain));
   });
+  // First a contact at rational parameters (a tangential touch, an edge or corner resting on
+  // the other patch: no crossing proof shows those), which is an exact witness unless it lies
+  // on the shared boundary; the search runs in doubles, so it is cheap.
+  PiecePairs pieces;
+  for (const Node& leaf : leaves) pieces.emplace_back(leaf.a.domain, leaf.b.domain);
+  const auto contact = find_common_point(p, q, pieces, [&](const CommonPoint& c) {
+    return !(allowed(c.a_point, shared, true) && allowed(c.b_point, shared, false));
+  });
+  if (contact) {
+    result.verdict = Validity::Invalid;
+    result.intersection = contact->point;
+    result.crossing_params = std::pair{contact->a_point, contact->b_point};
+    return result;
+  }
   for (std::size_t i = 0; i < leaves.size() && i < kCrossingAttempts; ++i) {
     const Node& leaf = leaves[i];
     if (const auto w = prove_crossing(leaf.a.net, leaf.a.domain, leaf.b.net, leaf.b.domain)) {
       result.verdict = Validity::Invalid;
       result.intersection = w->near;
       result.bracketed = true;
-      result.crossing_params = std::pair{map_to(leaf.a.domain, w->a_point), map_to(leaf.b.domain, w->b_point)};
+      result.crossing_params =
+          std::pair{map_to(leaf.a.domain, w->a_point), map_to(leaf.b.domain, w->b_point)};
       result.unseparated = std::pair{leaf.a.domain, leaf.b.domain};
       return result;
     }

@@ -25,9 +25,11 @@ struct PairCheck {
   // Inconclusive: the first pair of sub-patch parameter triangles (in P's and in Q's domain)
   // whose hulls could not be separated at the depth limit.
   std::optional<std::pair<ParamTriangle, ParamTriangle>> unseparated;
-  // Invalid: an exact common point of two flat pieces that share no corner, or (bracketed)
-  // a point near which two curved pieces provably cross (crossing_witness.h), with the
-  // parameter points in P's and Q's domains.
+  // Invalid: an exact common point of two flat pieces that share no corner (with
+  // unseparated set to the two pieces); or (bracketed) a point near which two curved pieces
+  // provably cross (crossing_witness.h); or an exact contact point found at rational
+  // parameters (common_point.h). The last two come with the parameter points in P's and Q's
+  // domains.
   std::optional<Vec3> intersection;
   bool bracketed = false;
   std::optional<std::pair<ParamPoint, ParamPoint>> crossing_params;

@@ -63,7 +63,8 @@ bool hulls_separated(const BezierTriangle& a, const BezierTriangle& b) {
   return false;
 }
 
-std::optional<BezierTriangle> with_edge_first(const BezierTriangle& t, const std::vector<Vec3>& edge) {
+std::optional<BezierTriangle> with_edge_first(const BezierTriangle& t,
+                                              const std::vector<Vec3>& edge) {
   for (const BezierTriangle& s : {t, reverse(t)})
     for (int r = 0; r < 3; ++r) {
       BezierTriangle candidate = rotated(s, r);

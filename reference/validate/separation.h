@@ -35,6 +35,7 @@ bool shared_corner_certificate(const BezierTriangle& a, int ca, const BezierTria
 
 // The net re-indexed (rotations, and reversal if needed) so that its edge 0 runs through
 // `edge` in that order; nothing if no re-indexing does.
-std::optional<BezierTriangle> with_edge_first(const BezierTriangle& t, const std::vector<Vec3>& edge);
+std::optional<BezierTriangle> with_edge_first(const BezierTriangle& t,
+                                              const std::vector<Vec3>& edge);
 
 }  // namespace bzg

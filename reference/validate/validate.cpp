@@ -33,10 +33,12 @@ bool boxes_meet(const Box& a, const Box& b) {
 std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(const std::vector<Box>& boxes) {
   std::vector<std::size_t> order(boxes.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return boxes[a].lo.x < boxes[b].lo.x; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return boxes[a].lo.x < boxes[b].lo.x; });
   std::vector<std::pair<std::size_t, std::size_t>> out;
   for (std::size_t i = 0; i < order.size(); ++i)
-    for (std::size_t j = i + 1; j < order.size() && boxes[order[j]].lo.x <= boxes[order[i]].hi.x; ++j)
+    for (std::size_t j = i + 1; j < order.size() && boxes[order[j]].lo.x <= boxes[order[i]].hi.x;
+         ++j)
       if (boxes_meet(boxes[order[i]], boxes[order[j]]))
         out.emplace_back(std::min(order[i], order[j]), std::max(order[i], order[j]));
   return out;
@@ -51,7 +53,8 @@ SharedBoundary shared_boundary(const PatchMesh& mesh, std::size_t p, std::size_t
   }
   for (int cp = 0; cp < 3; ++cp)
     for (int cq = 0; cq < 3; ++cq)
-      if (mesh.patch_vertices[p][static_cast<std::size_t>(cp)] == mesh.patch_vertices[q][static_cast<std::size_t>(cq)])
+      if (mesh.patch_vertices[p][static_cast<std::size_t>(cp)] ==
+          mesh.patch_vertices[q][static_cast<std::size_t>(cq)])
         s.corners.emplace_back(cp, cq);
   return s;
 }
@@ -85,12 +88,14 @@ std::string triangle_text(const ParamTriangle& t) {
   return os.str();
 }
 
-std::optional<InputProblem> regularity_problem(const BezierTriangle& t, std::size_t index, int depth) {
+std::optional<InputProblem> regularity_problem(const BezierTriangle& t, std::size_t index,
+                                               int depth) {
   const PatchRegularity r = check_patch_regularity(t, depth);
   if (r.verdict == Validity::Valid) return std::nullopt;
   InputProblem p{InputCheck::Irregularity, r.verdict, {index}, ""};
   if (r.zero_at)
-    p.location = "N = 0 at " + param_text(*r.zero_at) + ", the point " + point_text(evaluate(t, *r.zero_at));
+    p.location =
+        "N = 0 at " + param_text(*r.zero_at) + ", the point " + point_text(evaluate(t, *r.zero_at));
   else if (r.sign_change)
     p.location = "N changes direction between " + param_text((*r.sign_change)[0]) + " and " +
                  param_text((*r.sign_change)[1]) + ", so it vanishes between them";
@@ -99,25 +104,31 @@ std::optional<InputProblem> regularity_problem(const BezierTriangle& t, std::siz
   return p;
 }
 
-void check_degeneracy(const BezierTriangle& p, const BezierTriangle& q, std::size_t i, std::size_t j,
-                      const SharedBoundary& s, int depth, std::vector<InputProblem>& out) {
+void check_degeneracy(const BezierTriangle& p, const BezierTriangle& q, std::size_t i,
+                      std::size_t j, const SharedBoundary& s, int depth,
+                      std::vector<InputProblem>& out) {
   for (const auto& [ep, eq] : s.edges) {
     const EdgeDegeneracy d = check_edge_degeneracy(p, ep, q, eq, depth);
     if (d.verdict == Validity::Valid) continue;
     InputProblem prob{InputCheck::Degeneracy, d.verdict, {i, j}, ""};
     if (d.at) {
-      prob.location = "normals opposite (zero angle) on their shared edge at t = " + d.at->get_str() +
-                      " along patch " + std::to_string(i) + "'s edge " + std::to_string(ep);
+      prob.location =
+          "normals opposite (zero angle) on their shared edge at t = " + d.at->get_str() +
+          " along patch " + std::to_string(i) + "'s edge " + std::to_string(ep);
     } else {
-      prob.location = "normals not proven non-opposite along their shared edge at depth " + std::to_string(depth);
+      prob.location = "normals not proven non-opposite along their shared edge at depth " +
+                      std::to_string(depth);
     }
     out.push_back(prob);
   }
   for (const auto& [cp, cq] : s.corners) {
     bool on_shared_edge = false;  // already covered by the edge check
-    for (const auto& [ep, eq] : s.edges) on_shared_edge = on_shared_edge || cp == ep || cp == (ep + 1) % 3;
+    for (const auto& [ep, eq] : s.edges)
+      on_shared_edge = on_shared_edge || cp == ep || cp == (ep + 1) % 3;
     if (!on_shared_edge && opposite_normals_at_corner(p, cp, q, cq))
-      out.push_back(InputProblem{InputCheck::Degeneracy, Validity::Invalid, {i, j},
+      out.push_back(InputProblem{InputCheck::Degeneracy,
+                                 Validity::Invalid,
+                                 {i, j},
                                  "normals opposite (zero angle) at their shared corner " +
                                      point_text(p.corners()[static_cast<std::size_t>(cp)])});
   }
@@ -127,9 +138,12 @@ void check_degeneracy(const BezierTriangle& p, const BezierTriangle& q, std::siz
 
 const char* to_string(InputCheck c) {
   switch (c) {
-    case InputCheck::Irregularity: return "irregular";
-    case InputCheck::Intersection: return "intersection";
-    case InputCheck::Degeneracy: return "degenerate";
+    case InputCheck::Irregularity:
+      return "irregular";
+    case InputCheck::Intersection:
+      return "intersection";
+    case InputCheck::Degeneracy:
+      return "degenerate";
   }
   return "?";
 }
@@ -153,7 +167,8 @@ Validation validate_patches(const std::vector<BezierTriangle>& patches, const Pa
     }
     ++out.pairs_checked;
     const SharedBoundary s = shared_boundary(mesh, i, j);
-    const PairCheck c = check_pair(patches[i], patches[j], s, PairCheckOptions{options.max_depth, 20000});
+    const PairCheck c =
+        check_pair(patches[i], patches[j], s, PairCheckOptions{options.max_depth, 20000});
     if (c.verdict != Validity::Valid) {
       InputProblem prob{InputCheck::Intersection, c.verdict, {i, j}, ""};
       if (c.intersection && c.bracketed)
@@ -161,22 +176,31 @@ Validation validate_patches(const std::vector<BezierTriangle>& patches, const Pa
                         ": a common point is proven (Krawczyk test, exact) within 2^-24 of " +
                         approx_param_text(c.crossing_params->first) + " on the first and " +
                         approx_param_text(c.crossing_params->second) + " on the second";
+      else if (c.intersection && c.crossing_params)
+        prob.location = "the patches meet at " + point_text(*c.intersection) + " (exactly " +
+                        exact_text(*c.intersection) + ", at " +
+                        param_text(c.crossing_params->first) + " on the first and " +
+                        param_text(c.crossing_params->second) + " on the second)";
       else if (c.intersection)
         prob.location = "the patches intersect at " + point_text(*c.intersection) + " (exactly " +
                         exact_text(*c.intersection) + "), inside the sub-patches over " +
-                        triangle_text(c.unseparated->first) + " and " + triangle_text(c.unseparated->second);
+                        triangle_text(c.unseparated->first) + " and " +
+                        triangle_text(c.unseparated->second);
       else
-        prob.location = "sub-patches over " + triangle_text(c.unseparated->first) + " and " +
-                      triangle_text(c.unseparated->second) + " could not be separated at depth " +
-                      std::to_string(options.max_depth) + ", near " +
-                      point_text(evaluate(patches[i], map_to(c.unseparated->first, ParamPoint{rational(1, 3), rational(1, 3)})));
+        prob.location =
+            "sub-patches over " + triangle_text(c.unseparated->first) + " and " +
+            triangle_text(c.unseparated->second) + " could not be separated at depth " +
+            std::to_string(options.max_depth) + ", near " +
+            point_text(evaluate(patches[i], map_to(c.unseparated->first,
+                                                   ParamPoint{rational(1, 3), rational(1, 3)})));
       out.problems.push_back(prob);
     }
     check_degeneracy(patches[i], patches[j], i, j, s, options.max_depth, out.problems);
   }
   for (const InputProblem& p : out.problems) {
     if (p.verdict == Validity::Invalid) out.verdict = Validity::Invalid;
-    if (p.verdict == Validity::Inconclusive && out.verdict == Validity::Valid) out.verdict = Validity::Inconclusive;
+    if (p.verdict == Validity::Inconclusive && out.verdict == Validity::Valid)
+      out.verdict = Validity::Inconclusive;
   }
   return out;
 }

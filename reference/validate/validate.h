@@ -30,8 +30,8 @@ struct ValidationOptions {
 struct Validation {
   Validity verdict = Validity::Valid;
   std::vector<InputProblem> problems;
-  std::size_t pairs_checked = 0;        // candidate pairs (overlapping boxes)
-  std::size_t pairs_skipped = 0;        // pairs with an irregular patch: not checked further
+  std::size_t pairs_checked = 0;  // candidate pairs (overlapping boxes)
+  std::size_t pairs_skipped = 0;  // pairs with an irregular patch: not checked further
 };
 
 // Precondition: all patches have the same degree; mesh is their patch mesh (lenses allowed).

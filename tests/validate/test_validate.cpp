@@ -10,6 +10,7 @@
 #include "generators/guard_generators.h"
 #include "reference/core/subdivision.h"
 #include "reference/patches/input_patches.h"
+#include "reference/validate/crossing_witness.h"
 #include "reference/validate/normal_net.h"
 #include "reference/validate/validate.h"
 
@@ -19,18 +20,23 @@ namespace {
 
 std::vector<BezierTriangle> nets_of(const std::string& fixture) {
   std::vector<BezierTriangle> nets;
-  for (const InputPatch& p : input_patches(read_patch_file(std::string(BZG_FIXTURES) + "/" + fixture)).patches)
+  for (const InputPatch& p :
+       input_patches(read_patch_file(std::string(BZG_FIXTURES) + "/" + fixture)).patches)
     nets.push_back(p.net);
   return nets;
 }
 
 Validation validate(const std::vector<BezierTriangle>& nets, int depth = 6) {
-  return validate_patches(nets, build_patch_mesh(nets, LensPolicy::AllowLenses), ValidationOptions{depth});
+  return validate_patches(nets, build_patch_mesh(nets, LensPolicy::AllowLenses),
+                          ValidationOptions{depth});
 }
 
-Validation validate(const std::string& fixture) { return validate(nets_of(fixture)); }
+Validation validate(const std::string& fixture) {
+  return validate(nets_of(fixture));
+}
 
-bool has_problem(const Validation& v, InputCheck check, Validity verdict, std::vector<std::size_t> patches) {
+bool has_problem(const Validation& v, InputCheck check, Validity verdict,
+                 std::vector<std::size_t> patches) {
   for (const InputProblem& p : v.problems)
     if (p.check == check && p.verdict == verdict && p.patches == patches) return true;
   return false;
@@ -40,14 +46,15 @@ bool has_problem(const Validation& v, InputCheck check, Validity verdict, std::v
 
 TEST_CASE("the normal net is the cross product of the partial derivatives") {
   CHECK(rc::check("N(x) = P_u(x) x P_v(x)", [](const BezierTriangle& p, const ParamPoint& x) {
-    RC_ASSERT(evaluate(normal_net(p), x) == cross(evaluate(partial_u(p), x), evaluate(partial_v(p), x)));
+    RC_ASSERT(evaluate(normal_net(p), x) ==
+              cross(evaluate(partial_u(p), x), evaluate(partial_v(p), x)));
   }));
 }
 
 TEST_CASE("valid fixtures validate") {
-  for (const char* f : {"octahedron_quadratic.bv", "two_quadratic.bv", "cubic_triangle.bv", "bicubic.bv",
-                        "three_on_an_edge.bv", "polyhedron_quad.bv", "mixed_degrees.bv",
-                        "biquadratic_kind4.bv", "teapot_body.bpt"}) {
+  for (const char* f : {"octahedron_quadratic.bv", "two_quadratic.bv", "cubic_triangle.bv",
+                        "bicubic.bv", "three_on_an_edge.bv", "polyhedron_quad.bv",
+                        "mixed_degrees.bv", "biquadratic_kind4.bv", "teapot_body.bpt"}) {
     CAPTURE(f);
     const Validation v = validate(f);
     CHECK(v.verdict == Validity::Valid);
@@ -80,18 +87,24 @@ TEST_CASE("two flat patches crossing: invalid, with an exact common point") {
   CHECK(v.problems.front().location.find("(exactly (1/4, 1/4, 0))") != std::string::npos);
 }
 
-TEST_CASE("a curved patch crossing its neighbour near their shared edge: invalid, crossing proven") {
+TEST_CASE(
+    "a curved patch crossing its neighbour near their shared edge: invalid, crossing proven") {
   const Validation v = validate("invalid/crossing_near_edge.bv");
   CHECK(v.verdict == Validity::Invalid);
   REQUIRE(has_problem(v, InputCheck::Intersection, Validity::Invalid, {0, 1}));
-  CHECK(v.problems.front().location.find("Krawczyk") != std::string::npos);
+  // Q's edge 1 passes through P at rational parameters: found and checked exactly.
+  CHECK(v.problems.front().location.find("exactly (397/845, 112/845, 0)") != std::string::npos);
 }
 
-TEST_CASE("a curved patch touching another at one interior point is never validated") {
-  // Tangential contact: no crossing to prove, so the honest verdict is Inconclusive.
+TEST_CASE("a curved patch touching another at one interior point: invalid, the exact point") {
+  // Tangential contact: no crossing to prove; the contact point is found and checked exactly.
   const Validation v = validate("invalid/touching_point.bv");
-  CHECK(v.verdict == Validity::Inconclusive);
-  CHECK(has_problem(v, InputCheck::Intersection, Validity::Inconclusive, {0, 1}));
+  CHECK(v.verdict == Validity::Invalid);
+  REQUIRE(has_problem(v, InputCheck::Intersection, Validity::Invalid, {0, 1}));
+  CHECK(
+      v.problems.front().location.find(
+          "(exactly (1/2, 1/2, 0), at (u, v) = (1/4, 1/4) on the first and (u, v) = (1/3, 1/3)") !=
+      std::string::npos);
 }
 
 TEST_CASE("curved patches crossing transversally are invalid") {
@@ -100,14 +113,23 @@ TEST_CASE("curved patches crossing transversally are invalid") {
     auto bump = [] { return rational(*rc::gen::inRange(-4, 5), 32); };
     auto p = BezierTriangle::filled(n, Vec3{}), q = BezierTriangle::filled(n, Vec3{});
     for_each_triangle_index(n, [&](int i, int j) {
-      p.at(i, j) = Vec3(rational(3 * i, n), rational(3 * j, n), bump());                  // z ~ 0
-      q.at(i, j) = Vec3(rational(3 * i, n), 1 + bump(), rational(3 * j, n) - 1);         // y ~ 1
+      p.at(i, j) = Vec3(rational(3 * i, n), rational(3 * j, n), bump());          // z ~ 0
+      q.at(i, j) = Vec3(rational(3 * i, n), 1 + bump(), rational(3 * j, n) - 1);  // y ~ 1
     });
     const Validation v = validate({p, q}, 4);
     RC_LOG() << p << "\n" << q << "\n";
-    for (const InputProblem& pr : v.problems) RC_LOG() << to_string(pr.verdict) << ": " << pr.location << "\n";
+    for (const InputProblem& pr : v.problems)
+      RC_LOG() << to_string(pr.verdict) << ": " << pr.location << "\n";
     RC_ASSERT(v.verdict == Validity::Invalid);
     RC_ASSERT(has_problem(v, InputCheck::Intersection, Validity::Invalid, {0, 1}));
+    // The crossing proof on its own, for the whole patches: a zero of p - q in a box of
+    // half-width 2^-24, so the two parameter points map to nearby points.
+    const auto w = prove_crossing(p, unit_param_triangle(), q, unit_param_triangle());
+    RC_ASSERT(w.has_value());
+    const Vec3 gap = evaluate(p, w->a_point) - evaluate(q, w->b_point);
+    const Scalar distance =
+        abs(gap.x) + abs(gap.y) + abs(gap.z);  // a value: RC_ASSERT keeps references
+    RC_ASSERT(distance < rational(1, 1024));
   }));
 }
 
