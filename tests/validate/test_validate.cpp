@@ -167,7 +167,7 @@ TEST_CASE("regular patch sets from the generators validate") {
 }
 
 TEST_CASE("disjoint pairs validate; the same pair moved into each other does not") {
-  CHECK(rc::check("translate Q far away: valid; so that Q(1/3,1/3) = P(1/3,1/3): not valid", [] {
+  CHECK(rc::check("translate Q far away: valid; so that Q(1/3,1/3) = P(1/3,1/3): invalid", [] {
     const BezierTriangle p = *gen::graph_triangle(1, 2, {rational(1, 16), rational(1, 4)});
     const BezierTriangle q0 = *gen::graph_triangle(1, 2, {rational(1, 16), rational(1, 4)});
     const auto moved = [&](const Vec3& d) {
@@ -180,6 +180,6 @@ TEST_CASE("disjoint pairs validate; the same pair moved into each other does not
     RC_ASSERT(validate({pn, moved(Vec3(100, 0, 0))}, 4).verdict == Validity::Valid);
     const ParamPoint third{rational(1, 3), rational(1, 3)};
     const BezierTriangle touching = moved(evaluate(p, third) - evaluate(q0, third));
-    RC_ASSERT(validate({pn, touching}, 4).verdict != Validity::Valid);
+    RC_ASSERT(validate({pn, touching}, 4).verdict == Validity::Invalid);
   }));
 }
