@@ -44,7 +44,8 @@ bool edge_allowed(const SubPatch& a, int e, const SharedBoundary& s, bool first)
 }
 
 // a and b meet only where they may: on an allowed shared sub-edge or at an allowed corner.
-bool touching_certified(const SubPatch& a, const SubPatch& b, const SharedBoundary& s) {
+bool touching_certified(const SubPatch& a, const SubPatch& b, const SharedBoundary& s,
+                        NormalSearch search) {
   for (int ea = 0; ea < 3; ++ea) {
     if (!edge_allowed(a, ea, s, true)) continue;
     const auto edge = edge_control_points(a.net, ea);
@@ -61,7 +62,7 @@ bool touching_certified(const SubPatch& a, const SubPatch& b, const SharedBounda
       if (ca[static_cast<std::size_t>(i)] == cb[static_cast<std::size_t>(j)] &&
           allowed(a.domain[static_cast<std::size_t>(i)], s, true) &&
           allowed(b.domain[static_cast<std::size_t>(j)], s, false))
-        return shared_corner_certificate(a.net, i, b.net, j);
+        return shared_corner_certificate(a.net, i, b.net, j, search);
   return false;
 }
 
@@ -125,8 +126,10 @@ PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const Sha
       }
       continue;
     }
-    if (!shared.empty() && touching_certified(node.a, node.b, shared)) continue;
+    if (!shared.empty() && touching_certified(node.a, node.b, shared, NormalSearch::Quick)) continue;
     if (node.depth >= options.max_depth || result.pieces >= options.max_pieces) {
+      // The last chance before the limit: the exhaustive search for the certificate's normal.
+      if (!shared.empty() && touching_certified(node.a, node.b, shared, NormalSearch::Exhaustive)) continue;
       // Unresolved at the limit: keep it; crossing proofs are tried at the end.
       if (!result.unseparated) result.unseparated = std::pair{node.a.domain, node.b.domain};
       result.verdict = Validity::Inconclusive;

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/validate/separation.h"
 
+#include <algorithm>
+#include <tuple>
+
 #include "reference/guard/guardability.h"
 #include "reference/guard/half_space.h"
 
@@ -88,13 +91,22 @@ bool shared_edge_certificate(const BezierTriangle& a, int ea, const BezierTriang
   return find_half_space_normal(products).has_value();
 }
 
-bool shared_corner_certificate(const BezierTriangle& a, int ca, const BezierTriangle& b, int cb) {
+bool shared_corner_certificate(const BezierTriangle& a, int ca, const BezierTriangle& b, int cb,
+                               NormalSearch search) {
   const BezierTriangle a0 = rotated(a, ca), b0 = rotated(b, cb);  // the corner becomes p_00
   std::vector<Vec3> vs = blue_vectors(a0).points();
   for (const Vec3& r : red_vectors(a0).points()) vs.push_back(r);
   for (const Vec3& x : blue_vectors(b0).points()) vs.push_back(-x);
   for (const Vec3& x : red_vectors(b0).points()) vs.push_back(-x);
-  return find_half_space_normal(vs, base_normal(a0) + base_normal(b0)).has_value();
+  if (find_half_space_normal(vs, base_normal(a0) + base_normal(b0))) return true;
+  if (search == NormalSearch::Quick) return false;
+  // Two corners whose tangent wedges nearly share a direction (a lens: two edges leaving the
+  // corner almost together) leave the perceptron a thin margin; the exact test decides.
+  std::sort(vs.begin(), vs.end(), [](const Vec3& p, const Vec3& q) {
+    return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+  });
+  vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+  return open_half_space_normal(vs).has_value();
 }
 
 }  // namespace bzg

@@ -27,11 +27,18 @@ bool hulls_separated(const BezierTriangle& a, const BezierTriangle& b);
 // and u = s. False when no edge of b matches.
 bool shared_edge_certificate(const BezierTriangle& a, int ea, const BezierTriangle& b);
 
+// How hard to search for a certificate's normal: Quick (the perceptron of half_space.h: a
+// miss only costs a subdivision) or Exhaustive (the exact open-half-space test: a miss means
+// no normal exists for these control points, at O(m^3) cost, so it is kept for pieces at the
+// depth limit).
+enum class NormalSearch { Quick, Exhaustive };
+
 // a's corner ca and b's corner cb are the same point V. Certificate that a and b meet only
 // at V: a(x) - V = u A_u + v A_v with A_u, A_v in the hulls of a's blue and red vectors
 // (corner ca as the origin), likewise for b; a plane through V with a's vectors strictly on
 // one side and b's strictly on the other then separates everything but V.
-bool shared_corner_certificate(const BezierTriangle& a, int ca, const BezierTriangle& b, int cb);
+bool shared_corner_certificate(const BezierTriangle& a, int ca, const BezierTriangle& b, int cb,
+                               NormalSearch search = NormalSearch::Quick);
 
 // The net re-indexed (rotations, and reversal if needed) so that its edge 0 runs through
 // `edge` in that order; nothing if no re-indexing does.

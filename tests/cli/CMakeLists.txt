@@ -49,9 +49,10 @@ bzg_cli_test(validate_teapot_handle 1 "intersection (inconclusive): patch 11 (re
 bzg_cli_test(validate_collapsed 1 "collapsed_edge.bv: irregular (invalid): patch 0" validate ${fx}/invalid/collapsed_edge.bv)
 bzg_cli_test(validate_crossing 1 "crossing.bv: intersection (invalid): patch 0" validate ${fx}/invalid/crossing.bv)
 bzg_cli_test(validate_touching 1 "touching_point.bv: intersection (invalid): patch 0 (record 0 at line 2, group 1 'flat') and patch 1" validate ${fx}/invalid/touching_point.bv)
-# Two patches forming a lens meet only at their shared corners; the shared-corner certificate
-# does not show it at the default depth, so the verdict is undecided: exit 3.
-bzg_cli_test(validate_inconclusive 3 "mismatched_edge.bv: inconclusive: 2 patches, 1 problems" validate ${fx}/invalid/mismatched_edge.bv)
+# A contact at an irrational point has no exact rational witness: undecided, exit 3.
+bzg_cli_test(validate_inconclusive 3 "touching_irrational.bv: inconclusive: 2 patches, 1 problems" validate ${fx}/invalid/touching_irrational.bv)
+# Two different edges between the same corners (a lens) are legal input for validate.
+bzg_cli_test(validate_lens 0 "mismatched_edge.bv: valid: 2 patches, 0 problems" validate ${fx}/invalid/mismatched_edge.bv)
 bzg_cli_test(validate_zero_angle 1 "degenerate (invalid)" validate ${fx}/invalid/zero_angle.bv)
 bzg_cli_test(validate_json 1 "\"check\": \"irregular\"" validate --json ${fx}/invalid/collapsed_edge.bv)
 bzg_cli_test(validate_unreadable 2 "nan.bv:3:" validate ${fx}/malformed/nan.bv)

@@ -107,6 +107,20 @@ TEST_CASE("a curved patch touching another at one interior point: invalid, the e
       std::string::npos);
 }
 
+TEST_CASE("a touch at an irrational point has no exact witness: inconclusive, never valid") {
+  const Validation v = validate("invalid/touching_irrational.bv");
+  CHECK(v.verdict == Validity::Inconclusive);
+  CHECK(has_problem(v, InputCheck::Intersection, Validity::Inconclusive, {0, 1}));
+}
+
+TEST_CASE("a lens (two different edges between the same corners) validates") {
+  // The edges leave each shared corner almost together: only the exhaustive search for the
+  // corner certificate's plane, at the depth limit, finds it.
+  const Validation v = validate("invalid/mismatched_edge.bv");
+  CHECK(v.verdict == Validity::Valid);
+  CHECK(v.problems.empty());
+}
+
 TEST_CASE("curved patches crossing transversally are invalid") {
   CHECK(rc::check("a bumpy horizontal and a bumpy vertical triangle through it", [] {
     const int n = *rc::gen::inRange(2, 4);
