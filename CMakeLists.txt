@@ -98,6 +98,7 @@ add_library(bzg_reference STATIC
   reference/validate/approx_net.cpp
   reference/validate/common_point.cpp
   reference/validate/crossing_witness.cpp
+  reference/validate/edge_crossing.cpp
   reference/validate/pair_check.cpp
   reference/validate/degeneracy.cpp
   reference/validate/validate.cpp)

@@ -6,6 +6,7 @@
 
 #include "reference/validate/common_point.h"
 #include "reference/validate/crossing_witness.h"
+#include "reference/validate/edge_crossing.h"
 #include "reference/validate/flat_triangles.h"
 #include "reference/validate/separation.h"
 
@@ -64,6 +65,53 @@ bool touching_certified(const SubPatch& a, const SubPatch& b, const SharedBounda
           allowed(b.domain[static_cast<std::size_t>(j)], s, false))
         return shared_corner_certificate(a.net, i, b.net, j, search);
   return false;
+}
+
+// The point at parameter w along local edge e (from corner e to corner e + 1), and back.
+ParamPoint edge_point(int e, const Scalar& w) {
+  if (e == 0) return ParamPoint{w, 0};
+  if (e == 1) return ParamPoint{1 - w, w};
+  return ParamPoint{0, 1 - w};
+}
+
+double edge_parameter(int e, const ParamPoint& x) {
+  if (e == 0) return x.u.get_d();
+  if (e == 1) return x.v.get_d();
+  return 1 - x.v.get_d();
+}
+
+// Boundary edges that cross (edge_crossing.h), tried for the edge pairs the unresolved leaves
+// reach on both sides, a few starts per pair.
+std::optional<PairCheck> edges_crossing(
+    const BezierTriangle& p, const BezierTriangle& q, const SharedBoundary& s,
+    const std::vector<std::pair<ParamTriangle, ParamTriangle>>& leaves) {
+  constexpr int kStartsPerPair = 4;
+  std::map<std::pair<int, int>, int> tried;
+  for (const auto& [da, db] : leaves) {
+    const ParamPoint ca = map_to(da, ParamPoint{rational(1, 3), rational(1, 3)});
+    const ParamPoint cb = map_to(db, ParamPoint{rational(1, 3), rational(1, 3)});
+    for (int ea = 0; ea < 3; ++ea)
+      for (int eb = 0; eb < 3; ++eb) {
+        const auto reaches = [](const ParamTriangle& t, int e) {
+          return on_param_edge(t[0], e) || on_param_edge(t[1], e) || on_param_edge(t[2], e);
+        };
+        if (!reaches(da, ea) || !reaches(db, eb)) continue;
+        if (std::find(s.edges.begin(), s.edges.end(), std::pair{ea, eb}) != s.edges.end()) continue;
+        if (tried[{ea, eb}]++ >= kStartsPerPair) continue;
+        const auto w = prove_edge_crossing(edge_control_points(p, ea), edge_control_points(q, eb),
+                                           edge_parameter(ea, ca), edge_parameter(eb, cb));
+        if (!w) continue;
+        PairCheck out;
+        out.verdict = Validity::Invalid;
+        out.intersection = w->near;
+        out.bracketed = true;
+        out.crossing_params = std::pair{edge_point(ea, w->w1), edge_point(eb, w->w2)};
+        out.crossing_edges = std::pair{ea, eb};
+        out.unseparated = std::pair{da, db};
+        return out;
+      }
+  }
+  return std::nullopt;
 }
 
 // How far a piece's centroid is from the root's boundary: its least barycentric coordinate.
@@ -126,10 +174,12 @@ PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const Sha
       }
       continue;
     }
-    if (!shared.empty() && touching_certified(node.a, node.b, shared, NormalSearch::Quick)) continue;
+    if (!shared.empty() && touching_certified(node.a, node.b, shared, NormalSearch::Quick))
+      continue;
     if (node.depth >= options.max_depth || result.pieces >= options.max_pieces) {
       // The last chance before the limit: the exhaustive search for the certificate's normal.
-      if (!shared.empty() && touching_certified(node.a, node.b, shared, NormalSearch::Exhaustive)) continue;
+      if (!shared.empty() && touching_certified(node.a, node.b, shared, NormalSearch::Exhaustive))
+        continue;
       // Unresolved at the limit: keep it; crossing proofs are tried at the end.
       if (!result.unseparated) result.unseparated = std::pair{node.a.domain, node.b.domain};
       result.verdict = Validity::Inconclusive;
@@ -163,6 +213,10 @@ PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const Sha
     result.intersection = contact->point;
     result.crossing_params = std::pair{contact->a_point, contact->b_point};
     return result;
+  }
+  if (auto crossing = edges_crossing(p, q, shared, pieces)) {
+    crossing->pieces = result.pieces;
+    return *crossing;
   }
   for (std::size_t i = 0; i < leaves.size() && i < kCrossingAttempts; ++i) {
     const Node& leaf = leaves[i];

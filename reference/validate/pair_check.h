@@ -27,12 +27,15 @@ struct PairCheck {
   std::optional<std::pair<ParamTriangle, ParamTriangle>> unseparated;
   // Invalid: an exact common point of two flat pieces that share no corner (with
   // unseparated set to the two pieces); or (bracketed) a point near which two curved pieces
-  // provably cross (crossing_witness.h); or an exact contact point found at rational
-  // parameters (common_point.h). The last two come with the parameter points in P's and Q's
-  // domains.
+  // provably cross (crossing_witness.h, edge_crossing.h); or an exact contact point found at
+  // rational parameters (common_point.h). The last two come with the parameter points in P's and
+  // Q's domains.
   std::optional<Vec3> intersection;
   bool bracketed = false;
   std::optional<std::pair<ParamPoint, ParamPoint>> crossing_params;
+  // Set when the proven crossing is of two boundary edges lying in one plane
+  // (edge_crossing.h): P's local edge and Q's.
+  std::optional<std::pair<int, int>> crossing_edges;
   std::size_t pieces = 0;  // pairs of pieces examined
 };
 

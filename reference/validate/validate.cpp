@@ -171,7 +171,14 @@ Validation validate_patches(const std::vector<BezierTriangle>& patches, const Pa
         check_pair(patches[i], patches[j], s, PairCheckOptions{options.max_depth, 20000});
     if (c.verdict != Validity::Valid) {
       InputProblem prob{InputCheck::Intersection, c.verdict, {i, j}, ""};
-      if (c.intersection && c.bracketed)
+      if (c.intersection && c.bracketed && c.crossing_edges)
+        prob.location = "their edges " + std::to_string(c.crossing_edges->first) + " and " +
+                        std::to_string(c.crossing_edges->second) +
+                        " lie in one plane and cross near " + point_text(*c.intersection) +
+                        ": a common point is proven (Krawczyk test, exact) within 2^-24 of " +
+                        approx_param_text(c.crossing_params->first) + " on the first and " +
+                        approx_param_text(c.crossing_params->second) + " on the second";
+      else if (c.intersection && c.bracketed)
         prob.location = "the patches cross near " + point_text(*c.intersection) +
                         ": a common point is proven (Krawczyk test, exact) within 2^-24 of " +
                         approx_param_text(c.crossing_params->first) + " on the first and " +

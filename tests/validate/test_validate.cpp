@@ -151,9 +151,11 @@ TEST_CASE("the teapot: collapsed lid and bottom, handle and spout against the bo
   const Validation v = validate("teapot.bpt");
   CHECK(v.verdict == Validity::Invalid);
   std::set<std::size_t> irregular, touching_body;
+  std::size_t proven = 0;
   for (const InputProblem& p : v.problems) {
     if (p.check == InputCheck::Irregularity) irregular.insert(p.patches[0]);
     if (p.check == InputCheck::Intersection) {
+      if (p.verdict == Validity::Invalid) ++proven;
       // Triangles 8-23 are the body (records 4-11), 24-31 the handle, 32-39 the spout.
       CHECK(p.patches[0] >= 8);
       CHECK(p.patches[0] < 24);
@@ -168,6 +170,10 @@ TEST_CASE("the teapot: collapsed lid and bottom, handle and spout against the bo
   for (std::size_t t = 56; t < 64; ++t) collapsed.insert(t);
   CHECK(irregular == collapsed);
   CHECK(touching_body == std::set<std::size_t>{0, 1});  // both handle and spout
+  // Most contacts are proven: crossings of the surfaces, and of the seams on the symmetry plane
+  // y = 0 (body patch 19 and handle patch 30 meet only there).
+  CHECK(proven >= 24);
+  CHECK(has_problem(v, InputCheck::Intersection, Validity::Invalid, {19, 30}));
 }
 
 TEST_CASE("regular patch sets from the generators validate") {
