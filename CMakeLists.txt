@@ -109,7 +109,8 @@ add_executable(bzg
   reference/cli/bzg_main.cpp
   reference/cli/info_command.cpp
   reference/cli/curved_layer_command.cpp
-  reference/cli/validate_command.cpp)
+  reference/cli/validate_command.cpp
+  reference/cli/mesh_command.cpp)
 bzg_project_target(bzg)
 target_compile_definitions(bzg PRIVATE BZG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bzg PRIVATE bzg_reference CLI11::CLI11 nlohmann_json::nlohmann_json)

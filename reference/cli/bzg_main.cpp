@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The `bzg` command. Subcommands are added by later stages (validate, mesh, ...).
+// The `bzg` command: info, validate, mesh (so far its validation gate), curved-layer.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -8,6 +8,7 @@
 #include "certify/io/exit_code.h"
 #include "reference/cli/curved_layer_command.h"
 #include "reference/cli/info_command.h"
+#include "reference/cli/mesh_command.h"
 #include "reference/cli/validate_command.h"
 
 namespace {
@@ -35,20 +36,37 @@ int main(int argc, char** argv) {
 
   bzg::CurvedLayerOptions layer;
   CLI::App* layer_cmd = app.add_subcommand(
-      "curved-layer", "Face elements (both sides) of every strongly guardable patch, as PREFIX.msh");
+      "curved-layer",
+      "Face elements (both sides) of every strongly guardable patch, as PREFIX.msh");
   layer_cmd->add_option("INPUT", layer.input, "patch file (.bv, .bpt)")->required();
-  layer_cmd->add_option("-o,--output", layer.prefix, "output prefix: writes PREFIX.msh")->required();
+  layer_cmd->add_option("-o,--output", layer.prefix, "output prefix: writes PREFIX.msh")
+      ->required();
   layer_cmd->add_option("--mu", layer.mu, "tip height factor of Algorithm 2 (exact, e.g. 1/10)")
       ->capture_default_str();
 
   bzg::ValidateOptions validate;
   CLI::App* validate_cmd = app.add_subcommand(
-      "validate", "Check the input conditions of Sec. 3.2: no irregularity, intersection, degeneracy");
+      "validate",
+      "Check the input conditions of Sec. 3.2: no irregularity, intersection, degeneracy");
   validate_cmd->add_option("INPUT", validate.input, "patch file (.bv, .bpt)")->required();
   validate_cmd->add_flag("--json", validate.json, "print a JSON report instead of text");
   validate_cmd->add_option("--max-depth", validate.max_depth, "subdivision levels per check")
       ->check(CLI::Range(0, 16))
       ->capture_default_str();
+
+  bzg::MeshOptions mesh;
+  CLI::App* mesh_cmd = app.add_subcommand("mesh",
+                                          "Algorithm 1: validate the input (Sec. 3.2), then mesh; "
+                                          "the mesher itself is not in this version");
+  mesh_cmd->add_option("INPUT", mesh.input, "patch file (.bv, .bpt)")->required();
+  mesh_cmd->add_option("-o,--output", mesh.prefix, "output prefix")->required();
+  mesh_cmd->add_flag(
+      "--skip-validation", mesh.skip_validation,
+      "do not check Sec. 3.2 first (experts: on invalid input the algorithm runs until a limit)");
+  mesh_cmd->add_option("--max-depth", mesh.max_depth, "validation subdivision levels")
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
+  mesh_cmd->add_flag("-q,--quiet", mesh.quiet, "no progress on stderr");
 
   const auto is_command = [&](const std::string& name) {
     for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
@@ -56,7 +74,8 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
-    std::cerr << "bzg: unknown command '" << argv[1] << "' (commands: info, validate, curved-layer; see bzg --help)\n";
+    std::cerr << "bzg: unknown command '" << argv[1]
+              << "' (commands: info, validate, mesh, curved-layer; see bzg --help)\n";
     return bzg::to_int(bzg::ExitCode::Usage);
   }
   try {
@@ -66,8 +85,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (info_cmd->parsed()) return bzg::to_int(bzg::run_info(info, std::cout, std::cerr));
-    if (validate_cmd->parsed()) return bzg::to_int(bzg::run_validate(validate, std::cout, std::cerr));
+    if (validate_cmd->parsed())
+      return bzg::to_int(bzg::run_validate(validate, std::cout, std::cerr));
     if (layer_cmd->parsed()) return bzg::to_int(bzg::run_curved_layer(layer, std::cout, std::cerr));
+    if (mesh_cmd->parsed()) return bzg::to_int(bzg::run_mesh(mesh, std::cout, std::cerr));
   } catch (const std::bad_alloc&) {
     std::cerr << "bzg: out of memory\n";
     return bzg::to_int(bzg::ExitCode::LimitReached);

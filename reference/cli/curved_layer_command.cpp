@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "certify/io/exact_number.h"
-#include "reference/cli/cli_input.h"
 #include "certify/io/msh_writer.h"
+#include "reference/cli/cli_input.h"
 #include "reference/elements/face_element.h"
 #include "reference/elements/lagrange_nodes.h"
 #include "reference/guard/guardability.h"

@@ -6,8 +6,8 @@
 #include <ostream>
 #include <set>
 
-#include "reference/cli/cli_input.h"
 #include "certify/io/patch_file.h"
+#include "reference/cli/cli_input.h"
 #include "reference/patches/input_patches.h"
 #include "reference/patches/patch_mesh.h"
 
@@ -38,35 +38,38 @@ std::string kinds_of(const PatchFile& file) {
   return s;
 }
 
-nlohmann::ordered_json vec_json(const Vec3& v) { return {v.x.get_d(), v.y.get_d(), v.z.get_d()}; }
-nlohmann::ordered_json vec_exact(const Vec3& v) { return {v.x.get_str(), v.y.get_str(), v.z.get_str()}; }
+nlohmann::ordered_json vec_json(const Vec3& v) {
+  return {v.x.get_d(), v.y.get_d(), v.z.get_d()};
+}
+nlohmann::ordered_json vec_exact(const Vec3& v) {
+  return {v.x.get_str(), v.y.get_str(), v.z.get_str()};
+}
 
 void print_json(std::ostream& out, const PatchFile& file, const InputPatches& in,
                 const PatchMesh& mesh, const BoundingBox& box) {
   const EdgeCounts c = count_edges(mesh);
   nlohmann::ordered_json groups = nlohmann::ordered_json::array();
   for (const PatchGroup& g : file.groups) groups.push_back({{"id", g.id}, {"name", g.name}});
-  const nlohmann::ordered_json j = {
-      {"input", file.path},
-      {"records", file.records.size()},
-      {"patches", in.patches.size()},
-      {"degree", in.degree},
-      {"vertices", mesh.vertices.size()},
-      {"edges",
-       {{"total", mesh.edges.size()},
-        {"boundary", c.boundary},
-        {"manifold", c.manifold},
-        {"non_manifold", c.non_manifold},
-        {"lens_pairs", lens_edges(mesh).size()}}},
-      {"euler_characteristic", euler_characteristic(mesh)},
-      {"closed", is_closed(mesh)},
-      {"bounding_box",
-       {{"of", "control points"},
-        {"min", vec_json(box.min)},
-        {"max", vec_json(box.max)},
-        {"min_exact", vec_exact(box.min)},
-        {"max_exact", vec_exact(box.max)}}},
-      {"groups", groups}};
+  const nlohmann::ordered_json j = {{"input", file.path},
+                                    {"records", file.records.size()},
+                                    {"patches", in.patches.size()},
+                                    {"degree", in.degree},
+                                    {"vertices", mesh.vertices.size()},
+                                    {"edges",
+                                     {{"total", mesh.edges.size()},
+                                      {"boundary", c.boundary},
+                                      {"manifold", c.manifold},
+                                      {"non_manifold", c.non_manifold},
+                                      {"lens_pairs", lens_edges(mesh).size()}}},
+                                    {"euler_characteristic", euler_characteristic(mesh)},
+                                    {"closed", is_closed(mesh)},
+                                    {"bounding_box",
+                                     {{"of", "control points"},
+                                      {"min", vec_json(box.min)},
+                                      {"max", vec_json(box.max)},
+                                      {"min_exact", vec_exact(box.min)},
+                                      {"max_exact", vec_exact(box.max)}}},
+                                    {"groups", groups}};
   out << j.dump(2) << '\n';
 }
 
@@ -75,13 +78,14 @@ void print_text(std::ostream& out, const PatchFile& file, const InputPatches& in
   const EdgeCounts c = count_edges(mesh);
   out << "input                 " << file.path << '\n'
       << "records               " << file.records.size() << " (kinds " << kinds_of(file) << ")\n"
-      << "patches               " << in.patches.size() << " Bezier triangles of degree " << in.degree
-      << '\n'
+      << "patches               " << in.patches.size() << " Bezier triangles of degree "
+      << in.degree << '\n'
       << "vertices              " << mesh.vertices.size() << '\n'
       << "edges                 " << mesh.edges.size() << ": " << c.boundary << " boundary, "
       << c.manifold << " manifold, " << c.non_manifold << " non-manifold";
   if (const auto lenses = lens_edges(mesh).size(); lenses > 0)
-    out << ", " << lenses << " lens pair" << (lenses == 1 ? "" : "s") << " (two edges, same corners)";
+    out << ", " << lenses << " lens pair" << (lenses == 1 ? "" : "s")
+        << " (two edges, same corners)";
   out << '\n'
 
       << "euler characteristic  " << euler_characteristic(mesh) << '\n'
@@ -102,11 +106,13 @@ ExitCode run_info(const InfoOptions& options, std::ostream& out, std::ostream& e
   const InputPatches in = input_patches(file);
   PatchMesh mesh;
   try {
-    mesh = build_patch_mesh(patch_nets(in), options.allow_lenses ? LensPolicy::AllowLenses : LensPolicy::Reject);
+    mesh = build_patch_mesh(patch_nets(in),
+                            options.allow_lenses ? LensPolicy::AllowLenses : LensPolicy::Reject);
   } catch (const AdjacencyError& e) {
     err << "bzg info: " << file.path << ": " << describe_patch(file, in, e.first_patch()) << " and "
         << describe_patch(file, in, e.second_patch())
-        << " share the corners of an edge but not its inner control points (a crack; if they are two "
+        << " share the corners of an edge but not its inner control points (a crack; if they are "
+           "two "
            "different curves between the same corners, pass --allow-lens)\n";
     return ExitCode::CheckFailed;
   }

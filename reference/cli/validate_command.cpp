@@ -32,27 +32,46 @@ ExitCode run_validate(const ValidateOptions& options, std::ostream& out, std::os
   if (options.json) {
     nlohmann::ordered_json problems = nlohmann::ordered_json::array();
     for (const InputProblem& p : v.problems)
-      problems.push_back({{"check", to_string(p.check)}, {"verdict", to_string(p.verdict)},
-                          {"patches", p.patches}, {"description", patches_text(file, in, p)},
+      problems.push_back({{"check", to_string(p.check)},
+                          {"verdict", to_string(p.verdict)},
+                          {"patches", p.patches},
+                          {"description", patches_text(file, in, p)},
                           {"location", p.location}});
-    out << nlohmann::ordered_json{{"input", file.path}, {"patches", nets.size()}, {"verdict", to_string(v.verdict)},
-                                  {"pairs_checked", v.pairs_checked}, {"pairs_skipped", v.pairs_skipped},
+    out << nlohmann::ordered_json{{"input", file.path},
+                                  {"patches", nets.size()},
+                                  {"verdict", to_string(v.verdict)},
+                                  {"pairs_checked", v.pairs_checked},
+                                  {"pairs_skipped", v.pairs_skipped},
                                   {"problems", problems}}
                .dump(2)
         << '\n';
   } else {
-    for (const InputProblem& p : v.problems)
-      out << file.path << ": " << to_string(p.check) << " (" << to_string(p.verdict) << "): "
-          << patches_text(file, in, p) << ": " << p.location << '\n';
-    out << file.path << ": " << to_string(v.verdict) << ": " << nets.size() << " patches, "
-        << v.problems.size() << " problems, " << v.pairs_checked << " pairs checked for intersections";
-    if (v.pairs_skipped > 0) out << ", " << v.pairs_skipped << " pairs with an irregular patch not checked";
-    out << '\n';
+    write_validation_text(file, in, v, out);
   }
-  switch (v.verdict) {
-    case Validity::Valid: return ExitCode::Success;
-    case Validity::Invalid: return ExitCode::CheckFailed;
-    case Validity::Inconclusive: return ExitCode::LimitReached;
+  return exit_code(v.verdict);
+}
+
+void write_validation_text(const PatchFile& file, const InputPatches& in, const Validation& v,
+                           std::ostream& out) {
+  for (const InputProblem& p : v.problems)
+    out << file.path << ": " << to_string(p.check) << " (" << to_string(p.verdict)
+        << "): " << patches_text(file, in, p) << ": " << p.location << '\n';
+  out << file.path << ": " << to_string(v.verdict) << ": " << in.patches.size() << " patches, "
+      << v.problems.size() << " problems, " << v.pairs_checked
+      << " pairs checked for intersections";
+  if (v.pairs_skipped > 0)
+    out << ", " << v.pairs_skipped << " pairs with an irregular patch not checked";
+  out << '\n';
+}
+
+ExitCode exit_code(Validity v) {
+  switch (v) {
+    case Validity::Valid:
+      return ExitCode::Success;
+    case Validity::Invalid:
+      return ExitCode::CheckFailed;
+    case Validity::Inconclusive:
+      return ExitCode::LimitReached;
   }
   return ExitCode::LimitReached;
 }

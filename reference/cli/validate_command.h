@@ -8,6 +8,9 @@
 #include <string>
 
 #include "certify/io/exit_code.h"
+#include "certify/io/patch_file.h"
+#include "reference/patches/input_patches.h"
+#include "reference/validate/validate.h"
 
 namespace bzg {
 
@@ -18,5 +21,12 @@ struct ValidateOptions {
 };
 
 ExitCode run_validate(const ValidateOptions& options, std::ostream& out, std::ostream& err);
+
+// The text report: one line per problem, then the summary line. Shared with `bzg mesh`.
+void write_validation_text(const PatchFile& file, const InputPatches& in, const Validation& v,
+                           std::ostream& out);
+
+// The exit code of a verdict: 0 valid, 1 invalid, 3 inconclusive.
+ExitCode exit_code(Validity v);
 
 }  // namespace bzg

@@ -58,6 +58,30 @@ bzg_cli_test(validate_json 1 "\"check\": \"irregular\"" validate --json ${fx}/in
 bzg_cli_test(validate_unreadable 2 "nan.bv:3:" validate ${fx}/malformed/nan.bv)
 bzg_cli_test(validate_bad_depth 2 "--max-depth" validate --max-depth 99 ${fx}/cubic_triangle.bv)
 
+# mesh: the validation gate of Algorithm 1 (the mesher itself is a later stage).
+set(mesh_prefix ${CMAKE_CURRENT_BINARY_DIR}/mesh)
+bzg_cli_test(mesh_invalid 1 "crossing.bv: intersection (invalid): patch 0" mesh --quiet ${fx}/invalid/crossing.bv -o ${mesh_prefix}_invalid)
+bzg_cli_test(mesh_inconclusive 3 "touching_irrational.bv: inconclusive: 2 patches" mesh --quiet ${fx}/invalid/touching_irrational.bv -o ${mesh_prefix}_inconclusive)
+bzg_cli_test(mesh_valid 2 "the volume mesher (Algorithm 1, Sec. 3.3) is not in this version, nothing written" mesh --quiet ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_valid)
+# Skipped validation prints no problems (stdout stays empty), even for an invalid input.
+bzg_cli_test(mesh_skip_validation 2 "crossing.bv: validation skipped" mesh --quiet --skip-validation ${fx}/invalid/crossing.bv -o ${mesh_prefix}_skip)
+bzg_cli_test(mesh_missing 2 "no_such.bv: cannot open" mesh ${fx}/no_such.bv -o ${mesh_prefix}_missing)
+bzg_cli_test(mesh_no_output 2 "--output" mesh ${fx}/octahedron_quadratic.bv)
+bzg_cli_test(mesh_bad_depth 2 "--max-depth" mesh --max-depth 99 ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_depth)
+# The problems are the report on stdout; the verdict is one line on stderr.
+add_test(NAME cli:mesh_invalid_stops
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_stderr_line.sh 1
+                 "crossing.bv violates the input conditions of Sec. 3.2 (1 problems above)"
+                 $<TARGET_FILE:bzg> mesh --quiet ${fx}/invalid/crossing.bv -o ${mesh_prefix}_invalid)
+set(nothing ${CMAKE_CURRENT_SOURCE_DIR}/expect_nothing_written.sh)
+add_test(NAME cli:mesh_invalid_writes_nothing
+         COMMAND ${nothing} 1 $<TARGET_FILE:bzg> mesh --quiet ${fx}/invalid/crossing.bv -o ${mesh_prefix}_nothing_invalid)
+add_test(NAME cli:mesh_valid_writes_nothing
+         COMMAND ${nothing} 2 $<TARGET_FILE:bzg> mesh --quiet ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_nothing_valid)
+# Progress goes to stderr unless --quiet.
+add_test(NAME cli:mesh_progress
+         COMMAND sh -c "$<TARGET_FILE:bzg> mesh ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_progress 2>&1 >/dev/null | grep -q 'bzg mesh: validating 8 patches'")
+
 # Usage errors: exit 2.
 bzg_cli_test(no_subcommand 2 "subcommand" )
 bzg_cli_test(unknown_subcommand 2 "frobnicate" frobnicate)
