@@ -19,6 +19,30 @@ std::string patches_text(const PatchFile& file, const InputPatches& in, const In
   return s;
 }
 
+// Exact numbers as strings ("1/3"), as in the exact mesh format.
+nlohmann::ordered_json param_json(const ParamPoint& x) {
+  return nlohmann::ordered_json::array({x.u.get_str(), x.v.get_str()});
+}
+
+nlohmann::ordered_json witness_json(const ProblemWitness& w) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  if (w.point) {
+    out["point"] = {w.point->x.get_str(), w.point->y.get_str(), w.point->z.get_str()};
+    out["exact"] = w.exact;
+  }
+  if (!w.parameters.empty()) {
+    out["parameters"] = nlohmann::ordered_json::array();
+    for (const ParamPoint& x : w.parameters) out["parameters"].push_back(param_json(x));
+  }
+  if (!w.pieces.empty()) {
+    out["pieces"] = nlohmann::ordered_json::array();
+    for (const ParamTriangle& t : w.pieces)
+      out["pieces"].push_back(
+          nlohmann::ordered_json::array({param_json(t[0]), param_json(t[1]), param_json(t[2])}));
+  }
+  return out;
+}
+
 }  // namespace
 
 ExitCode run_validate(const ValidateOptions& options, std::ostream& out, std::ostream& err) {
@@ -36,7 +60,8 @@ ExitCode run_validate(const ValidateOptions& options, std::ostream& out, std::os
                           {"verdict", to_string(p.verdict)},
                           {"patches", p.patches},
                           {"description", patches_text(file, in, p)},
-                          {"location", p.location}});
+                          {"location", p.location},
+                          {"witness", witness_json(p.witness)}});
     out << nlohmann::ordered_json{{"input", file.path},
                                   {"patches", nets.size()},
                                   {"verdict", to_string(v.verdict)},

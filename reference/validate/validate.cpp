@@ -92,7 +92,12 @@ std::optional<InputProblem> regularity_problem(const BezierTriangle& t, std::siz
                                                int depth) {
   const PatchRegularity r = check_patch_regularity(t, depth);
   if (r.verdict == Validity::Valid) return std::nullopt;
-  InputProblem p{InputCheck::Irregularity, r.verdict, {index}, ""};
+  InputProblem p{InputCheck::Irregularity, r.verdict, {index}, "", {}};
+  if (r.zero_at) {
+    p.witness.point = evaluate(t, *r.zero_at);
+    p.witness.exact = true;
+    p.witness.parameters = {*r.zero_at};
+  }
   if (r.zero_at)
     p.location =
         "N = 0 at " + param_text(*r.zero_at) + ", the point " + point_text(evaluate(t, *r.zero_at));
@@ -104,13 +109,53 @@ std::optional<InputProblem> regularity_problem(const BezierTriangle& t, std::siz
   return p;
 }
 
+// The problem report of a pair that is not Valid: the witness check_pair found.
+InputProblem intersection_problem(const PairCheck& c, const BezierTriangle& p, std::size_t i,
+                                  std::size_t j, int depth) {
+  InputProblem prob{InputCheck::Intersection, c.verdict, {i, j}, "", {}};
+  ProblemWitness& w = prob.witness;
+  w.point = c.intersection;
+  w.exact = c.intersection && !c.bracketed;
+  if (c.crossing_params) w.parameters = {c.crossing_params->first, c.crossing_params->second};
+  if (c.verdict == Validity::Inconclusive) w.pieces = {c.unseparated->first, c.unseparated->second};
+  const auto proven_near = [&] {
+    return ": a common point is proven (Krawczyk test, exact) within 2^-24 of " +
+           approx_param_text(c.crossing_params->first) + " on the first and " +
+           approx_param_text(c.crossing_params->second) + " on the second";
+  };
+  if (c.intersection && c.bracketed && c.crossing_edges) {
+    prob.location = "their edges " + std::to_string(c.crossing_edges->first) + " and " +
+                    std::to_string(c.crossing_edges->second) + " lie in one plane and cross near " +
+                    point_text(*c.intersection) + proven_near();
+  } else if (c.intersection && c.bracketed) {
+    prob.location = "the patches cross near " + point_text(*c.intersection) + proven_near();
+  } else if (c.intersection && c.crossing_params) {
+    prob.location = "the patches meet at " + point_text(*c.intersection) + " (exactly " +
+                    exact_text(*c.intersection) + ", at " + param_text(c.crossing_params->first) +
+                    " on the first and " + param_text(c.crossing_params->second) +
+                    " on the second)";
+  } else if (c.intersection) {
+    prob.location = "the patches intersect at " + point_text(*c.intersection) + " (exactly " +
+                    exact_text(*c.intersection) + "), inside the sub-patches over " +
+                    triangle_text(c.unseparated->first) + " and " +
+                    triangle_text(c.unseparated->second);
+  } else {
+    const ParamPoint centre =
+        map_to(c.unseparated->first, ParamPoint{rational(1, 3), rational(1, 3)});
+    prob.location = "sub-patches over " + triangle_text(c.unseparated->first) + " and " +
+                    triangle_text(c.unseparated->second) + " could not be separated at depth " +
+                    std::to_string(depth) + ", near " + point_text(evaluate(p, centre));
+  }
+  return prob;
+}
+
 void check_degeneracy(const BezierTriangle& p, const BezierTriangle& q, std::size_t i,
                       std::size_t j, const SharedBoundary& s, int depth,
                       std::vector<InputProblem>& out) {
   for (const auto& [ep, eq] : s.edges) {
     const EdgeDegeneracy d = check_edge_degeneracy(p, ep, q, eq, depth);
     if (d.verdict == Validity::Valid) continue;
-    InputProblem prob{InputCheck::Degeneracy, d.verdict, {i, j}, ""};
+    InputProblem prob{InputCheck::Degeneracy, d.verdict, {i, j}, "", {}};
     if (d.at) {
       prob.location =
           "normals opposite (zero angle) on their shared edge at t = " + d.at->get_str() +
@@ -125,12 +170,19 @@ void check_degeneracy(const BezierTriangle& p, const BezierTriangle& q, std::siz
     bool on_shared_edge = false;  // already covered by the edge check
     for (const auto& [ep, eq] : s.edges)
       on_shared_edge = on_shared_edge || cp == ep || cp == (ep + 1) % 3;
-    if (!on_shared_edge && opposite_normals_at_corner(p, cp, q, cq))
-      out.push_back(InputProblem{InputCheck::Degeneracy,
-                                 Validity::Invalid,
-                                 {i, j},
-                                 "normals opposite (zero angle) at their shared corner " +
-                                     point_text(p.corners()[static_cast<std::size_t>(cp)])});
+    if (!on_shared_edge && opposite_normals_at_corner(p, cp, q, cq)) {
+      const Vec3& corner = p.corners()[static_cast<std::size_t>(cp)];
+      const ParamTriangle unit = unit_param_triangle();
+      out.push_back(InputProblem{
+          InputCheck::Degeneracy,
+          Validity::Invalid,
+          {i, j},
+          "normals opposite (zero angle) at their shared corner " + point_text(corner),
+          ProblemWitness{corner,
+                         true,
+                         {unit[static_cast<std::size_t>(cp)], unit[static_cast<std::size_t>(cq)]},
+                         {}}});
+    }
   }
 }
 
@@ -169,39 +221,8 @@ Validation validate_patches(const std::vector<BezierTriangle>& patches, const Pa
     const SharedBoundary s = shared_boundary(mesh, i, j);
     const PairCheck c =
         check_pair(patches[i], patches[j], s, PairCheckOptions{options.max_depth, 20000});
-    if (c.verdict != Validity::Valid) {
-      InputProblem prob{InputCheck::Intersection, c.verdict, {i, j}, ""};
-      if (c.intersection && c.bracketed && c.crossing_edges)
-        prob.location = "their edges " + std::to_string(c.crossing_edges->first) + " and " +
-                        std::to_string(c.crossing_edges->second) +
-                        " lie in one plane and cross near " + point_text(*c.intersection) +
-                        ": a common point is proven (Krawczyk test, exact) within 2^-24 of " +
-                        approx_param_text(c.crossing_params->first) + " on the first and " +
-                        approx_param_text(c.crossing_params->second) + " on the second";
-      else if (c.intersection && c.bracketed)
-        prob.location = "the patches cross near " + point_text(*c.intersection) +
-                        ": a common point is proven (Krawczyk test, exact) within 2^-24 of " +
-                        approx_param_text(c.crossing_params->first) + " on the first and " +
-                        approx_param_text(c.crossing_params->second) + " on the second";
-      else if (c.intersection && c.crossing_params)
-        prob.location = "the patches meet at " + point_text(*c.intersection) + " (exactly " +
-                        exact_text(*c.intersection) + ", at " +
-                        param_text(c.crossing_params->first) + " on the first and " +
-                        param_text(c.crossing_params->second) + " on the second)";
-      else if (c.intersection)
-        prob.location = "the patches intersect at " + point_text(*c.intersection) + " (exactly " +
-                        exact_text(*c.intersection) + "), inside the sub-patches over " +
-                        triangle_text(c.unseparated->first) + " and " +
-                        triangle_text(c.unseparated->second);
-      else
-        prob.location =
-            "sub-patches over " + triangle_text(c.unseparated->first) + " and " +
-            triangle_text(c.unseparated->second) + " could not be separated at depth " +
-            std::to_string(options.max_depth) + ", near " +
-            point_text(evaluate(patches[i], map_to(c.unseparated->first,
-                                                   ParamPoint{rational(1, 3), rational(1, 3)})));
-      out.problems.push_back(prob);
-    }
+    if (c.verdict != Validity::Valid)
+      out.problems.push_back(intersection_problem(c, patches[i], i, j, options.max_depth));
     check_degeneracy(patches[i], patches[j], i, j, s, options.max_depth, out.problems);
   }
   for (const InputProblem& p : out.problems) {

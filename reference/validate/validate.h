@@ -16,11 +16,21 @@ namespace bzg {
 enum class InputCheck { Irregularity, Intersection, Degeneracy };
 const char* to_string(InputCheck c);
 
+// The witness of a problem, for reports a program reads (the location text says the same).
+struct ProblemWitness {
+  std::optional<Vec3> point;           // where, in space
+  bool exact = false;                  // point is exact; else a proven zero is within 2^-24
+                                       // (in parameters) of the parameters below
+  std::vector<ParamPoint> parameters;  // one per patch of the problem, in its domain
+  std::vector<ParamTriangle> pieces;   // Inconclusive: the unresolved sub-patch domains
+};
+
 struct InputProblem {
   InputCheck check = InputCheck::Irregularity;
   Validity verdict = Validity::Invalid;  // Invalid or Inconclusive
   std::vector<std::size_t> patches;      // one (irregularity) or two
   std::string location;                  // where, in parameters and space
+  ProblemWitness witness;
 };
 
 struct ValidationOptions {

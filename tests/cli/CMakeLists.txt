@@ -55,6 +55,7 @@ bzg_cli_test(validate_inconclusive 3 "touching_irrational.bv: inconclusive: 2 pa
 bzg_cli_test(validate_lens 0 "mismatched_edge.bv: valid: 2 patches, 0 problems" validate ${fx}/invalid/mismatched_edge.bv)
 bzg_cli_test(validate_zero_angle 1 "degenerate (invalid)" validate ${fx}/invalid/zero_angle.bv)
 bzg_cli_test(validate_json 1 "\"check\": \"irregular\"" validate --json ${fx}/invalid/collapsed_edge.bv)
+bzg_cli_test(validate_json_witness 1 "\"exact\": true" validate --json ${fx}/invalid/touching_point.bv)
 bzg_cli_test(validate_unreadable 2 "nan.bv:3:" validate ${fx}/malformed/nan.bv)
 bzg_cli_test(validate_bad_depth 2 "--max-depth" validate --max-depth 99 ${fx}/cubic_triangle.bv)
 

@@ -110,7 +110,27 @@ TEST_CASE("a curved patch touching another at one interior point: invalid, the e
 TEST_CASE("a touch at an irrational point has no exact witness: inconclusive, never valid") {
   const Validation v = validate("invalid/touching_irrational.bv");
   CHECK(v.verdict == Validity::Inconclusive);
-  CHECK(has_problem(v, InputCheck::Intersection, Validity::Inconclusive, {0, 1}));
+  REQUIRE(has_problem(v, InputCheck::Intersection, Validity::Inconclusive, {0, 1}));
+  // The witness is the pair of unresolved pieces, near the contact (sqrt 2, 1/2, 0), which is
+  // at (u, v) = (sqrt 2 / 3, 1/6) on the flat triangle.
+  const ProblemWitness& w = v.problems.front().witness;
+  CHECK_FALSE(w.point.has_value());
+  REQUIRE(w.pieces.size() == 2);
+  const ParamPoint c = map_to(w.pieces[0], ParamPoint{rational(1, 3), rational(1, 3)});
+  CHECK(abs(c.u - rational(4714, 10000)) < rational(1, 16));
+  CHECK(abs(c.v - rational(1, 6)) < rational(1, 16));
+}
+
+TEST_CASE("the witness of a contact: the exact point and both parameter points") {
+  const Validation v = validate("invalid/touching_point.bv");
+  REQUIRE(v.problems.size() == 1);
+  const ProblemWitness& w = v.problems.front().witness;
+  REQUIRE(w.point.has_value());
+  CHECK(w.exact);
+  CHECK(*w.point == Vec3(rational(1, 2), rational(1, 2), 0));
+  CHECK(w.parameters == std::vector<ParamPoint>{{rational(1, 4), rational(1, 4)},
+                                                {rational(1, 3), rational(1, 3)}});
+  CHECK(w.pieces.empty());
 }
 
 TEST_CASE("a lens (two different edges between the same corners) validates") {
