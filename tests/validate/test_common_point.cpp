@@ -52,7 +52,8 @@ TEST_CASE("two patches touching tangentially at one interior point: invalid, the
 TEST_CASE("two patches a small gap apart never get a contact witness") {
   CHECK(rc::check("q lifted by 1/64 more than the touching lift", [](const gen::TouchingPair& t) {
     BezierTriangle q = t.q;
-    const Vec3 up = t.q.points()[0] - t.p.points()[0];  // not the lift direction; any offset works
+    // q - p at a corner points along the lift (rotated z), where the lift is positive.
+    const Vec3 up = t.q.points()[0] - t.p.points()[0];
     for_each_triangle_index(q.degree(), [&](int i, int j) { q.at(i, j) += rational(1, 64) * up; });
     const PairCheck c = check(t.p, q);
     RC_ASSERT(!(c.verdict == Validity::Invalid && !c.bracketed));
