@@ -103,7 +103,7 @@ add_library(bzg_reference STATIC
   reference/validate/degeneracy.cpp
   reference/validate/validate.cpp)
 bzg_project_target(bzg_reference)
-target_link_libraries(bzg_reference PUBLIC bzg_core bzg_io)
+target_link_libraries(bzg_reference PUBLIC bzg_core bzg_io Threads::Threads)
 
 add_executable(bzg
   reference/cli/bzg_main.cpp

@@ -2,8 +2,10 @@
 // The `bzg` command: info, validate, mesh (so far its validation gate), curved-layer.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <new>
+#include <thread>
 
 #include "certify/io/exit_code.h"
 #include "reference/cli/curved_layer_command.h"
@@ -17,6 +19,10 @@ int parse_error(const CLI::App& app, const CLI::ParseError& e) {
   if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
   std::cerr << "bzg: " << e.what() << " (see bzg --help)\n";
   return bzg::to_int(bzg::ExitCode::Usage);
+}
+
+unsigned default_threads() {
+  return std::max(1u, std::thread::hardware_concurrency());
 }
 
 }  // namespace
@@ -53,6 +59,13 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("--max-depth", validate.max_depth, "subdivision levels per check")
       ->check(CLI::Range(0, 16))
       ->capture_default_str();
+  validate.threads = default_threads();
+  validate_cmd
+      ->add_option("--threads", validate.threads,
+                   "worker threads (the report does not depend on them)")
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
+  validate_cmd->add_flag("-q,--quiet", validate.quiet, "no progress on stderr");
 
   bzg::MeshOptions mesh;
   CLI::App* mesh_cmd = app.add_subcommand("mesh",
@@ -65,6 +78,10 @@ int main(int argc, char** argv) {
       "do not check Sec. 3.2 first (experts: on invalid input the algorithm runs until a limit)");
   mesh_cmd->add_option("--max-depth", mesh.max_depth, "validation subdivision levels")
       ->check(CLI::Range(0, 16))
+      ->capture_default_str();
+  mesh.threads = default_threads();
+  mesh_cmd->add_option("--threads", mesh.threads, "validation worker threads")
+      ->check(CLI::Range(1u, 256u))
       ->capture_default_str();
   mesh_cmd->add_flag("-q,--quiet", mesh.quiet, "no progress on stderr");
 

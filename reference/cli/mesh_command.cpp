@@ -18,9 +18,8 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
       err << "bzg mesh: validating " << in.patches.size()
           << " patches (Sec. 3.2: regular, non-intersecting, "
           << "non-degenerate) ..." << std::endl;
-    const std::vector<BezierTriangle> nets = patch_nets(in);
-    const Validation v = validate_patches(nets, build_patch_mesh(nets, LensPolicy::AllowLenses),
-                                          ValidationOptions{options.max_depth});
+    const Validation v =
+        validate_input(in, options.max_depth, options.threads, options.quiet, "mesh", err);
     if (v.verdict != Validity::Valid) {
       write_validation_text(file, in, v, out);
       if (v.verdict == Validity::Invalid)

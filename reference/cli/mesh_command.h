@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `bzg mesh INPUT -o PREFIX [--skip-validation] [--max-depth D] [--quiet]`: Algorithm 1
-// (Sec. 3.3) starts by checking the input conditions of Sec. 3.2, since on an invalid input
+// `bzg mesh INPUT -o PREFIX [--skip-validation] [--max-depth D] [--threads K] [--quiet]`: Algorithm
+// 1 (Sec. 3.3) starts by checking the input conditions of Sec. 3.2, since on an invalid input
 // (crossing patches, a collapsed edge) subdivision never resolves the overlap and the
 // algorithm would run until a limit. Invalid input: the problems on stdout (as `bzg
 // validate` prints them), one line on stderr, exit 1, nothing written; inconclusive: exit 3.
@@ -22,6 +22,7 @@ struct MeshOptions {
   std::string prefix;
   bool skip_validation = false;
   int max_depth = 6;  // validation subdivision levels
+  unsigned threads = 1;
   bool quiet = false;
 };
 

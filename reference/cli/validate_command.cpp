@@ -50,9 +50,8 @@ ExitCode run_validate(const ValidateOptions& options, std::ostream& out, std::os
   if (!input) return ExitCode::Usage;
   const PatchFile& file = *input;
   const InputPatches in = input_patches(file);
-  const std::vector<BezierTriangle> nets = patch_nets(in);
-  const PatchMesh mesh = build_patch_mesh(nets, LensPolicy::AllowLenses);
-  const Validation v = validate_patches(nets, mesh, ValidationOptions{options.max_depth});
+  const Validation v =
+      validate_input(in, options.max_depth, options.threads, options.quiet, "validate", err);
   if (options.json) {
     nlohmann::ordered_json problems = nlohmann::ordered_json::array();
     for (const InputProblem& p : v.problems)
@@ -63,7 +62,7 @@ ExitCode run_validate(const ValidateOptions& options, std::ostream& out, std::os
                           {"location", p.location},
                           {"witness", witness_json(p.witness)}});
     out << nlohmann::ordered_json{{"input", file.path},
-                                  {"patches", nets.size()},
+                                  {"patches", in.patches.size()},
                                   {"verdict", to_string(v.verdict)},
                                   {"pairs_checked", v.pairs_checked},
                                   {"pairs_skipped", v.pairs_skipped},
@@ -87,6 +86,17 @@ void write_validation_text(const PatchFile& file, const InputPatches& in, const 
   if (v.pairs_skipped > 0)
     out << ", " << v.pairs_skipped << " pairs with an irregular patch not checked";
   out << '\n';
+}
+
+Validation validate_input(const InputPatches& in, int max_depth, unsigned threads, bool quiet,
+                          const std::string& command, std::ostream& err) {
+  const std::vector<BezierTriangle> nets = patch_nets(in);
+  ValidationOptions options{max_depth, threads, nullptr};
+  if (!quiet)
+    options.progress = [&err, command](std::size_t done, std::size_t total) {
+      err << "bzg " << command << ": " << done << " of " << total << " pairs checked" << std::endl;
+    };
+  return validate_patches(nets, build_patch_mesh(nets, LensPolicy::AllowLenses), options);
 }
 
 ExitCode exit_code(Validity v) {

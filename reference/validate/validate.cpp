@@ -6,6 +6,7 @@
 
 #include "reference/validate/degeneracy.h"
 #include "reference/validate/pair_check.h"
+#include "reference/validate/parallel.h"
 
 namespace bzg {
 
@@ -203,28 +204,36 @@ const char* to_string(InputCheck c) {
 Validation validate_patches(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
                             const ValidationOptions& options) {
   Validation out;
-  std::vector<bool> irregular(patches.size(), false);
-  for (std::size_t i = 0; i < patches.size(); ++i) {
-    if (auto prob = regularity_problem(patches[i], i, options.max_depth)) {
-      irregular[i] = true;
-      out.problems.push_back(*prob);
-    }
-  }
+  std::vector<std::optional<InputProblem>> regularity(patches.size());
+  parallel_for(patches.size(), options.threads, nullptr, [&](std::size_t i) {
+    regularity[i] = regularity_problem(patches[i], i, options.max_depth);
+  });
+  for (const auto& prob : regularity)
+    if (prob) out.problems.push_back(*prob);
   std::vector<Box> boxes;
   for (const BezierTriangle& t : patches) boxes.push_back(box_of(t));
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (const auto& [i, j] : candidate_pairs(boxes)) {
-    if (irregular[i] || irregular[j]) {
+    // Near a zero of N no certificate holds, and the irregularity is already an error.
+    if (regularity[i] || regularity[j])
       ++out.pairs_skipped;
-      continue;
-    }
-    ++out.pairs_checked;
+    else
+      pairs.emplace_back(i, j);
+  }
+  out.pairs_checked = pairs.size();
+  // Each pair's problems in its own slot, merged in pair order: the report does not depend
+  // on the number of threads.
+  std::vector<std::vector<InputProblem>> found(pairs.size());
+  parallel_for(pairs.size(), options.threads, options.progress, [&](std::size_t k) {
+    const auto [i, j] = pairs[k];
     const SharedBoundary s = shared_boundary(mesh, i, j);
     const PairCheck c =
         check_pair(patches[i], patches[j], s, PairCheckOptions{options.max_depth, 20000});
     if (c.verdict != Validity::Valid)
-      out.problems.push_back(intersection_problem(c, patches[i], i, j, options.max_depth));
-    check_degeneracy(patches[i], patches[j], i, j, s, options.max_depth, out.problems);
-  }
+      found[k].push_back(intersection_problem(c, patches[i], i, j, options.max_depth));
+    check_degeneracy(patches[i], patches[j], i, j, s, options.max_depth, found[k]);
+  });
+  for (const auto& f : found) out.problems.insert(out.problems.end(), f.begin(), f.end());
   for (const InputProblem& p : out.problems) {
     if (p.verdict == Validity::Invalid) out.verdict = Validity::Invalid;
     if (p.verdict == Validity::Inconclusive && out.verdict == Validity::Valid)

@@ -3,6 +3,7 @@
 // degeneracy. Three-valued like the certifier: Valid, Invalid (with a witness), Inconclusive.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,7 +35,9 @@ struct InputProblem {
 };
 
 struct ValidationOptions {
-  int max_depth = 6;  // subdivision levels per check
+  int max_depth = 6;     // subdivision levels per check
+  unsigned threads = 1;  // pairs are checked in parallel; the result does not depend on it
+  std::function<void(std::size_t done, std::size_t total)> progress;  // pairs checked, if set
 };
 
 struct Validation {

@@ -42,8 +42,8 @@ bzg_cli_test(layer_missing 2 "no_such.bv: cannot open" curved-layer ${fx}/no_suc
 bzg_cli_test(layer_no_output 2 "--output" curved-layer ${fx}/octahedron_quadratic.bv)
 
 # validate: the input conditions of Sec. 3.2.
-bzg_cli_test(validate_octahedron 0 "octahedron_quadratic.bv: valid: 8 patches, 0 problems" validate ${fx}/octahedron_quadratic.bv)
-bzg_cli_test(validate_teapot_body 0 "valid: 16 patches, 0 problems" validate ${fx}/teapot_body.bpt)
+bzg_cli_test(validate_octahedron 0 "octahedron_quadratic.bv: valid: 8 patches, 0 problems" validate --quiet ${fx}/octahedron_quadratic.bv)
+bzg_cli_test(validate_teapot_body 0 "valid: 16 patches, 0 problems" validate --quiet ${fx}/teapot_body.bpt)
 bzg_cli_test(validate_teapot 1 "irregular (invalid): patch 40 (record 20 at line 342): N = 0 at (u, v) = (0, 0), the point (0, 0, 3.15)" validate ${fx}/teapot.bpt)
 bzg_cli_test(validate_teapot_handle 1 "intersection (invalid): patch 19 (record 9 at line 155) and patch 30 (record 15 at line 257): their edges 0 and 0 lie in one plane and cross near (-1.92646, 0, 0.612012)" validate ${fx}/teapot.bpt)
 bzg_cli_test(validate_collapsed 1 "collapsed_edge.bv: irregular (invalid): patch 0" validate ${fx}/invalid/collapsed_edge.bv)
@@ -52,12 +52,16 @@ bzg_cli_test(validate_touching 1 "touching_point.bv: intersection (invalid): pat
 # A contact at an irrational point has no exact rational witness: undecided, exit 3.
 bzg_cli_test(validate_inconclusive 3 "touching_irrational.bv: inconclusive: 2 patches, 1 problems" validate ${fx}/invalid/touching_irrational.bv)
 # Two different edges between the same corners (a lens) are legal input for validate.
-bzg_cli_test(validate_lens 0 "mismatched_edge.bv: valid: 2 patches, 0 problems" validate ${fx}/invalid/mismatched_edge.bv)
+bzg_cli_test(validate_lens 0 "mismatched_edge.bv: valid: 2 patches, 0 problems" validate --quiet ${fx}/invalid/mismatched_edge.bv)
 bzg_cli_test(validate_zero_angle 1 "degenerate (invalid)" validate ${fx}/invalid/zero_angle.bv)
 bzg_cli_test(validate_json 1 "\"check\": \"irregular\"" validate --json ${fx}/invalid/collapsed_edge.bv)
 bzg_cli_test(validate_json_witness 1 "\"exact\": true" validate --json ${fx}/invalid/touching_point.bv)
 bzg_cli_test(validate_unreadable 2 "nan.bv:3:" validate ${fx}/malformed/nan.bv)
 bzg_cli_test(validate_bad_depth 2 "--max-depth" validate --max-depth 99 ${fx}/cubic_triangle.bv)
+bzg_cli_test(validate_bad_threads 2 "--threads" validate --threads 0 ${fx}/cubic_triangle.bv)
+# Progress once a second on stderr (the teapot takes several), none with --quiet.
+add_test(NAME cli:validate_progress
+         COMMAND sh -c "$<TARGET_FILE:bzg> validate --threads 1 ${fx}/teapot.bpt 2>&1 >/dev/null | grep -q 'bzg validate: [0-9]* of 484 pairs checked'")
 
 # mesh: the validation gate of Algorithm 1 (the mesher itself is a later stage).
 set(mesh_prefix ${CMAKE_CURRENT_BINARY_DIR}/mesh)

@@ -8,6 +8,7 @@
 
 #include "certify/io/patch_file.h"
 #include "generators/guard_generators.h"
+#include "generators/validate_generators.h"
 #include "reference/core/subdivision.h"
 #include "reference/patches/input_patches.h"
 #include "reference/validate/crossing_witness.h"
@@ -28,7 +29,7 @@ std::vector<BezierTriangle> nets_of(const std::string& fixture) {
 
 Validation validate(const std::vector<BezierTriangle>& nets, int depth = 6) {
   return validate_patches(nets, build_patch_mesh(nets, LensPolicy::AllowLenses),
-                          ValidationOptions{depth});
+                          ValidationOptions{depth, 1, nullptr});
 }
 
 Validation validate(const std::string& fixture) {
@@ -221,5 +222,27 @@ TEST_CASE("disjoint pairs validate; the same pair moved into each other does not
     const ParamPoint third{rational(1, 3), rational(1, 3)};
     const BezierTriangle touching = moved(evaluate(p, third) - evaluate(q0, third));
     RC_ASSERT(validate({pn, touching}, 4).verdict == Validity::Invalid);
+  }));
+}
+
+TEST_CASE("the report does not depend on the number of threads") {
+  CHECK(rc::check("a touching pair and two random triangles, on 1 and on 4 threads", [] {
+    const gen::TouchingPair a = *gen::touching_pair();
+    const auto other = [] { return *gen::graph_triangle(1, 3, {rational(1, 8), rational(1, 2)}); };
+    std::vector<BezierTriangle> nets{a.p, a.q, other(), other()};
+    int n = 0;
+    for (const BezierTriangle& t : nets) n = std::max(n, t.degree());
+    for (BezierTriangle& t : nets) t = elevate_to(t, n);
+    const PatchMesh mesh = build_patch_mesh(nets, LensPolicy::AllowLenses);
+    const Validation one = validate_patches(nets, mesh, ValidationOptions{3, 1, nullptr});
+    const Validation four = validate_patches(nets, mesh, ValidationOptions{3, 4, nullptr});
+    RC_ASSERT(one.verdict == Validity::Invalid);  // the touching pair at least
+    RC_ASSERT(one.verdict == four.verdict);
+    RC_ASSERT(one.pairs_checked == four.pairs_checked);
+    RC_ASSERT(one.problems.size() == four.problems.size());
+    for (std::size_t k = 0; k < one.problems.size(); ++k) {
+      RC_ASSERT(one.problems[k].patches == four.problems[k].patches);
+      RC_ASSERT(one.problems[k].location == four.problems[k].location);
+    }
   }));
 }
