@@ -119,6 +119,10 @@ add_executable(bzg_bench_core tests/bench/bench_core.cpp)
 bzg_project_target(bzg_bench_core)
 target_link_libraries(bzg_bench_core PRIVATE bzg_reference nlohmann_json::nlohmann_json)
 target_compile_definitions(bzg_bench_core PRIVATE BZG_FIXTURES="${PROJECT_SOURCE_DIR}/fixtures")
+add_executable(bzg_bench_validate tests/bench/bench_validate.cpp)
+bzg_project_target(bzg_bench_validate)
+target_link_libraries(bzg_bench_validate PRIVATE bzg_reference nlohmann_json::nlohmann_json)
+target_compile_definitions(bzg_bench_validate PRIVATE BZG_FIXTURES="${PROJECT_SOURCE_DIR}/fixtures")
 
 # Installation: the certifier as a package other tools link (find_package(bzg), bzg::certify).
 include(GNUInstallDirs)
