@@ -108,9 +108,13 @@ using Residual = std::function<std::vector<double>(const std::vector<double>&)>;
 // its result is verified exactly.
 std::optional<std::vector<double>> gauss_newton(const Residual& f, std::vector<double> z) {
   constexpr int kIterations = 60;
+  constexpr int kPatience = 20;  // a zero-residual root converges fast from a nearby start
   constexpr double kStep = 1e-7;
   for (int it = 0; it < kIterations; ++it) {
     const std::vector<double> r = f(z);
+    double size_r = 0;
+    for (const double x : r) size_r = std::max(size_r, std::abs(x));
+    if (it >= kPatience && size_r > 1e-8) return std::nullopt;  // no exact contact near here
     std::vector<std::vector<double>> jac(r.size(), std::vector<double>(z.size()));
     for (std::size_t k = 0; k < z.size(); ++k) {
       std::vector<double> zp = z, zm = z;
