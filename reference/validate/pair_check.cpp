@@ -147,18 +147,27 @@ class SplitCache {
 
 }  // namespace
 
-PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const SharedBoundary& shared,
-                     const PairCheckOptions& options) {
-  struct Node {
-    SubPatch a, b;
-    int depth;
-  };
-  std::vector<Node> stack{Node{whole_patch(0, p), whole_patch(1, q), 0}};
-  PairCheck result;
-  SplitCache cache;
+namespace {
+
+struct Node {
+  SubPatch a, b;
+  int depth;
+};
+
+struct Subdivision {
+  PairCheck result;          // Valid, Invalid (two flat pieces meet), or Inconclusive
+  std::vector<Node> leaves;  // Inconclusive: the pairs left unresolved at the limit
+};
+
+// Lockstep 1:4 subdivision until every pair of pieces is separated, decided exactly (flat), or
+// certified to meet only in the shared boundary.
+Subdivision subdivide(const BezierTriangle& p, const BezierTriangle& q,
+                      const SharedBoundary& shared, const PairCheckOptions& options) {
   constexpr std::size_t kMaxLeaves = 256;
-  constexpr std::size_t kCrossingAttempts = 32;
-  std::vector<Node> leaves;  // unresolved pairs at the depth limit
+  std::vector<Node> stack{Node{whole_patch(0, p), whole_patch(1, q), 0}};
+  Subdivision out;
+  PairCheck& result = out.result;
+  SplitCache cache;
   while (!stack.empty()) {
     Node node = std::move(stack.back());
     stack.pop_back();
@@ -170,7 +179,8 @@ PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const Sha
         result.verdict = Validity::Invalid;
         result.intersection = x;
         result.unseparated = std::pair{node.a.domain, node.b.domain};
-        return result;
+        out.leaves.clear();
+        return out;
       }
       continue;
     }
@@ -180,11 +190,10 @@ PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const Sha
       // The last chance before the limit: the exhaustive search for the certificate's normal.
       if (!shared.empty() && touching_certified(node.a, node.b, shared, NormalSearch::Exhaustive))
         continue;
-      // Unresolved at the limit: keep it; crossing proofs are tried at the end.
       if (!result.unseparated) result.unseparated = std::pair{node.a.domain, node.b.domain};
       result.verdict = Validity::Inconclusive;
-      leaves.push_back(Node{node.a, node.b, node.depth});
-      if (leaves.size() >= kMaxLeaves || result.pieces >= options.max_pieces) break;
+      out.leaves.push_back(std::move(node));
+      if (out.leaves.size() >= kMaxLeaves || result.pieces >= options.max_pieces) break;
       continue;
     }
     const auto& as = cache.children(node.a);
@@ -192,17 +201,23 @@ PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const Sha
     for (const SubPatch& x : as)
       for (const SubPatch& y : bs) stack.push_back(Node{x, y, node.depth + 1});
   }
-  // Unresolved leaves deepest inside both patches go first: a crossing curve runs through
-  // many leaves, and the innermost are the likeliest to contain a provable crossing point.
-  if (result.verdict == Validity::Valid) return result;
+  return out;
+}
+
+// Witnesses for unresolved leaves, exact ones first: a contact at rational parameters (a
+// tangential touch, an edge or corner resting on the other patch: no crossing proof shows
+// those) unless on the shared boundary; boundary edges in one plane that cross; then the
+// Krawczyk proof of a surface crossing. Leaves deepest inside both patches go first: a
+// crossing curve runs through many leaves, and the innermost are the likeliest to contain a
+// provable crossing point.
+void prove_from_leaves(const BezierTriangle& p, const BezierTriangle& q,
+                       const SharedBoundary& shared, std::vector<Node> leaves, PairCheck& result) {
+  constexpr std::size_t kCrossingAttempts = 32;
   leaves.insert(leaves.begin(), Node{whole_patch(0, p), whole_patch(1, q), 0});  // tried first
   std::stable_sort(leaves.begin(), leaves.end(), [](const Node& x, const Node& y) {
     return std::min(interiority(x.a.domain), interiority(x.b.domain)) >
            std::min(interiority(y.a.domain), interiority(y.b.domain));
   });
-  // First a contact at rational parameters (a tangential touch, an edge or corner resting on
-  // the other patch: no crossing proof shows those), which is an exact witness unless it lies
-  // on the shared boundary; the search runs in doubles, so it is cheap.
   PiecePairs pieces;
   for (const Node& leaf : leaves) pieces.emplace_back(leaf.a.domain, leaf.b.domain);
   const auto contact = find_common_point(p, q, pieces, [&](const CommonPoint& c) {
@@ -212,11 +227,12 @@ PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const Sha
     result.verdict = Validity::Invalid;
     result.intersection = contact->point;
     result.crossing_params = std::pair{contact->a_point, contact->b_point};
-    return result;
+    return;
   }
   if (auto crossing = edges_crossing(p, q, shared, pieces)) {
     crossing->pieces = result.pieces;
-    return *crossing;
+    result = *crossing;
+    return;
   }
   for (std::size_t i = 0; i < leaves.size() && i < kCrossingAttempts; ++i) {
     const Node& leaf = leaves[i];
@@ -227,10 +243,19 @@ PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const Sha
       result.crossing_params =
           std::pair{map_to(leaf.a.domain, w->a_point), map_to(leaf.b.domain, w->b_point)};
       result.unseparated = std::pair{leaf.a.domain, leaf.b.domain};
-      return result;
+      return;
     }
   }
-  return result;
+}
+
+}  // namespace
+
+PairCheck check_pair(const BezierTriangle& p, const BezierTriangle& q, const SharedBoundary& shared,
+                     const PairCheckOptions& options) {
+  Subdivision s = subdivide(p, q, shared, options);
+  if (s.result.verdict == Validity::Inconclusive)
+    prove_from_leaves(p, q, shared, std::move(s.leaves), s.result);
+  return s.result;
 }
 
 }  // namespace bzg
