@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/validate/degeneracy.h"
 
+#include <array>
 #include <vector>
 
 #include "reference/guard/half_space.h"
@@ -65,6 +66,26 @@ EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const Bezi
 bool opposite_normals_at_corner(const BezierTriangle& p, int cp, const BezierTriangle& q, int cq) {
   return opposite(normal_net(p).corners()[static_cast<std::size_t>(cp)],
                   normal_net(q).corners()[static_cast<std::size_t>(cq)]);
+}
+
+namespace {
+
+// The directions in which the two local edges through corner c leave it: edge c runs from
+// the corner, edge c + 2 (mod 3) runs into it.
+std::array<std::pair<int, Vec3>, 2> corner_tangents(const BezierTriangle& t, int c) {
+  const auto out = edge_control_points(t, c);
+  const auto in = edge_control_points(t, (c + 2) % 3);
+  return {std::pair{c, out[1] - out[0]}, std::pair{(c + 2) % 3, in[in.size() - 2] - in.back()}};
+}
+
+}  // namespace
+
+std::optional<std::pair<int, int>> common_tangent_at_corner(const BezierTriangle& p, int cp,
+                                                            const BezierTriangle& q, int cq) {
+  for (const auto& [ep, tp] : corner_tangents(p, cp))
+    for (const auto& [eq, tq] : corner_tangents(q, cq))
+      if (tp != Vec3{} && cross(tp, tq) == Vec3{} && dot(tp, tq) > 0) return std::pair{ep, eq};
+  return std::nullopt;
 }
 
 }  // namespace bzg

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 
 #include "reference/core/bezier_triangle.h"
 #include "reference/validate/normal_net.h"
@@ -25,5 +26,12 @@ EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const Bezi
 
 // At a shared corner: the normals there, exactly.
 bool opposite_normals_at_corner(const BezierTriangle& p, int cp, const BezierTriangle& q, int cq);
+
+// At a shared corner: a local edge of P and one of Q that leave it in the same direction, if
+// any (exact). Not a degeneracy of Sec. 3.2 (the normals need not be opposite), but a
+// tangential contact that the shared-corner certificate cannot separate: a diagnosis for
+// Inconclusive reports.
+std::optional<std::pair<int, int>> common_tangent_at_corner(const BezierTriangle& p, int cp,
+                                                            const BezierTriangle& q, int cq);
 
 }  // namespace bzg

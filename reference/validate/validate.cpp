@@ -110,8 +110,34 @@ std::optional<InputProblem> regularity_problem(const BezierTriangle& t, std::siz
   return p;
 }
 
+// Why an unresolved piece pair at a shared corner may stay so: an edge of each leaves the
+// corner in the same direction (common_tangent_at_corner). Empty if not.
+std::string tangential_corner_hint(const BezierTriangle& p, const BezierTriangle& q,
+                                   const SharedBoundary& s,
+                                   const std::pair<ParamTriangle, ParamTriangle>& pieces) {
+  const ParamTriangle unit = unit_param_triangle();
+  const auto has = [](const ParamTriangle& t, const ParamPoint& x) {
+    return t[0] == x || t[1] == x || t[2] == x;
+  };
+  for (const auto& [cp, cq] : s.corners) {
+    // One piece at the corner suffices: the other may be its neighbour, the surfaces being
+    // tangentially close all along the common direction.
+    if (!has(pieces.first, unit[static_cast<std::size_t>(cp)]) &&
+        !has(pieces.second, unit[static_cast<std::size_t>(cq)]))
+      continue;
+    if (const auto edges = common_tangent_at_corner(p, cp, q, cq))
+      return "; at their shared corner " + point_text(p.corners()[static_cast<std::size_t>(cp)]) +
+             ", edge " + std::to_string(edges->first) + " of the first and edge " +
+             std::to_string(edges->second) +
+             " of the second leave in the same direction (a tangential contact no certificate here "
+             "separates)";
+  }
+  return "";
+}
+
 // The problem report of a pair that is not Valid: the witness check_pair found.
-InputProblem intersection_problem(const PairCheck& c, const BezierTriangle& p, std::size_t i,
+InputProblem intersection_problem(const PairCheck& c, const BezierTriangle& p,
+                                  const BezierTriangle& q, const SharedBoundary& s, std::size_t i,
                                   std::size_t j, int depth) {
   InputProblem prob{InputCheck::Intersection, c.verdict, {i, j}, "", {}};
   ProblemWitness& w = prob.witness;
@@ -145,7 +171,8 @@ InputProblem intersection_problem(const PairCheck& c, const BezierTriangle& p, s
         map_to(c.unseparated->first, ParamPoint{rational(1, 3), rational(1, 3)});
     prob.location = "sub-patches over " + triangle_text(c.unseparated->first) + " and " +
                     triangle_text(c.unseparated->second) + " could not be separated at depth " +
-                    std::to_string(depth) + ", near " + point_text(evaluate(p, centre));
+                    std::to_string(depth) + ", near " + point_text(evaluate(p, centre)) +
+                    tangential_corner_hint(p, q, s, *c.unseparated);
   }
   return prob;
 }
@@ -230,7 +257,8 @@ Validation validate_patches(const std::vector<BezierTriangle>& patches, const Pa
     const PairCheck c =
         check_pair(patches[i], patches[j], s, PairCheckOptions{options.max_depth, 20000});
     if (c.verdict != Validity::Valid)
-      found[k].push_back(intersection_problem(c, patches[i], i, j, options.max_depth));
+      found[k].push_back(
+          intersection_problem(c, patches[i], patches[j], s, i, j, options.max_depth));
     check_degeneracy(patches[i], patches[j], i, j, s, options.max_depth, found[k]);
   });
   for (const auto& f : found) out.problems.insert(out.problems.end(), f.begin(), f.end());

@@ -12,6 +12,7 @@
 #include "reference/core/subdivision.h"
 #include "reference/patches/input_patches.h"
 #include "reference/validate/crossing_witness.h"
+#include "reference/validate/degeneracy.h"
 #include "reference/validate/normal_net.h"
 #include "reference/validate/validate.h"
 
@@ -194,6 +195,10 @@ TEST_CASE("the teapot: collapsed lid and bottom, handle and spout against the bo
   // Most contacts are proven: crossings of the surfaces, and of the seams on the symmetry plane
   // y = 0 (body patch 19 and handle patch 30 meet only there).
   CHECK(proven >= 24);
+  // The undecided rest: a handle patch leaving a shared corner along the body's edge.
+  for (const InputProblem& p : v.problems)
+    if (p.check == InputCheck::Intersection && p.verdict == Validity::Inconclusive)
+      CHECK(p.location.find("leave in the same direction") != std::string::npos);
   CHECK(has_problem(v, InputCheck::Intersection, Validity::Invalid, {19, 30}));
 }
 
@@ -245,4 +250,17 @@ TEST_CASE("the report does not depend on the number of threads") {
       RC_ASSERT(one.problems[k].location == four.problems[k].location);
     }
   }));
+}
+
+TEST_CASE("edges leaving a shared corner in the same direction are found, exactly") {
+  // p: the unit triangle in z = 0; q: its edge 0 leaves the origin along +x and curves up.
+  const BezierTriangle p(1, {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)});
+  BezierTriangle q(
+      2, {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 2), Vec3(0, rational(-1, 2), rational(1, 2)),
+          Vec3(1, rational(-1, 2), 1), Vec3(0, -1, 1)});
+  CHECK(common_tangent_at_corner(p, 0, q, 0) == std::pair{0, 0});
+  q.at(1, 0) = Vec3(1, rational(1, 1000), 0);  // a hair off the x-axis
+  CHECK_FALSE(common_tangent_at_corner(p, 0, q, 0).has_value());
+  q.at(1, 0) = Vec3(-1, 0, 0);  // opposite, not the same direction
+  CHECK_FALSE(common_tangent_at_corner(p, 0, q, 0).has_value());
 }
