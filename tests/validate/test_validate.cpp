@@ -264,3 +264,38 @@ TEST_CASE("edges leaving a shared corner in the same direction are found, exactl
   q.at(1, 0) = Vec3(-1, 0, 0);  // opposite, not the same direction
   CHECK_FALSE(common_tangent_at_corner(p, 0, q, 0).has_value());
 }
+
+TEST_CASE("every intersection witness is a common point of the two patches") {
+  CHECK(rc::check("random overlapping pairs: exact witnesses meet exactly, proven ones nearly", [] {
+    const int n = *rc::gen::inRange(1, 4);
+    const BezierTriangle p =
+        elevate_to(*gen::graph_triangle(1, n, {rational(1, 4), rational(1, 2)}), n);
+    BezierTriangle q = elevate_to(*gen::graph_triangle(1, n, {rational(1, 4), rational(1, 2)}), n);
+    // Moved so that both pass through p(s, t) at random rational (s, t), (s', t'): they meet.
+    const ParamPoint x{rational(*rc::gen::inRange(1, 4), 8), rational(*rc::gen::inRange(1, 4), 8)};
+    const ParamPoint y{rational(*rc::gen::inRange(1, 4), 8), rational(*rc::gen::inRange(1, 4), 8)};
+    const Vec3 move = evaluate(p, x) - evaluate(q, y);
+    for_each_triangle_index(n, [&](int i, int j) { q.at(i, j) += move; });
+    const Validation v = validate({p, q}, 4);
+    RC_ASSERT(v.verdict == Validity::Invalid);
+    for (const InputProblem& pr : v.problems) {
+      if (pr.check != InputCheck::Intersection || pr.verdict != Validity::Invalid) continue;
+      RC_TAG(pr.witness.exact ? "exact" : "proven within 2^-24");
+      RC_ASSERT(pr.witness.point.has_value());
+      if (pr.witness.parameters.size() != 2) {
+        RC_ASSERT(pr.witness.exact);  // two flat pieces: the point itself is exact
+        continue;
+      }
+      const Vec3 a = evaluate(p, pr.witness.parameters[0]),
+                 b = evaluate(q, pr.witness.parameters[1]);
+      if (pr.witness.exact) {
+        RC_ASSERT(a == b);
+        RC_ASSERT(a == *pr.witness.point);
+      } else {
+        const Vec3 d = a - b;
+        const Scalar gap = abs(d.x) + abs(d.y) + abs(d.z);  // a value: RC_ASSERT keeps references
+        RC_ASSERT(gap < rational(1, 1 << 16));
+      }
+    }
+  }));
+}
