@@ -105,7 +105,9 @@ bool solve(std::vector<std::vector<double>> m, std::vector<double> r, std::vecto
 using Residual = std::function<std::vector<double>(const std::vector<double>&)>;
 
 // Gauss-Newton (Newton for square systems) with a central-difference Jacobian: only a search,
-// its result is verified exactly.
+// its result is verified exactly. Its thresholds (difference step, residual and step sizes)
+// only steer where to look and when to give up; none of them decides anything (no epsilon in
+// a verdict: a point is a witness only if the exact evaluation agrees).
 std::optional<std::vector<double>> gauss_newton(const Residual& f, std::vector<double> z) {
   constexpr int kIterations = 60;
   constexpr int kPatience = 20;  // a zero-residual root converges fast from a nearby start
@@ -178,6 +180,7 @@ class ContactSearch {
     z.insert(z.end(), fb.start, fb.start + fb.dirs.size());
     const auto root = gauss_newton(equations(fa, fb, tangency), z);
     if (!root) return std::nullopt;
+    // Which rationals to try, simplest first; each is then checked exactly.
     for (const double tolerance : {1e-6, 1e-9, 1e-12}) {
       std::vector<Scalar> exact;
       for (const double v : *root) {
