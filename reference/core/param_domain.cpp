@@ -5,7 +5,9 @@
 
 namespace bzg {
 
-std::array<Scalar, 3> barycentric(const ParamPoint& p) { return {1 - p.u - p.v, p.u, p.v}; }
+std::array<Scalar, 3> barycentric(const ParamPoint& p) {
+  return {1 - p.u - p.v, p.u, p.v};
+}
 
 ParamTriangle unit_param_triangle() {
   return {ParamPoint{0, 0}, ParamPoint{1, 0}, ParamPoint{0, 1}};
@@ -34,6 +36,18 @@ ParamTriangle compose(const ParamTriangle& outer, const ParamTriangle& t) {
 
 ParamPoint midpoint(const ParamPoint& a, const ParamPoint& b) {
   return {(a.u + b.u) / 2, (a.v + b.v) / 2};
+}
+
+bool on_unit_edge(const ParamPoint& p, int e) {
+  if (e == 0) return p.v == 0;
+  if (e == 1) return p.u + p.v == 1;
+  return p.u == 0;
+}
+
+ParamPoint unit_edge_point(int e, const Scalar& w) {
+  if (e == 0) return ParamPoint{w, 0};
+  if (e == 1) return ParamPoint{1 - w, w};
+  return ParamPoint{0, 1 - w};
 }
 
 bool contains(const ParamTriangle& t, const ParamPoint& p) {

@@ -36,6 +36,11 @@ ParamPoint midpoint(const ParamPoint& a, const ParamPoint& b);
 // Closed containment test, exact.
 bool contains(const ParamTriangle& t, const ParamPoint& p);
 
+// Local edge e of the unit triangle runs from corner e to corner e + 1 (mod 3): v = 0,
+// u + v = 1, u = 0. Is p on it (exact)? Its point at w in [0, 1] along that direction.
+bool on_unit_edge(const ParamPoint& p, int e);
+ParamPoint unit_edge_point(int e, const Scalar& w);
+
 std::ostream& operator<<(std::ostream& os, const ParamPoint& p);
 std::ostream& operator<<(std::ostream& os, const ParamTriangle& t);
 

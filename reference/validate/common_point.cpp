@@ -38,12 +38,6 @@ std::array<double, 2> at_d(const Family& f, const std::vector<double>& z, std::s
   return x;
 }
 
-bool on_edge(const ParamPoint& x, int e) {
-  if (e == 0) return x.v == 0;
-  if (e == 1) return x.u + x.v == 1;
-  return x.u == 0;
-}
-
 // The families a piece reaches: always the interior; an edge of the unit triangle that one of
 // the piece's corners lies on; a corner of the unit triangle that is one of the piece's.
 std::vector<Family> families(const ParamTriangle& piece) {
@@ -56,7 +50,7 @@ std::vector<Family> families(const ParamTriangle& piece) {
   out.push_back(interior);
   for (int e = 0; e < 3; ++e) {
     bool reached = false;
-    for (const ParamPoint& x : piece) reached = reached || on_edge(x, e);
+    for (const ParamPoint& x : piece) reached = reached || on_unit_edge(x, e);
     if (!reached) continue;
     const ParamPoint& p = unit[static_cast<std::size_t>(e)];
     const ParamPoint& q = unit[static_cast<std::size_t>((e + 1) % 3)];

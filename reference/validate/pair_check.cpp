@@ -14,13 +14,6 @@ namespace bzg {
 
 namespace {
 
-// Local edge e of the unit parameter triangle: v = 0, u + v = 1, u = 0 (triangle_net.h).
-bool on_param_edge(const ParamPoint& x, int e) {
-  if (e == 0) return x.v == 0;
-  if (e == 1) return x.u + x.v == 1;
-  return x.u == 0;
-}
-
 bool is_param_corner(const ParamPoint& x, int c) {
   return x == unit_param_triangle()[static_cast<std::size_t>(c)];
 }
@@ -28,7 +21,7 @@ bool is_param_corner(const ParamPoint& x, int c) {
 // Is the parameter point of the root patch on the boundary the pair may share?
 bool allowed(const ParamPoint& x, const SharedBoundary& s, bool first) {
   for (const auto& [ep, eq] : s.edges)
-    if (on_param_edge(x, first ? ep : eq)) return true;
+    if (on_unit_edge(x, first ? ep : eq)) return true;
   for (const auto& [cp, cq] : s.corners)
     if (is_param_corner(x, first ? cp : cq)) return true;
   return false;
@@ -39,7 +32,7 @@ bool edge_allowed(const SubPatch& a, int e, const SharedBoundary& s, bool first)
   const ParamPoint& y = a.domain[static_cast<std::size_t>((e + 1) % 3)];
   for (const auto& [ep, eq] : s.edges) {
     const int root_edge = first ? ep : eq;
-    if (on_param_edge(x, root_edge) && on_param_edge(y, root_edge)) return true;
+    if (on_unit_edge(x, root_edge) && on_unit_edge(y, root_edge)) return true;
   }
   return false;
 }
@@ -67,13 +60,7 @@ bool touching_certified(const SubPatch& a, const SubPatch& b, const SharedBounda
   return false;
 }
 
-// The point at parameter w along local edge e (from corner e to corner e + 1), and back.
-ParamPoint edge_point(int e, const Scalar& w) {
-  if (e == 0) return ParamPoint{w, 0};
-  if (e == 1) return ParamPoint{1 - w, w};
-  return ParamPoint{0, 1 - w};
-}
-
+// A start for the position w along local edge e (unit_edge_point) near x: a guess only.
 double edge_parameter(int e, const ParamPoint& x) {
   if (e == 0) return x.u.get_d();
   if (e == 1) return x.v.get_d();
@@ -93,7 +80,7 @@ std::optional<PairCheck> edges_crossing(
     for (int ea = 0; ea < 3; ++ea)
       for (int eb = 0; eb < 3; ++eb) {
         const auto reaches = [](const ParamTriangle& t, int e) {
-          return on_param_edge(t[0], e) || on_param_edge(t[1], e) || on_param_edge(t[2], e);
+          return on_unit_edge(t[0], e) || on_unit_edge(t[1], e) || on_unit_edge(t[2], e);
         };
         if (!reaches(da, ea) || !reaches(db, eb)) continue;
         if (std::find(s.edges.begin(), s.edges.end(), std::pair{ea, eb}) != s.edges.end()) continue;
@@ -105,7 +92,7 @@ std::optional<PairCheck> edges_crossing(
         out.verdict = Validity::Invalid;
         out.intersection = w->near;
         out.bracketed = true;
-        out.crossing_params = std::pair{edge_point(ea, w->w1), edge_point(eb, w->w2)};
+        out.crossing_params = std::pair{unit_edge_point(ea, w->w1), unit_edge_point(eb, w->w2)};
         out.crossing_edges = std::pair{ea, eb};
         out.unseparated = std::pair{da, db};
         return out;
@@ -144,10 +131,6 @@ class SplitCache {
   }
   std::map<std::vector<Scalar>, std::array<SubPatch, 4>> cache_;
 };
-
-}  // namespace
-
-namespace {
 
 struct Node {
   SubPatch a, b;
