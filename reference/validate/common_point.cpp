@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/validate/common_point.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 
