@@ -4,6 +4,7 @@
 #include <array>
 #include <vector>
 
+#include "reference/guard/guardability.h"
 #include "reference/guard/half_space.h"
 
 namespace bzg {
@@ -64,8 +65,13 @@ EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const Bezi
 }
 
 bool opposite_normals_at_corner(const BezierTriangle& p, int cp, const BezierTriangle& q, int cq) {
-  return opposite(normal_net(p).corners()[static_cast<std::size_t>(cp)],
-                  normal_net(q).corners()[static_cast<std::size_t>(cq)]);
+  // N at corner c is n^2 (p_10 - p_00) x (p_01 - p_00) of the net rotated to start there
+  // (rotation keeps the orientation): the corner coefficient of normal_net, without the rest.
+  const auto corner_normal = [](const BezierTriangle& t, int c) {
+    const BezierTriangle r = rotated(t, c);
+    return cross(r.at(1, 0) - r.at(0, 0), r.at(0, 1) - r.at(0, 0));
+  };
+  return opposite(corner_normal(p, cp), corner_normal(q, cq));
 }
 
 namespace {

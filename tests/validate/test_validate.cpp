@@ -299,3 +299,22 @@ TEST_CASE("every intersection witness is a common point of the two patches") {
     }
   }));
 }
+
+TEST_CASE("opposite corner normals: the corner shortcut agrees with the whole normal net") {
+  CHECK(rc::check("p against reverse(p) and against a random q, all nine corner pairs", [] {
+    const BezierTriangle p = *gen::bezier_triangle(1, 4);
+    for (const BezierTriangle& q :
+         {reverse(p), elevate_to(*gen::bezier_triangle(1, 4), p.degree())}) {
+      int opposite_pairs = 0;
+      for (int cp = 0; cp < 3; ++cp)
+        for (int cq = 0; cq < 3; ++cq) {
+          const Vec3 a = normal_net(p).corners()[static_cast<std::size_t>(cp)];
+          const Vec3 b = normal_net(q).corners()[static_cast<std::size_t>(cq)];
+          const bool reference = cross(a, b) == Vec3{} && dot(a, b) < 0;
+          RC_ASSERT(opposite_normals_at_corner(p, cp, q, cq) == reference);
+          opposite_pairs += reference ? 1 : 0;
+        }
+      RC_TAG(opposite_pairs > 0 ? "some opposite" : "none opposite");
+    }
+  }));
+}
