@@ -80,9 +80,13 @@ void write_validation_text(const PatchFile& file, const InputPatches& in, const 
   for (const InputProblem& p : v.problems)
     out << file.path << ": " << to_string(p.check) << " (" << to_string(p.verdict)
         << "): " << patches_text(file, in, p) << ": " << p.location << '\n';
+  std::size_t undecided = 0;
+  for (const InputProblem& p : v.problems) undecided += p.verdict == Validity::Inconclusive ? 1 : 0;
   out << file.path << ": " << to_string(v.verdict) << ": " << in.patches.size() << " patches, "
-      << v.problems.size() << " problems, " << v.pairs_checked
-      << " pairs checked for intersections";
+      << v.problems.size() << " problems";
+  if (undecided > 0 && undecided < v.problems.size())
+    out << " (" << v.problems.size() - undecided << " proven, " << undecided << " inconclusive)";
+  out << ", " << v.pairs_checked << " pairs checked for intersections";
   if (v.pairs_skipped > 0)
     out << ", " << v.pairs_skipped << " pairs with an irregular patch not checked";
   out << '\n';
