@@ -46,4 +46,30 @@ inline rc::Gen<BezierTriangle> graph_triangle(int min_degree, int max_degree,
   });
 }
 
+// A genuinely curved triangle: every control point moved off the lattice in all three
+// directions, p_ij = R((i/n, j/n, 0) + d_ij) + shift, drawn independently, so the blue and
+// the red vectors span general 3-D cones (not two planes, as for graph_triangle). In-plane
+// moves are at most bump / (2n) <= 1/(8n) for bump <= 1/4: every blue difference then has
+// x-part >= 3/(4n) and |y-part| <= 1/(4n) (red likewise with x, y swapped), so the in-plane
+// map is regular and the triangle, a graph over it, is regular too. Heights up to bump.
+// Callers that need guardability take 1:4 pieces until it holds (Lemma 9).
+inline rc::Gen<BezierTriangle> curved_triangle(int min_degree, int max_degree,
+                                               std::vector<Scalar> bumps) {
+  return rc::gen::exec([=] {
+    const int n = *rc::gen::inRange(min_degree, max_degree + 1);
+    const Scalar bump = *rc::gen::elementOf(bumps);
+    const auto rot = rational_rotation(rational(*rc::gen::inRange(-6, 7), 5),
+                                       rational(*rc::gen::inRange(-6, 7), 5),
+                                       rational(*rc::gen::inRange(-6, 7), 5));
+    const Vec3 shift = *small_vec3();
+    const auto coordinate = [&](int den) -> Scalar { return bump * rational(*rc::gen::inRange(-16, 17), 16 * den); };
+    auto p = BezierTriangle::filled(n, Vec3{});
+    for_each_triangle_index(n, [&](int i, int j) {
+      const Scalar dx = coordinate(2 * n), dy = coordinate(2 * n), dz = coordinate(1);
+      p.at(i, j) = gen::apply(rot, Vec3(rational(i, n) + dx, rational(j, n) + dy, dz)) + shift;
+    });
+    return p;
+  });
+}
+
 }  // namespace bzg::gen

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/elements/face_element.h"
 
+#include <stdexcept>
+
 #include "reference/guard/guardability.h"
 
 namespace bzg {
@@ -115,8 +117,27 @@ BezierTet place_layers(const BezierTriangle& p, const Vec3& tip, const Scalar& s
   return h;
 }
 
+const char* to_string(Side s) { return s == Side::Positive ? "+n" : "-n"; }
+
+Side opposite(Side s) { return s == Side::Positive ? Side::Negative : Side::Positive; }
+
+FacetGuard facet_guard(const BezierTriangle& facet) {
+  FacetGuard g{facet, std::nullopt, {}};
+  for (int r = 0; r < 3; ++r) {
+    if (!is_guardable(rotated(facet, r))) continue;
+    auto region = guard_region(facet, {r});
+    if (!region) continue;
+    g.rotation = r;
+    g.region = std::move(*region);
+    break;
+  }
+  return g;
+}
+
 std::optional<FaceElement> face_element(const BezierTriangle& p, const std::vector<int>& rotations,
                                         const FaceElementOptions& options) {
+  if (options.mu <= 0) throw std::invalid_argument("face_element: mu must be positive");
+  if (rotations.empty()) return std::nullopt;
   FaceElementSteps steps;
   steps.normal = base_normal(p);
   const Vec3& n = steps.normal;
@@ -135,8 +156,11 @@ std::optional<FaceElement> face_element(const BezierTriangle& p, const std::vect
   // inside G_P. Through p itself (the paper's Q_1) a layer-1 point can lie on an extreme
   // plane whose maximizing control point is its base point, and det J vanishes there.
   steps.exit_fraction = highest_side_exit(steps.region, steps.tip, c);
-  FaceElement out{place_layers(p, steps.tip, steps.exit_fraction / 2), ElementKind::Face, rotations,
-                  steps};
+  steps.layer_fraction = steps.exit_fraction / 2;
+  FaceElement out{place_layers(p, steps.tip, steps.layer_fraction), ElementKind::Face, rotations,
+                  steps, {}};
+  for (int e = 0; e < 3; ++e)
+    out.facets[static_cast<std::size_t>(e)] = facet_guard(side_facet(out.net, e));
   return out;
 }
 
@@ -150,16 +174,38 @@ std::optional<FaceElement> strong_face_element(const BezierTriangle& p,
   return face_element(p, rotations, options);
 }
 
-std::array<BezierTriangle, 3> side_facets(const BezierTet& h) {
+std::optional<FaceElement> patch_face_element(std::size_t patch, const ParamTriangle& domain,
+                                              const BezierTriangle& net, Side side,
+                                              const FaceElementOptions& options) {
+  auto h = strong_face_element(side == Side::Positive ? net : reverse(net), options);
+  if (!h) return std::nullopt;
+  h->patch = patch;
+  h->domain = domain;
+  h->side = side;
+  return h;
+}
+
+int element_edge(Side side, int patch_edge) {
+  // reverse(P) has corners (c0, c2, c1): its edge e runs along P's edge 2 - e, backwards.
+  return side == Side::Positive ? patch_edge : 2 - patch_edge;
+}
+
+BezierTriangle side_facet(const BezierTet& h, int e) {
+  if (e < 0 || e > 2) throw std::invalid_argument("side_facet: edge must be 0, 1 or 2");
   const int n = h.degree();
-  std::array<BezierTriangle, 3> out{BezierTriangle::filled(n, Vec3{}), BezierTriangle::filled(n, Vec3{}),
-                                    BezierTriangle::filled(n, Vec3{})};
+  auto out = BezierTriangle::filled(n, Vec3{});
+  // Corners (c_e, c_(e+1), tip) with weights (n - a - b, a, b) on them.
   for_each_triangle_index(n, [&](int a, int b) {
-    out[0].at(a, b) = h.at(0, a, b);
-    out[1].at(a, b) = h.at(a, 0, b);
-    out[2].at(a, b) = h.at(n - a - b, a, b);
+    const int rest = n - a - b;
+    if (e == 0) out.at(a, b) = h.at(a, 0, b);
+    if (e == 1) out.at(a, b) = h.at(rest, a, b);
+    if (e == 2) out.at(a, b) = h.at(0, rest, b);
   });
   return out;
+}
+
+std::array<BezierTriangle, 3> side_facets(const BezierTet& h) {
+  return {side_facet(h, 0), side_facet(h, 1), side_facet(h, 2)};
 }
 
 }  // namespace bzg

@@ -5,19 +5,35 @@
 //
 // Side: the element lies on the side of the base normal n = (p_n0 - p_00) x (p_0n - p_00);
 // the element on the other side is the face element of reverse(P).
+//
+// Side facets (Lemma 3), one documented convention everywhere: side facet e of a tetrahedron
+// with base corners (c0, c1, c2) and tip is the facet over base edge e (from c_e to
+// c_(e+1)), as a Bezier triangle with corners (c_e, c_(e+1), tip). Its edge 0 is base edge e in
+// the same direction, and its normal (c_(e+1) - c_e) x (tip - c_e) points out of the
+// tetrahedron when det J > 0. This is a re-indexing (a rotation) of Lemma 3's (k, j) indexing
+// {p_0jk}; guardability is looked up over all three rotations (facet_guard), so the choice
+// does not change which facets count as guardable.
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
 #include "reference/core/bezier_tet.h"
+#include "reference/core/param_domain.h"
 #include "reference/elements/element_kind.h"
 #include "reference/guard/guard_region.h"
 
 namespace bzg {
 
 using Corners = std::array<Vec3, 3>;  // p_000, p_n00, p_0n0
+
+// Which side of its patch a face element lies on: Positive along the patch's base normal,
+// Negative along minus it (the face element of reverse(P)).
+enum class Side { Positive, Negative };
+const char* to_string(Side s);
+Side opposite(Side s);
 
 // Step "lowest point x of G_P": the vertex of G_P of least height over the base, if G_P has
 // vertices and the height is bounded below on it (n in the cone of the region's normals);
@@ -40,7 +56,8 @@ Vec3 tip_point(const Vec3& x, const Corners& c, const Vec3& n, const Scalar& mu)
 
 // Step "p <- highest intersection of the side edges tip-p with the extreme planes", as the
 // fraction s of the way from the tip down the side edges (all three edges reach the height
-// of p at the same s). Precondition: the tip is inside the region.
+// of p at the same s). Precondition: the tip is inside the region. With the tip strictly
+// inside, s > 0 and every point tip + t (c_i - tip), 0 <= t < s, is strictly inside.
 Scalar highest_side_exit(const std::vector<HalfSpace>& region, const Vec3& tip, const Corners& c);
 
 // Step "place layers k > 0 above q": layer 0 is P; layers k >= 1 are the uniform (affine)
@@ -55,24 +72,46 @@ struct FaceElementSteps {
   std::optional<Vec3> lowest;
   bool used_center_line = false;
   Vec3 x, tip;
-  Scalar exit_fraction;  // s of highest_side_exit
+  Scalar exit_fraction;   // s of highest_side_exit: the paper's Q_1 passes through tip + s (c - tip)
+  Scalar layer_fraction;  // what the net uses: layer 1 is q_i = tip + layer_fraction (c_i - tip)
 };
+
+// A side facet with what Algorithm 3 needs of it (Sec. 4.3.1): its guard region G_T in the
+// first index rotation r in which it is guardable (Def. 3), rotated(facet, r)'s tangent
+// planes through the facet's extreme control points. No rotation: not guardable.
+struct FacetGuard {
+  BezierTriangle facet;
+  std::optional<int> rotation;
+  std::vector<HalfSpace> region;
+  bool guardable() const { return rotation.has_value(); }
+};
+FacetGuard facet_guard(const BezierTriangle& facet);
 
 struct FaceElement {
   BezierTet net;
   ElementKind kind = ElementKind::Face;
   std::vector<int> rotations;  // index rotations whose tangent planes bound the guard region
   FaceElementSteps steps;
+  std::array<FacetGuard, 3> facets;  // side facet e over base edge e (convention above)
+  // Provenance, set by patch_face_element: the input patch, the parameter triangle of the
+  // patch this element stands on, and the side. The base is that sub-patch for Positive and
+  // its reverse for Negative, whose base edge e lies on the sub-patch's edge 2 - e.
+  std::size_t patch = 0;
+  ParamTriangle domain = unit_param_triangle();
+  Side side = Side::Positive;
+  const Vec3& tip() const { return steps.tip; }
 };
 
 struct FaceElementOptions {
-  Scalar mu = 1;  // tip height over x, relative to h_x (Fig. 20)
+  Scalar mu = 1;  // tip height over x, relative to h_x (Fig. 20); must be > 0
 };
 
 // Algorithm 2 with the guard region of the given rotations: {0} (Lemma 2; P must be
 // orthogonally guardable) or two rotations in which P is orthogonally guardable (Lemma 4).
-// Nothing if a rotation has no tangent planes or a tangent plane does not support n (then P
-// is not orthogonally guardable in that rotation).
+// Nothing if the list is empty (no guard region at all: an "element" over it would be
+// vacuously guarded and can be irregular), a rotation has no tangent planes, or a tangent
+// plane does not support n (then P is not orthogonally guardable in that rotation).
+// Throws std::invalid_argument if options.mu <= 0.
 std::optional<FaceElement> face_element(const BezierTriangle& p, const std::vector<int>& rotations,
                                         const FaceElementOptions& options = {});
 
@@ -81,9 +120,17 @@ std::optional<FaceElement> face_element(const BezierTriangle& p, const std::vect
 std::optional<FaceElement> strong_face_element(const BezierTriangle& p,
                                                const FaceElementOptions& options = {});
 
-// The three side facets of a tetrahedron as Bezier triangles: {p_0jk} indexed (j, k),
-// {p_i0k} indexed (i, k) (the two through p_000, Lemma 3), and the facet i + j + k = n
-// {p_(n-j-k)jk} indexed (j, k).
+// The strong face element of a sub-patch on one side, with its provenance (Algorithm 1, "for
+// both sides construct a face element").
+std::optional<FaceElement> patch_face_element(std::size_t patch, const ParamTriangle& domain,
+                                              const BezierTriangle& net, Side side,
+                                              const FaceElementOptions& options = {});
+
+// The base edge of a face element on `side` that lies on local edge e of its patch.
+int element_edge(Side side, int patch_edge);
+
+// Side facet e of a tetrahedron (convention above), and all three indexed by base edge.
+BezierTriangle side_facet(const BezierTet& h, int e);
 std::array<BezierTriangle, 3> side_facets(const BezierTet& h);
 
 }  // namespace bzg

@@ -20,15 +20,22 @@ namespace {
 
 const std::vector<Scalar> kBumps{rational(1, 16), rational(1, 4), Scalar(1)};
 
-// A triangle with the property `holds`, built directly: a graph triangle with a small bump
+// A triangle with the property `holds`, built directly: a curved, rotated triangle (control
+// points moved off the lattice in all three directions, so the cones are general 3-D cones)
 // usually has it; if the draw does not, its 1:4 piece `piece` is taken, level by level
 // (Lemma 9 says this ends).
 template <class Property>
 BezierTriangle triangle_with(Property holds, std::size_t piece) {
-  BezierTriangle t = *gen::graph_triangle(1, 6, {rational(1, 16), rational(1, 8)});
+  BezierTriangle t = *gen::curved_triangle(1, 6, {rational(1, 16), rational(1, 8), rational(1, 4)});
   for (int level = 0; level < 6 && !holds(t); ++level) t = split_1to4(whole_patch(0, t))[piece].net;
   RC_ASSERT(holds(t));
   return t;
+}
+
+std::string rotations_key(const std::vector<int>& r) {
+  std::string s = "{";
+  for (int x : r) s += std::to_string(x);
+  return s + "}";
 }
 
 BezierTriangle orthogonally_guardable_triangle() {
@@ -68,17 +75,32 @@ TEST_CASE("Lemma 1: G_P is non-empty and lines along n meet its boundary once") 
 }
 
 TEST_CASE("Lemma 2: the face element is regular and its base is P exactly") {
-  CHECK(rc::check("certifier: Regular; base(H) = P; both sides", [] {
+  std::map<std::string, int> branches;
+  CHECK(rc::check("certifier: Regular; base(H) = P; both sides", [&] {
     const BezierTriangle t = orthogonally_guardable_triangle();
     for (const BezierTriangle& side : {t, reverse(t)}) {
       const auto h = face_element(side, {0});
-      RC_ASSERT(h.has_value());
+      if (!h) {  // reverse(t) may be orthogonally guardable only in another rotation
+        RC_ASSERT(side != t);
+        ++branches["reverse not guardable in rotation 0"];
+        continue;
+      }
       RC_ASSERT(h->kind == ElementKind::Face);
       RC_ASSERT(base(h->net) == side);
       RC_ASSERT(test::certified_verdict(h->net) == Verdict::Regular);
       RC_ASSERT(in_region(h->steps.region, h->steps.tip));
+      RC_ASSERT(h->steps.layer_fraction * 2 == h->steps.exit_fraction);
+      if (side.degree() > 1)
+        RC_ASSERT(layer(h->net, 1).at(0, 0) ==
+                  h->tip() + h->steps.layer_fraction * (side.at(0, 0) - h->tip()));
+      ++branches[h->steps.used_center_line ? "center line L_c" : "lowest point x"];
     }
   }));
+  std::cout << "Lemma 2 branches:";
+  for (const auto& [b, count] : branches) std::cout << " [" << b << "]: " << count;
+  std::cout << "\n";
+  CHECK(branches["center line L_c"] > 0);
+  CHECK(branches["lowest point x"] > 0);
 }
 
 TEST_CASE("Lemma 2 for mu in {0.1, 1, 3} (Fig. 20's parameter)") {
@@ -97,14 +119,20 @@ TEST_CASE("Lemma 3: the two side facets through p_000 are guardable") {
     const BezierTriangle t = orthogonally_guardable_triangle();
     const auto h = face_element(t, {0});
     RC_ASSERT(h.has_value());
+    // Facets 0 (c0, c1, tip) and 2 (c2, c0, tip) contain p_000 = c0; rotated so that c0 is
+    // their origin they are Lemma 3's facets (with blue and red swapped for facet 0, which
+    // Def. 3 does not see).
     const auto facets = side_facets(h->net);
     RC_ASSERT(is_guardable(facets[0]));
-    RC_ASSERT(is_guardable(facets[1]));
+    RC_ASSERT(is_guardable(rotated(facets[2], 1)));
+    RC_ASSERT(h->facets[0].guardable());
+    RC_ASSERT(h->facets[2].guardable());
   }));
 }
 
 TEST_CASE("Lemma 4: with two orientations all three side facets are guardable") {
-  CHECK(rc::check("strongly guardable: regular, and every side facet guardable", [] {
+  std::map<std::string, int> pairs;
+  CHECK(rc::check("strongly guardable: regular, and every side facet guardable", [&] {
     const BezierTriangle t = strongly_guardable_triangle();
     const auto h = strong_face_element(t);
     RC_ASSERT(h.has_value());
@@ -113,7 +141,70 @@ TEST_CASE("Lemma 4: with two orientations all three side facets are guardable") 
     RC_ASSERT(base(h->net) == t);
     RC_ASSERT(test::certified_verdict(h->net) == Verdict::Regular);
     for (const BezierTriangle& f : side_facets(h->net)) RC_ASSERT(guardable_in_some_rotation(f));
+    for (const FacetGuard& g : h->facets) RC_ASSERT(g.guardable());
+    ++pairs[rotations_key(h->rotations)];
+    ++pairs[h->steps.used_center_line ? "center line" : "lowest point"];
   }));
+  std::cout << "Lemma 4 branches:";
+  for (const auto& [p, count] : pairs) std::cout << " " << p << ": " << count;
+  std::cout << "\n";
+  CHECK(pairs["{01}"] > 0);
+}
+
+TEST_CASE("Lemma 4 in the rotation pairs {0,2} and {1,2}") {
+  // strong_face_element takes the first two orthogonally guardable rotations, so {0,1}
+  // dominates; here each pair is built directly on triangles orthogonally guardable in all
+  // three rotations, and every one must be regular with all side facets guardable.
+  std::map<std::string, int> pairs;
+  CHECK(rc::check("regular, all facets guardable, for every pair", [&] {
+    const BezierTriangle t = triangle_with(
+        [](const BezierTriangle& x) {
+          const auto ok = orthogonally_guardable_rotations(x);
+          return ok[0] && ok[1] && ok[2];
+        },
+        0);
+    for (const std::vector<int>& pair : {std::vector<int>{0, 2}, std::vector<int>{1, 2}}) {
+      const auto h = face_element(t, pair);
+      RC_ASSERT(h.has_value());
+      RC_ASSERT(base(h->net) == t);
+      RC_ASSERT(test::certified_verdict(h->net) == Verdict::Regular);
+      for (const FacetGuard& g : h->facets) RC_ASSERT(g.guardable());
+      ++pairs[rotations_key(h->rotations)];
+    }
+  }));
+  std::cout << "Lemma 4 pairs:";
+  for (const auto& [p, count] : pairs) std::cout << " " << p << ": " << count;
+  std::cout << "\n";
+  CHECK(pairs["{02}"] > 0);
+  CHECK(pairs["{12}"] > 0);
+}
+
+TEST_CASE("face_element refuses an empty guard region and mu <= 0") {
+  const BezierTriangle t(2, {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(0, 1, 0),
+                             Vec3(1, 1, 1), Vec3(0, 2, 0)});
+  CHECK_FALSE(face_element(t, {}).has_value());
+  CHECK_THROWS_AS(face_element(t, {0}, FaceElementOptions{0}), std::invalid_argument);
+  CHECK_THROWS_AS(face_element(t, {0}, FaceElementOptions{-1}), std::invalid_argument);
+}
+
+TEST_CASE("side facets: keyed by base edge, edge 0 on it, normal pointing out") {
+  // The linear tetrahedron (0, e_x, e_y, e_z) of degree 2: facet e's normal must point away
+  // from the base corner it does not contain.
+  const BezierTriangle base_net(2, {Vec3(0, 0, 0), Vec3(rational(1, 2), 0, 0), Vec3(1, 0, 0),
+                                    Vec3(0, rational(1, 2), 0), Vec3(rational(1, 2), rational(1, 2), 0),
+                                    Vec3(0, 1, 0)});
+  const BezierTet h = place_layers(base_net, Vec3(0, 0, 1), rational(1, 2));
+  const std::array<Vec3, 3> c{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  for (int e = 0; e < 3; ++e) {
+    const BezierTriangle f = side_facet(h, e);
+    const auto fc = f.corners();
+    CHECK(fc[0] == c[static_cast<std::size_t>(e)]);
+    CHECK(fc[1] == c[static_cast<std::size_t>((e + 1) % 3)]);
+    CHECK(fc[2] == Vec3(0, 0, 1));
+    CHECK(edge_control_points(f, 0) == edge_control_points(base_net, e));
+    const Vec3 normal = base_normal(f);
+    CHECK(dot(normal, c[static_cast<std::size_t>((e + 2) % 3)] - fc[0]) < 0);
+  }
 }
 
 TEST_CASE("a planar triangle: G_P is a half-space, x on L_c, tip at a height set by the area") {
