@@ -91,6 +91,12 @@ add_library(bzg_reference STATIC
   reference/guard/guard_region.cpp
   reference/elements/element_kind.cpp
   reference/elements/face_element.cpp
+  reference/elements/edge_sectors.cpp
+  reference/elements/edge_element.cpp
+  reference/elements/boundary_edge.cpp
+  reference/elements/planar_facet.cpp
+  reference/elements/tet_disjoint.cpp
+  reference/elements/curved_layer.cpp
   reference/elements/lagrange_nodes.cpp
   reference/validate/normal_net.cpp
   reference/validate/separation.cpp

@@ -22,4 +22,13 @@ using MshNodes = std::vector<std::array<double, 3>>;
 // Throws std::runtime_error if Gmsh cannot write the file.
 void write_msh_tetrahedra(const std::string& path, int order, const std::vector<MshNodes>& elements);
 
+// Elements in named groups: group g is volume entity g + 1 and, when its name is not empty,
+// physical group g + 1 with that name (so Gmsh and ParaView users can select it). Element
+// tags run 1, 2, ... through the groups in order. Throws std::runtime_error like the above.
+struct MshGroup {
+  std::string name;
+  std::vector<MshNodes> elements;
+};
+void write_msh_groups(const std::string& path, int order, const std::vector<MshGroup>& groups);
+
 }  // namespace bzg

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/cli/curved_layer_command.h"
 
+#include <map>
 #include <ostream>
 #include <stdexcept>
 
 #include "certify/io/exact_number.h"
 #include "certify/io/msh_writer.h"
 #include "reference/cli/cli_input.h"
-#include "reference/elements/face_element.h"
+#include "reference/elements/curved_layer.h"
 #include "reference/elements/lagrange_nodes.h"
 #include "reference/guard/guardability.h"
 #include "reference/patches/input_patches.h"
@@ -23,6 +24,45 @@ std::string rotations_text(const std::array<bool, 3>& r) {
   return s.empty() ? "none" : s;
 }
 
+// The physical groups of the layer, by element kind and (for face elements) side; the names
+// are the ones `bzg render` and the README document.
+std::vector<MshGroup> layer_groups(const CurvedLayer& layer, int degree) {
+  const auto lattice = gmsh_tetrahedron_lattice(degree);
+  std::vector<MshGroup> groups{{"face-positive", {}}, {"face-negative", {}}, {"inner-edge", {}},
+                               {"boundary-edge", {}}, {"boundary-edge-auxiliary", {}}};
+  for (const FaceElement& f : layer.face_elements)
+    groups[f.side == Side::Positive ? 0 : 1].elements.push_back(rounded(lagrange_nodes(f.net, lattice)));
+  for (const EdgeElement& e : layer.edge_elements) {
+    const std::size_t g = e.kind == ElementKind::InnerEdge ? 2 : e.role == EdgeElementRole::Auxiliary ? 4 : 3;
+    groups[g].elements.push_back(rounded(lagrange_nodes(e.net, lattice)));
+  }
+  std::vector<MshGroup> nonempty;
+  for (MshGroup& g : groups)
+    if (!g.elements.empty()) nonempty.push_back(std::move(g));
+  return nonempty;
+}
+
+void print_counts(const CurvedLayer& layer, const PatchMesh& mesh, std::ostream& out) {
+  std::map<std::string, std::size_t> roles;
+  std::size_t inner = 0, boundary = 0;
+  for (const EdgeElement& e : layer.edge_elements) {
+    ++roles[to_string(e.role)];
+    (e.kind == ElementKind::InnerEdge ? inner : boundary) += 1;
+  }
+  const EdgeCounts counts = count_edges(mesh);
+  out << "edges                  " << mesh.edges.size() << " (" << counts.boundary << " boundary, "
+      << counts.manifold << " manifold, " << counts.non_manifold << " non-manifold)\n"
+      << "edge elements          " << inner + boundary << ": " << inner << " inner-edge, " << boundary
+      << " boundary-edge (";
+  bool first = true;
+  for (const auto& [role, n] : roles) {
+    out << (first ? "" : ", ") << role << " " << n;
+    first = false;
+  }
+  out << ")\n"
+      << "uncovered edges        " << layer.uncovered.size() << '\n';
+}
+
 }  // namespace
 
 ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, std::ostream& err) {
@@ -35,36 +75,40 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
   if (!input) return ExitCode::Usage;
   const PatchFile& file = *input;
   const InputPatches in = input_patches(file);
-  std::vector<MshNodes> elements;
-  std::vector<std::string> rejected;
-  const auto lattice = gmsh_tetrahedron_lattice(in.degree);
-  for (std::size_t i = 0; i < in.patches.size(); ++i) {
-    const BezierTriangle& p = in.patches[i].net;
-    const auto front = strong_face_element(p, FaceElementOptions{mu.value});
-    const auto back = strong_face_element(reverse(p), FaceElementOptions{mu.value});
-    if (!front || !back) {
-      rejected.push_back(describe_patch(file, in, i) + ": orthogonally guardable in rotations " +
-                         rotations_text(orthogonally_guardable_rotations(p)));
-      continue;
-    }
-    elements.push_back(rounded(lagrange_nodes(front->net, lattice)));
-    elements.push_back(rounded(lagrange_nodes(back->net, lattice)));
+  const std::vector<BezierTriangle> nets = patch_nets(in);
+  PatchMesh mesh;
+  try {
+    mesh = build_patch_mesh(nets, LensPolicy::AllowLenses);
+  } catch (const AdjacencyError& e) {
+    err << "bzg curved-layer: " << options.input << ": " << e.what() << '\n';
+    return ExitCode::CheckFailed;
   }
+  const CurvedLayer layer = build_curved_layer(nets, mesh, FaceElementOptions{mu.value});
   const std::string path = options.prefix + ".msh";
-  if (!elements.empty()) {
+  const std::vector<MshGroup> groups = layer_groups(layer, in.degree);
+  if (!groups.empty()) {
     try {
-      write_msh_tetrahedra(path, in.degree, elements);
+      write_msh_groups(path, in.degree, groups);
     } catch (const std::runtime_error& e) {
       err << "bzg curved-layer: " << e.what() << '\n';
       return ExitCode::Usage;
     }
   }
   out << "patches                " << in.patches.size() << " of degree " << in.degree << '\n'
-      << "strongly guardable     " << in.patches.size() - rejected.size() << '\n'
-      << "face elements          " << elements.size() << " (both sides)"
-      << (elements.empty() ? ", nothing written" : " written to " + path) << '\n'
-      << "not strongly guardable " << rejected.size() << '\n';
-  for (const std::string& r : rejected) out << "  " << r << '\n';
+      << "strongly guardable     " << in.patches.size() - layer.not_strongly_guardable.size() << '\n'
+      << "face elements          " << layer.face_elements.size() << " (both sides)\n";
+  print_counts(layer, mesh, out);
+  out << "written                " << (groups.empty() ? "nothing" : path) << '\n'
+      << "not strongly guardable " << layer.not_strongly_guardable.size() << '\n';
+  for (std::size_t p : layer.not_strongly_guardable)
+    out << "  " << describe_patch(file, in, p) << ": orthogonally guardable in rotations "
+        << rotations_text(orthogonally_guardable_rotations(nets[p])) << '\n';
+  if (!layer.uncovered.empty()) out << "uncovered edges:\n";
+  for (const UncoveredEdge& u : layer.uncovered) {
+    const EdgeUse& use = mesh.edges[u.edge].uses.front();
+    out << "  edge " << u.edge << " (local edge " << use.local_edge << " of "
+        << describe_patch(file, in, use.patch) << "): " << u.reason << '\n';
+  }
   return ExitCode::Success;
 }
 

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `bzg curved-layer INPUT -o PREFIX`: a debugging and teaching subcommand. Writes the face
-// elements (Sec. 4.2, both sides) of every strongly guardable patch to PREFIX.msh (Gmsh 4.1,
-// Lagrange nodes computed exactly from the control points, then rounded, in Gmsh's node
-// order) and reports the patches that are not strongly guardable (Def. 5).
+// `bzg curved-layer INPUT -o PREFIX`: the curved layer of the input as it stands, without
+// subdivision: face elements (Sec. 4.2, both sides) of every strongly guardable patch and the
+// edge elements (Sec. 4.3, Algorithms 3 and 4) of every edge they make coverable, written to
+// PREFIX.msh (Gmsh 4.1, Lagrange nodes computed exactly from the control points, then
+// rounded, in Gmsh's node order) with one physical group per kind: face-positive,
+// face-negative, inner-edge, boundary-edge, boundary-edge-auxiliary. Reports the patches that
+// are not strongly guardable (Def. 5) and the edges left uncovered, with the reason.
 #pragma once
 
 #include <iosfwd>

@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "reference/elements/boundary_edge.h"
+
+#include "reference/elements/edge_sectors.h"
+#include "reference/guard/guardability.h"
+
+namespace bzg {
+
+namespace {
+
+Scalar norm_1(const Vec3& v) { return abs(v.x) + abs(v.y) + abs(v.z); }
+
+// Coordinates in the plane frame (d, w) at an endpoint; only signs and cross products of them
+// are used, so d and w need not be unit or of equal length.
+struct PlaneFrame {
+  Vec3 d, w;
+  Scalar x(const Vec3& v) const { return dot(v, d); }
+  Scalar y(const Vec3& v) const { return dot(v, w); }
+  // a makes a smaller angle with d than b (both with y > 0).
+  bool closer(const Vec3& a, const Vec3& b) const { return x(a) * y(b) - y(a) * x(b) > 0; }
+};
+
+// The constraint directions on the w side of d; false if one lies along d itself.
+bool constraint_directions(const PlaneFrame& f, const Vec3& n, const EndpointConstraints& c,
+                           std::vector<Vec3>& out) {
+  const auto consider = [&](const Vec3& u) {
+    if (f.y(u) > 0) out.push_back(u);
+    return !(f.y(u) == 0 && f.x(u) > 0);
+  };
+  for (const Vec3& m : c.plane_normals) {
+    const Vec3 u = cross(n, m);  // the intersection line's direction
+    if (u == Vec3{}) continue;   // the same plane: its edges come in as chords
+    if (!consider(u) || !consider(-u)) return false;
+  }
+  for (const Vec3& chord : c.chords)
+    if (dot(chord, n) == 0 && !consider(chord)) return false;
+  return true;
+}
+
+}  // namespace
+
+std::optional<Vec3> auxiliary_direction(const Vec3& p1, const Vec3& p2, const Vec3& n, const Vec3& w,
+                                        const EndpointConstraints& constraints) {
+  const PlaneFrame f{p2 - p1, w};
+  std::vector<Vec3> candidates;
+  if (!constraint_directions(f, n, constraints, candidates)) return std::nullopt;
+  const Vec3 d1 = (1 / norm_1(f.d)) * f.d;
+  Vec3 best = d1 + (1 / (2 * norm_1(w))) * w;  // the pi / 3 cap
+  if (!candidates.empty()) {
+    Vec3 closest = candidates.front();
+    for (const Vec3& u : candidates)
+      if (f.closer(u, closest)) closest = u;
+    const Vec3 half = 2 * d1 + (1 / norm_1(closest)) * closest;  // theta < phi / 2
+    if (f.closer(half, best)) best = half;
+  }
+  return best;
+}
+
+std::optional<BezierTriangle> auxiliary_triangle(const BezierTriangle& patch, int edge,
+                                                 const std::array<EndpointConstraints, 2>& at_ends,
+                                                 std::string* why) {
+  const std::vector<Vec3> e = edge_control_points(patch, edge);
+  const Vec3& a = e.front();
+  const Vec3& b = e.back();
+  const Vec3 n = base_normal(patch);
+  const Vec3 w = cross(b - a, n);  // in the base plane, away from the patch's third corner
+  const auto v1 = auxiliary_direction(a, b, n, w, at_ends[0]);
+  const auto v2 = auxiliary_direction(b, a, n, w, at_ends[1]);
+  if (!v1 || !v2) {
+    if (why) *why = "a triangle or edge at an endpoint lies along the edge's chord (no angle for S)";
+    return std::nullopt;
+  }
+  // a + alpha v1 = b + beta v2, solved in the plane.
+  const Scalar alpha = dot(cross(b - a, *v2), n) / dot(cross(*v1, *v2), n);
+  const Vec3 apex = a + alpha * *v1;
+  const int deg = patch.degree();
+  auto s = BezierTriangle::filled(deg, Vec3{});
+  for_each_triangle_index(deg, [&](int i, int j) {
+    if (j == 0) {
+      s.at(i, 0) = e[static_cast<std::size_t>(deg - i)];
+      return;
+    }
+    s.at(i, j) = rational(deg - i - j, deg) * b + rational(i, deg) * a + rational(j, deg) * apex;
+  });
+  return s;
+}
+
+BezierTriangle other_side(const BezierTriangle& s) { return rotated(reverse(s), 2); }
+
+std::optional<FaceElement> auxiliary_face_element(const BezierTriangle& s, const FaceElementOptions& options) {
+  if (auto h = strong_face_element(s, options); h && h->facets[0].guardable()) return h;
+  const auto ok = orthogonally_guardable_rotations(s);
+  for (int r : {0, 1}) {  // rotations whose origin corner, c0 or c1, is on edge 0
+    if (!ok[static_cast<std::size_t>(r)]) continue;
+    if (auto h = face_element(s, {r}, options); h && h->facets[0].guardable()) return h;
+  }
+  return std::nullopt;
+}
+
+SectorCover boundary_edge_elements(const BezierTriangle& patch, int edge, const FaceElement& positive,
+                                   const FaceElement& negative,
+                                   const std::array<EndpointConstraints, 2>& at_ends,
+                                   const FaceElementOptions& options) {
+  std::string why;
+  const auto s = auxiliary_triangle(patch, edge, at_ends, &why);
+  if (!s) return {{}, why};
+  const auto k = auxiliary_face_element(*s, options);
+  const auto k2 = auxiliary_face_element(other_side(*s), options);
+  if (!k || !k2) return {{}, "the auxiliary triangle S is not orthogonally guardable"};
+  const auto fan = edge_fan(edge_control_points(patch, edge),
+                            {EdgeSurface{patch, edge, false}, EdgeSurface{*s, 0, true}}, &why);
+  if (!fan) return {{}, why};
+  SectorCover out;
+  const auto wall = [&](std::size_t surface, Side side) {
+    if (surface == 0) return SectorWall{side == Side::Positive ? &positive : &negative, element_edge(side, edge)};
+    return SectorWall{side == Side::Positive ? &*k : &*k2, 0};
+  };
+  for (const FaceElement* aux : {&*k, &*k2})
+    out.elements.push_back(EdgeElement{aux->net, ElementKind::BoundaryEdge, EdgeElementRole::Auxiliary, 0, 0});
+  for (std::size_t i = 0; i < fan->sectors.size(); ++i) {
+    const Sector& sector = fan->sectors[i];
+    SectorCover c = cover_sector(wall(sector.first, sector.first_side), wall(sector.second, sector.second_side),
+                                 options.mu);
+    if (!c.covered()) return {{}, "sector " + std::to_string(i) + ": " + c.uncoverable};
+    for (EdgeElement& el : c.elements) {
+      el.kind = ElementKind::BoundaryEdge;
+      el.sector = i;
+      out.elements.push_back(std::move(el));
+    }
+  }
+  return out;
+}
+
+}  // namespace bzg

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Boundary edge elements (Sec. 4.3.2, Algorithm 4, Fig. 9): at a boundary edge e of a patch T
+// an auxiliary triangle S is built on T's base plane across e, face elements K, K' are built
+// on both sides of S (purple), and Algorithm 3 fills the two gaps between T's face elements
+// and K, K' (red). Exact rationals; the angles are chosen without trigonometry (Sec. 4.7).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reference/elements/edge_element.h"
+
+namespace bzg {
+
+// What limits the angle of S at one endpoint p of e (Sec. 4.3.2: "the closest intersection
+// line of the base plane with the supporting plane of a triangle incident at p_i, or the
+// closest edge incident at p_i contained in the base plane"): the base normals of the other
+// triangles incident at p, and the chord directions (from p) of the edges incident at p.
+struct EndpointConstraints {
+  std::vector<Vec3> plane_normals;
+  std::vector<Vec3> chords;
+};
+
+// The direction from p1 of S's straight edge at p1, in the base plane (normal n) on the side
+// w (in the plane, perpendicular to the chord, pointing away from T): an angle theta from the
+// chord d = p2 - p1 with theta < phi / 2 for the smallest angle phi (measured from d towards
+// w) to a constraint, via 2 d1 + d2 with d1, d2 normalised in the 1-norm (Sec. 4.7), and
+// theta <= pi / 3 via the cap direction d1 + w / (2 |w|_1) (angle at most atan(sqrt(3) / 2)
+// < pi / 3 whatever the 1-norm does to lengths). Nothing if a constraint lies along d
+// (phi = 0).
+std::optional<Vec3> auxiliary_direction(const Vec3& p1, const Vec3& p2, const Vec3& n, const Vec3& w,
+                                        const EndpointConstraints& constraints);
+
+// S for local edge `edge` of `patch`, which runs e from a to b: corners (b, a, apex), so S's
+// edge 0 runs e backwards as a consistently oriented neighbour across e would, and S's base
+// normal points the way the patch's does. The apex lies in the patch's base plane on the far
+// side of e's chord. S is the degree-n lattice of the flat triangle with e's control points
+// adopted on edge 0 (Fig. 9 bottom). Nothing (with `why`) if an angle cannot be chosen.
+std::optional<BezierTriangle> auxiliary_triangle(const BezierTriangle& patch, int edge,
+                                                 const std::array<EndpointConstraints, 2>& at_ends,
+                                                 std::string* why = nullptr);
+
+// A face element of S (or of S' = S seen from its other side, indexed so that e is again edge
+// 0) whose side facet 0, over e, is guardable: the two-orientation element if S is strongly
+// guardable, else one orthogonally guardable rotation whose origin corner is on e (Lemma 3).
+std::optional<FaceElement> auxiliary_face_element(const BezierTriangle& s, const FaceElementOptions& options);
+
+// S seen from its other side with e as edge 0, in the patch's direction: corners (a, b, apex).
+BezierTriangle other_side(const BezierTriangle& s);
+
+// Algorithm 4 for boundary edge `edge` of `patch`, given the patch's face elements on both
+// sides: K, K' and the elements of both sectors, all of kind BoundaryEdge; or 'uncoverable'
+// with the reason.
+SectorCover boundary_edge_elements(const BezierTriangle& patch, int edge, const FaceElement& positive,
+                                   const FaceElement& negative,
+                                   const std::array<EndpointConstraints, 2>& at_ends,
+                                   const FaceElementOptions& options);
+
+}  // namespace bzg

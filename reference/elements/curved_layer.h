@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The curved layer of a patch mesh as it stands, without subdivision (Algorithm 1's element
+// steps, Sec. 4.2-4.3, for inputs that need none; the loop that subdivides is separate):
+// face elements on both sides of every strongly guardable patch, then for every edge whose
+// incident patches all have them, the edge elements of every sector (Algorithm 3) or of the
+// boundary edge (Algorithm 4). What cannot be built is listed with the reason.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "reference/elements/boundary_edge.h"
+#include "reference/patches/patch_mesh.h"
+
+namespace bzg {
+
+struct UncoveredEdge {
+  std::size_t edge = 0;  // index into PatchMesh::edges
+  std::string reason;
+};
+
+struct CurvedLayer {
+  // Both sides of each strongly guardable patch, Positive first; patch order.
+  std::vector<FaceElement> face_elements;
+  std::vector<EdgeElement> edge_elements;
+  std::vector<std::size_t> not_strongly_guardable;  // patches without face elements
+  std::vector<UncoveredEdge> uncovered;
+};
+
+// The endpoint constraints of Algorithm 4's angles at vertex v for boundary edge `edge` of
+// patch `patch`: the base normals of the other patches at v, and the chords from v of every
+// patch edge at v except `edge` itself.
+EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
+                                         std::size_t patch, int edge, std::size_t v);
+
+// Precondition: mesh = build_patch_mesh(patches, ...).
+CurvedLayer build_curved_layer(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
+                               const FaceElementOptions& options = {});
+
+}  // namespace bzg
