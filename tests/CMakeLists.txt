@@ -40,6 +40,7 @@ bzg_test_suite(test_elements
   guard/test_half_space.cpp
   guard/test_guardability.cpp
   elements/test_face_element.cpp
+  elements/test_edge_elements.cpp
   elements/test_curved_layer.cpp
   elements/test_conformance.cpp
   ${PROJECT_SOURCE_DIR}/reference/cli/curved_layer_command.cpp)

@@ -63,7 +63,7 @@ EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patc
 }
 
 CurvedLayer build_curved_layer(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
-                               const FaceElementOptions& options) {
+                               const FaceElementOptions& options, const std::vector<std::size_t>& edges) {
   CurvedLayer layer;
   FaceIndex index;
   for (std::size_t p = 0; p < patches.size(); ++p) {
@@ -78,7 +78,10 @@ CurvedLayer build_curved_layer(const std::vector<BezierTriangle>& patches, const
     index[{p, Side::Negative}] = layer.face_elements.size();
     layer.face_elements.push_back(std::move(*neg));
   }
-  for (std::size_t ei = 0; ei < mesh.edges.size(); ++ei) {
+  std::vector<std::size_t> todo = edges;
+  if (todo.empty())
+    for (std::size_t ei = 0; ei < mesh.edges.size(); ++ei) todo.push_back(ei);
+  for (std::size_t ei : todo) {
     const MeshEdge& e = mesh.edges[ei];
     std::optional<std::size_t> missing;
     for (const EdgeUse& u : e.uses)

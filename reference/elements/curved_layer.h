@@ -34,8 +34,10 @@ struct CurvedLayer {
 EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
                                          std::size_t patch, int edge, std::size_t v);
 
-// Precondition: mesh = build_patch_mesh(patches, ...).
+// Precondition: mesh = build_patch_mesh(patches, ...). Edge elements for the edges listed in
+// `edges` only, or for all edges when it is empty.
 CurvedLayer build_curved_layer(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
-                               const FaceElementOptions& options = {});
+                               const FaceElementOptions& options = {},
+                               const std::vector<std::size_t>& edges = {});
 
 }  // namespace bzg

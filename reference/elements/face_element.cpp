@@ -59,11 +59,14 @@ std::optional<Vec3> lowest_point(const std::vector<HalfSpace>& region, const Vec
   return best;
 }
 
-bool in_prism_interior(const Corners& c, const Vec3& n, const Vec3& x) {
+bool in_prism_core(const Corners& c, const Vec3& n, const Vec3& x) {
+  const Scalar core = rational(1, 6);
   for (std::size_t e = 0; e < 3; ++e) {
     const Vec3& a = c[e];
     const Vec3& b = c[(e + 1) % 3];
-    if (det(b - a, x - a, n) <= 0) return false;
+    // The barycentric coordinate of x's projection at the corner opposite edge e.
+    const Scalar lambda = det(b - a, x - a, n) / det(b - a, c[(e + 2) % 3] - a, n);
+    if (lambda < core) return false;
   }
   return true;
 }
@@ -149,7 +152,7 @@ std::optional<FaceElement> face_element(const BezierTriangle& p, const std::vect
   steps.region = *region;
   const Corners c = p.corners();
   steps.lowest = lowest_point(steps.region, n);
-  steps.used_center_line = !steps.lowest || !in_prism_interior(c, n, *steps.lowest);
+  steps.used_center_line = !steps.lowest || !in_prism_core(c, n, *steps.lowest);
   steps.x = steps.used_center_line ? center_line_point(steps.region, c, n) : *steps.lowest;
   steps.tip = tip_point(steps.x, c, n, options.mu);
   // Layer 1 halfway between the tip and the highest exit p of the side edges: strictly

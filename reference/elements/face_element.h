@@ -41,9 +41,15 @@ Side opposite(Side s);
 // instance a planar triangle, whose G_P is a half-space): then Algorithm 2 uses L_c.
 std::optional<Vec3> lowest_point(const std::vector<HalfSpace>& region, const Vec3& n);
 
-// Step "x in the interior of prism M": strictly inside the infinite prism over the base
-// triangle along n.
-bool in_prism_interior(const Corners& c, const Vec3& n, const Vec3& x);
+// Step "x in the interior of prism M", made stricter: x's barycentric coordinates over the
+// base (its projection along n) are all at least kPrismCore = 1/6, i.e. x lies in the prism
+// over the middle of the base, not merely inside M. The paper's Lemma 11 needs x to "converge
+// to the interior of the sub-triangle" so that base angles vanish under subdivision; a lowest
+// point that stays within O(h^2) of an edge of a piece of size h keeps a fixed base angle at
+// that edge (measured: 43 degrees through 8 levels of 1:4 splits towards a vertex), and such
+// face elements overlap their neighbours in sharp sectors forever. Outside the core, L_c is
+// used, as the paper does outside M.
+bool in_prism_core(const Corners& c, const Vec3& n, const Vec3& x);
 
 // Step "x <- highest intersection of L_c with the extreme planes": L_c runs through the
 // centroid of the corners along n. Precondition: every normal m of the region has m.n > 0.
