@@ -105,6 +105,20 @@ add_library(bzg_reference STATIC
 bzg_project_target(bzg_reference)
 target_link_libraries(bzg_reference PUBLIC bzg_core bzg_io Threads::Threads)
 
+# bzg_render: pictures of meshes with Gmsh's own renderer (display only, doubles; render/).
+add_library(bzg_render STATIC
+  render/render_kind.cpp
+  render/palette.cpp
+  render/render_options.cpp
+  render/failure_report.cpp
+  render/scene.cpp
+  render/draw.cpp
+  render/headless.cpp
+  render/render_command.cpp)
+bzg_project_target(bzg_render)
+target_link_libraries(bzg_render PUBLIC bzg_io PRIVATE ${GMSH_LIBRARY} CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+
 add_executable(bzg
   reference/cli/bzg_main.cpp
   reference/cli/info_command.cpp
@@ -113,7 +127,7 @@ add_executable(bzg
   reference/cli/mesh_command.cpp)
 bzg_project_target(bzg)
 target_compile_definitions(bzg PRIVATE BZG_VERSION="${PROJECT_VERSION}")
-target_link_libraries(bzg PRIVATE bzg_reference CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(bzg PRIVATE bzg_reference bzg_render CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(bzg_bench_core tests/bench/bench_core.cpp)
 bzg_project_target(bzg_bench_core)

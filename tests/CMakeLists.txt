@@ -82,3 +82,4 @@ bzg_project_target(bzg_bench_certify)
 target_link_libraries(bzg_bench_certify PRIVATE bzg_certify bzg_test_gmsh nlohmann_json::nlohmann_json)
 
 add_subdirectory(cli)
+add_subdirectory(render)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The `bzg` command: info, validate, mesh (so far its validation gate), curved-layer.
+// The `bzg` command: info, validate, mesh (so far its validation gate), curved-layer, render.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -12,6 +12,7 @@
 #include "reference/cli/info_command.h"
 #include "reference/cli/mesh_command.h"
 #include "reference/cli/validate_command.h"
+#include "render/render_command.h"
 
 namespace {
 
@@ -85,6 +86,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   mesh_cmd->add_flag("-q,--quiet", mesh.quiet, "no progress on stderr");
 
+  bzg::render::RenderOptions render;
+  CLI::App* render_cmd = bzg::render::add_render_command(app, render);
+
   const auto is_command = [&](const std::string& name) {
     for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
       if (sub->get_name() == name) return true;
@@ -92,7 +96,7 @@ int main(int argc, char** argv) {
   };
   if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
     std::cerr << "bzg: unknown command '" << argv[1]
-              << "' (commands: info, validate, mesh, curved-layer; see bzg --help)\n";
+              << "' (commands: info, validate, mesh, curved-layer, render; see bzg --help)\n";
     return bzg::to_int(bzg::ExitCode::Usage);
   }
   try {
@@ -106,6 +110,8 @@ int main(int argc, char** argv) {
       return bzg::to_int(bzg::run_validate(validate, std::cout, std::cerr));
     if (layer_cmd->parsed()) return bzg::to_int(bzg::run_curved_layer(layer, std::cout, std::cerr));
     if (mesh_cmd->parsed()) return bzg::to_int(bzg::run_mesh(mesh, std::cout, std::cerr));
+    if (render_cmd->parsed())
+      return bzg::to_int(bzg::render::run_render(render, argc, argv, std::cout, std::cerr));
   } catch (const std::bad_alloc&) {
     std::cerr << "bzg: out of memory\n";
     return bzg::to_int(bzg::ExitCode::LimitReached);

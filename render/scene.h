@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// What `bzg render` draws: the volume elements of a .msh file sorted into kinds (by the names
+// of the physical groups of their entities, render_kind.h), then loaded into Gmsh as one
+// coloured entity per kind. Element tags stay those of the file, so a certifier report's tags
+// find their elements. Straight elements are drawn as their (curved) edges: Gmsh 4.8 draws
+// mesh faces without alpha blending, so see-through grey is a wireframe here.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <set>
+#include <vector>
+
+#include "render/render_kind.h"
+
+namespace bzg::render {
+
+struct ElementBlock {
+  RenderKind kind = RenderKind::Other;
+  int gmsh_type = 0;
+  std::vector<std::size_t> tags;
+  std::vector<std::size_t> nodes;  // tags.size() by the type's node count, Gmsh's order
+};
+
+struct EdgeBlock {
+  int gmsh_line_type = 0;          // a Gmsh line of the elements' order
+  std::vector<std::size_t> nodes;  // edges by (order + 1) nodes
+};
+
+struct Scene {
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coordinates;  // 3 per node
+  std::vector<ElementBlock> blocks;
+  std::vector<EdgeBlock> straight_edges;
+  std::array<std::size_t, kRenderKinds> drawn{};  // elements drawn, per kind
+  std::size_t left_out = 0;                       // elements of kinds not selected
+  std::set<std::size_t> failures_missing;         // reported tags with no volume element
+  std::size_t volume_elements() const;            // all volume elements of the file
+};
+
+// Reads the current Gmsh model (after gmsh::open). Elements whose tag is in `failures` are of
+// kind Failure whatever their group says.
+Scene classify_current_model(const KindSelection& kinds, const std::set<std::size_t>& failures);
+
+// Replaces every Gmsh model by one holding the scene: an entity per block, coloured by kind.
+void load_scene(const Scene& scene);
+
+}  // namespace bzg::render
