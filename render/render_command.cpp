@@ -38,6 +38,8 @@ std::string summary(const Scene& scene, const RenderOptions& options, const Rend
     sep = ", ";
   }
   if (scene.left_out > 0) text += ", " + std::to_string(scene.left_out) + " left out by --kinds";
+  if (scene.beyond_slice > 0)
+    text += ", " + std::to_string(scene.beyond_slice) + " beyond the slice";
   return text + "\n";
 }
 
@@ -52,13 +54,15 @@ std::optional<Scene> read_scene(const RenderOptions& options, const RenderSettin
     return std::nullopt;
   }
   Scene scene = classify_current_model(settings.kinds, failures);
+  if (settings.slice) drop_beyond_slice(scene, *settings.slice);
   if (scene.volume_elements() == 0) {
     err << "bzg render: " << options.input << ": no volume elements to draw\n";
     return std::nullopt;
   }
-  if (scene.volume_elements() == scene.left_out) {
-    err << "bzg render: " << options.input << ": no elements of the kinds '" << options.kinds
-        << "'\n";
+  if (scene.volume_elements() == scene.left_out + scene.beyond_slice) {
+    err << "bzg render: " << options.input << ": nothing to draw: no elements of the kinds '"
+        << options.kinds << "'" << (settings.slice ? " on the near side of the slice" : "")
+        << '\n';
     return std::nullopt;
   }
   if (!scene.failures_missing.empty()) {

@@ -3,8 +3,11 @@
 
 #include <gmsh.h>
 
+#include <functional>
 #include <map>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 #include "render/palette.h"
@@ -51,7 +54,7 @@ void append_edges(const std::vector<std::size_t>& edge_nodes, std::size_t e, std
 }  // namespace
 
 std::size_t Scene::volume_elements() const {
-  std::size_t total = left_out;
+  std::size_t total = left_out + beyond_slice;
   for (std::size_t n : drawn) total += n;
   return total;
 }
@@ -62,7 +65,7 @@ Scene classify_current_model(const KindSelection& kinds, const std::set<std::siz
   gmsh::model::mesh::getNodes(scene.node_tags, scene.coordinates, parametric, -1, -1, false,
                               false);
   std::map<std::pair<RenderKind, int>, ElementBlock> blocks;
-  std::map<int, EdgeBlock> edges;  // by line type
+  std::map<std::pair<int, std::size_t>, EdgeBlock> edges;  // by line type, nodes per element
   std::set<std::size_t> found;
   gmsh::vectorpair entities;
   gmsh::model::getEntities(entities, kVolume);
@@ -87,7 +90,8 @@ Scene classify_current_model(const KindSelection& kinds, const std::set<std::siz
         }
         ++scene.drawn[index(kind)];
         if (kind == RenderKind::Straight) {
-          EdgeBlock& block = edges[gmsh::model::mesh::getElementType("Line", info.order)];
+          const int line = gmsh::model::mesh::getElementType("Line", info.order);
+          EdgeBlock& block = edges[{line, edge_nodes.size() / tags.size()}];
           append_edges(edge_nodes, e, tags.size(), block.nodes);
           continue;
         }
@@ -101,13 +105,57 @@ Scene classify_current_model(const KindSelection& kinds, const std::set<std::siz
     }
   }
   for (auto& [key, block] : blocks) scene.blocks.push_back(std::move(block));
-  for (auto& [type, block] : edges) {
-    block.gmsh_line_type = type;
+  for (auto& [key, block] : edges) {
+    block.gmsh_line_type = key.first;
+    block.nodes_per_element = key.second;
     scene.straight_edges.push_back(std::move(block));
   }
   for (std::size_t t : failures)
     if (!found.count(t)) scene.failures_missing.insert(t);
   return scene;
+}
+
+namespace {
+
+// Keeps the runs of `per` nodes (one element each) with a node on the kept side;
+// returns how many runs it dropped.
+std::size_t keep_near_side(std::vector<std::size_t>& nodes, std::size_t per,
+                           const std::function<bool(std::size_t)>& beyond,
+                           std::vector<std::size_t>* tags) {
+  std::vector<std::size_t> kept_nodes, kept_tags;
+  const std::size_t runs = nodes.size() / per;
+  for (std::size_t r = 0; r < runs; ++r) {
+    bool all_beyond = true;
+    for (std::size_t k = 0; k < per; ++k) all_beyond = all_beyond && beyond(nodes[r * per + k]);
+    if (all_beyond) continue;
+    kept_nodes.insert(kept_nodes.end(), nodes.begin() + static_cast<std::ptrdiff_t>(r * per),
+                      nodes.begin() + static_cast<std::ptrdiff_t>((r + 1) * per));
+    if (tags) kept_tags.push_back((*tags)[r]);
+  }
+  nodes = std::move(kept_nodes);
+  if (tags) *tags = std::move(kept_tags);
+  return runs - nodes.size() / per;
+}
+
+}  // namespace
+
+void drop_beyond_slice(Scene& scene, const Slice& slice) {
+  std::unordered_map<std::size_t, double> coordinate;
+  for (std::size_t i = 0; i < scene.node_tags.size(); ++i)
+    coordinate[scene.node_tags[i]] = scene.coordinates[3 * i + static_cast<std::size_t>(slice.axis)];
+  const auto beyond = [&](std::size_t node) { return coordinate.at(node) > slice.value; };
+  for (ElementBlock& block : scene.blocks) {
+    const std::size_t dropped =
+        keep_near_side(block.nodes, block.nodes.size() / block.tags.size(), beyond, &block.tags);
+    scene.drawn[index(block.kind)] -= dropped;
+    scene.beyond_slice += dropped;
+  }
+  std::erase_if(scene.blocks, [](const ElementBlock& b) { return b.tags.empty(); });
+  for (EdgeBlock& block : scene.straight_edges) {
+    const std::size_t dropped = keep_near_side(block.nodes, block.nodes_per_element, beyond, nullptr);
+    scene.drawn[index(RenderKind::Straight)] -= dropped;
+    scene.beyond_slice += dropped;
+  }
 }
 
 void load_scene(const Scene& scene) {
@@ -116,7 +164,19 @@ void load_scene(const Scene& scene) {
   // The nodes live in an entity of their own with no elements, so any block may use them.
   int tag = 1;
   gmsh::model::addDiscreteEntity(kVolume, tag);
-  gmsh::model::mesh::addNodes(kVolume, tag, scene.node_tags, scene.coordinates);
+  std::unordered_set<std::size_t> used;
+  for (const ElementBlock& block : scene.blocks) used.insert(block.nodes.begin(), block.nodes.end());
+  for (const EdgeBlock& block : scene.straight_edges)
+    used.insert(block.nodes.begin(), block.nodes.end());
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coordinates;
+  for (std::size_t i = 0; i < scene.node_tags.size(); ++i) {
+    if (!used.count(scene.node_tags[i])) continue;
+    node_tags.push_back(scene.node_tags[i]);
+    coordinates.insert(coordinates.end(), scene.coordinates.begin() + static_cast<std::ptrdiff_t>(3 * i),
+                       scene.coordinates.begin() + static_cast<std::ptrdiff_t>(3 * i + 3));
+  }
+  gmsh::model::mesh::addNodes(kVolume, tag, node_tags, coordinates);
   for (const ElementBlock& block : scene.blocks) {
     gmsh::model::addDiscreteEntity(kVolume, ++tag);
     gmsh::model::mesh::addElementsByType(tag, block.gmsh_type, block.tags, block.nodes);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "render/render_kind.h"
+#include "render/render_options.h"
 
 namespace bzg::render {
 
@@ -23,8 +24,9 @@ struct ElementBlock {
 };
 
 struct EdgeBlock {
-  int gmsh_line_type = 0;          // a Gmsh line of the elements' order
-  std::vector<std::size_t> nodes;  // edges by (order + 1) nodes
+  int gmsh_line_type = 0;              // a Gmsh line of the elements' order
+  std::size_t nodes_per_element = 0;  // edges per element by (order + 1)
+  std::vector<std::size_t> nodes;      // elements by edges by (order + 1) nodes
 };
 
 struct Scene {
@@ -34,6 +36,7 @@ struct Scene {
   std::vector<EdgeBlock> straight_edges;
   std::array<std::size_t, kRenderKinds> drawn{};  // elements drawn, per kind
   std::size_t left_out = 0;                       // elements of kinds not selected
+  std::size_t beyond_slice = 0;                   // elements wholly beyond the slice
   std::set<std::size_t> failures_missing;         // reported tags with no volume element
   std::size_t volume_elements() const;            // all volume elements of the file
 };
@@ -42,7 +45,13 @@ struct Scene {
 // kind Failure whatever their group says.
 Scene classify_current_model(const KindSelection& kinds, const std::set<std::size_t>& failures);
 
-// Replaces every Gmsh model by one holding the scene: an entity per block, coloured by kind.
+// Drops the elements whose nodes all lie beyond a slice (coordinate > value): Gmsh's clipping
+// plane would hide them anyway, and without them Gmsh frames the part that shows. Their
+// counts move from `drawn` to `beyond_slice`. Elements across the plane stay (drawn whole).
+void drop_beyond_slice(Scene& scene, const Slice& slice);
+
+// Replaces every Gmsh model by one holding the scene (only the nodes its elements use, so the
+// view frames what is drawn): an entity per block, coloured by kind.
 void load_scene(const Scene& scene);
 
 }  // namespace bzg::render

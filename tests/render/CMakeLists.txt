@@ -31,7 +31,7 @@ bzg_render_test(kinds ${check} "6 face +n, 4 face -n, 2 inner edge, 1 boundary e
   ${dir}/kinds.png 640 480 12 --order face+,face-,inner-edge,boundary-edge --lacks failure --
   ${bzg} render ${dir}/render_kinds.msh -o ${dir}/kinds.png --view 0,90 --size 640x480)
 # A slice keeps x <= 2.75: the two left columns, which hold no edge elements.
-bzg_render_test(slice ${check} "kinds_slice.png: 320x240" ${dir}/kinds_slice.png 320 240 8
+bzg_render_test(slice ${check} "kinds_slice.png: 320x240, 5 face +n, 3 face -n, 8 beyond the slice" ${dir}/kinds_slice.png 320 240 8
   --order face+,face- --lacks inner-edge --lacks boundary-edge --
   ${bzg} render ${dir}/render_kinds.msh -o ${dir}/kinds_slice.png --view 0,90 --size 320x240
   --slice x=2.75)
@@ -66,6 +66,7 @@ set(kinds_msh ${dir}/render_kinds.msh)
 bzg_render_test(no_display ${expect} 2 "install the Debian packages xvfb and xauth"
   /usr/bin/env -u DISPLAY PATH=/nonexistent ${bzg} render ${kinds_msh} -o ${dir}/none.png)
 bzg_render_test(bad_slice ${expect} 2 "--slice must be AXIS=VALUE" ${bzg} render ${kinds_msh} -o ${dir}/none.png --slice w=1)
+bzg_render_test(empty_slice ${expect} 2 "nothing to draw: no elements of the kinds 'face,inner-edge,boundary-edge,straight,other' on the near side of the slice" ${bzg} render ${kinds_msh} -o ${dir}/none.png --slice z=-1)
 bzg_render_test(bad_size ${expect} 2 "--size must be WxH" ${bzg} render ${kinds_msh} -o ${dir}/none.png --size 10)
 bzg_render_test(bad_kind ${expect} 2 "--kinds: unknown kind 'edges'" ${bzg} render ${kinds_msh} -o ${dir}/none.png --kinds face,edges)
 bzg_render_test(not_png ${expect} 2 "-o must name a .png file" ${bzg} render ${kinds_msh} -o ${dir}/none.jpg)

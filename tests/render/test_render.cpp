@@ -215,6 +215,7 @@ TEST_CASE("a mesh's elements sort into kinds by group name; reported ones are fa
   // The straight quadratic element is drawn as its 6 edges, 3 nodes each.
   REQUIRE(s.straight_edges.size() == 1);
   CHECK(s.straight_edges[0].nodes.size() == 6 * 3);
+  CHECK(s.straight_edges[0].nodes_per_element == 6 * 3);
   CHECK(s.straight_edges[0].gmsh_line_type == gmsh::model::mesh::getElementType("Line", 2));
 
   const Scene faces = classify_current_model(*parse_kind_list("face", bad), {});
@@ -223,5 +224,18 @@ TEST_CASE("a mesh's elements sort into kinds by group name; reported ones are fa
   REQUIRE(faces.blocks.size() == 1);
   CHECK(faces.blocks[0].tags == std::vector<std::size_t>{1, 2});
   CHECK(faces.blocks[0].nodes.size() == 8);
+
+  // Every element has its corner (0, 0, 0) on the near side of x = 0.5, none of x = -0.5.
+  Scene near = s;
+  drop_beyond_slice(near, Slice{0, 0.5});
+  CHECK(near.beyond_slice == 0);
+  CHECK(near.blocks.size() == s.blocks.size());
+  Scene far = s;
+  drop_beyond_slice(far, Slice{0, -0.5});
+  CHECK(far.beyond_slice == 4);
+  CHECK(far.drawn == std::array<std::size_t, kRenderKinds>{});
+  CHECK(far.blocks.empty());
+  CHECK(far.straight_edges[0].nodes.empty());
+  CHECK(far.volume_elements() == 4);
   gmsh::model::remove();
 }
