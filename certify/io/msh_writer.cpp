@@ -36,23 +36,47 @@ std::vector<std::array<int, 3>> gmsh_tetrahedron_lattice(int order) {
 }
 
 void write_msh_tetrahedra(const std::string& path, int order, const std::vector<MshNodes>& elements) {
+  MshGroup all;
+  for (std::size_t e = 0; e < elements.size(); ++e) all.elements.push_back(e);
+  write_msh_tetrahedra(path, order, elements, {all});
+}
+
+void write_msh_tetrahedra(const std::string& path, int order, const std::vector<MshNodes>& elements,
+                          const std::vector<MshGroup>& groups) {
+  std::vector<int> seen(elements.size(), 0);
+  for (const MshGroup& g : groups)
+    for (std::size_t e : g.elements)
+      if (e >= elements.size() || seen[e]++ > 0)
+        throw std::invalid_argument("write_msh_tetrahedra: groups must partition the elements");
+  for (int n : seen)
+    if (n != 1) throw std::invalid_argument("write_msh_tetrahedra: an element in no group");
   GmshSession session;
   try {
     gmsh::model::add("bzg");
-    gmsh::model::addDiscreteEntity(kVolume, 1);
-    std::vector<std::size_t> node_tags, element_tags, element_nodes;
-    std::vector<double> coords;
-    for (std::size_t e = 0; e < elements.size(); ++e) {
-      element_tags.push_back(e + 1);
-      for (const auto& x : elements[e]) {
-        node_tags.push_back(node_tags.size() + 1);
-        element_nodes.push_back(node_tags.back());
-        coords.insert(coords.end(), x.begin(), x.end());
+    std::size_t next_node = 1;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const int entity = static_cast<int>(g) + 1;
+      gmsh::model::addDiscreteEntity(kVolume, entity);
+      std::vector<std::size_t> node_tags, element_tags, element_nodes;
+      std::vector<double> coords;
+      for (std::size_t e : groups[g].elements) {
+        element_tags.push_back(e + 1);
+        for (const auto& x : elements[e]) {
+          node_tags.push_back(next_node++);
+          element_nodes.push_back(node_tags.back());
+          coords.insert(coords.end(), x.begin(), x.end());
+        }
+      }
+      gmsh::model::mesh::addNodes(kVolume, entity, node_tags, coords);
+      gmsh::model::mesh::addElementsByType(entity, tetrahedron_type(order), element_tags,
+                                           element_nodes);
+      if (!groups[g].name.empty()) {
+        gmsh::model::addPhysicalGroup(kVolume, {entity}, entity);
+        gmsh::model::setPhysicalName(kVolume, entity, groups[g].name);
       }
     }
-    gmsh::model::mesh::addNodes(kVolume, 1, node_tags, coords);
-    gmsh::model::mesh::addElementsByType(1, tetrahedron_type(order), element_tags, element_nodes);
     gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+    gmsh::option::setNumber("Mesh.SaveAll", 1);  // elements of unnamed groups too
     // Binary: Gmsh's ASCII writer prints 16 significant digits, which does not round-trip
     // every double; binary keeps the rounded Lagrange nodes bit for bit.
     gmsh::option::setNumber("Mesh.Binary", 1);

@@ -22,4 +22,16 @@ using MshNodes = std::vector<std::array<double, 3>>;
 // Throws std::runtime_error if Gmsh cannot write the file.
 void write_msh_tetrahedra(const std::string& path, int order, const std::vector<MshNodes>& elements);
 
+// A named physical group: the indices (into the elements) of its elements.
+struct MshGroup {
+  std::string name;
+  std::vector<std::size_t> elements;
+};
+
+// The same, with each group a volume entity and a physical group of its name (how `bzg render`
+// knows element kinds, README "Pictures"). Element tags stay 1, 2, ... in the order of
+// `elements`. Throws std::invalid_argument unless every element is in exactly one group.
+void write_msh_tetrahedra(const std::string& path, int order, const std::vector<MshNodes>& elements,
+                          const std::vector<MshGroup>& groups);
+
 }  // namespace bzg

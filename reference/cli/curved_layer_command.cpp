@@ -23,6 +23,14 @@ std::string rotations_text(const std::array<bool, 3>& r) {
   return s.empty() ? "none" : s;
 }
 
+// Front (+n side, the patch's own normal) and back elements alternate; the group names are
+// those `bzg render` colours by (README, "Pictures").
+std::vector<MshGroup> side_groups(std::size_t elements) {
+  std::vector<MshGroup> groups = {{"Face +n", {}}, {"Face -n", {}}};
+  for (std::size_t e = 0; e < elements; ++e) groups[e % 2].elements.push_back(e);
+  return groups;
+}
+
 }  // namespace
 
 ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, std::ostream& err) {
@@ -53,7 +61,7 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
   const std::string path = options.prefix + ".msh";
   if (!elements.empty()) {
     try {
-      write_msh_tetrahedra(path, in.degree, elements);
+      write_msh_tetrahedra(path, in.degree, elements, side_groups(elements.size()));
     } catch (const std::runtime_error& e) {
       err << "bzg curved-layer: " << e.what() << '\n';
       return ExitCode::Usage;

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "certify/checks/mesh_regularity.h"
@@ -31,6 +32,10 @@ TEST_CASE("curved-layer writes every face element of the octahedron, exactly rou
   CHECK(block.type.gmsh_type == 11);  // 10-node tetrahedron
   REQUIRE(block.tags.size() == 16);
 
+  // Element tag e + 1 is side e % 2 of patch e / 2 (the file holds them by side group).
+  std::map<std::size_t, std::size_t> position;
+  for (std::size_t i = 0; i < block.tags.size(); ++i) position[block.tags[i]] = i;
+
   // The same elements computed here, nodes rounded the same way, in Gmsh's order.
   const InputPatches in = input_patches(read_patch_file(fixture));
   const auto lattice = gmsh_tetrahedron_lattice(2);
@@ -41,7 +46,7 @@ TEST_CASE("curved-layer writes every face element of the octahedron, exactly rou
       REQUIRE(h);
       const auto expected = rounded(lagrange_nodes(h->net, lattice));
       for (std::size_t k = 0; k < expected.size(); ++k)
-        CHECK(mesh.coordinates[block.nodes[e * 10 + k]] == expected[k]);
+        CHECK(mesh.coordinates[block.nodes[position.at(e + 1) * 10 + k]] == expected[k]);
       ++e;
     }
   }
