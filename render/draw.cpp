@@ -35,7 +35,9 @@ class QuietStderr {
   int saved_;
 };
 
-void set(const char* name, double value) { gmsh::option::setNumber(name, value); }
+void set(const char* name, double value) {
+  gmsh::option::setNumber(name, value);
+}
 
 void set_slice(const Slice& slice) {
   // Gmsh draws where A x + B y + C z + D >= 0: keep AXIS <= VALUE.

@@ -15,6 +15,7 @@ namespace bzg::render {
 namespace {
 
 constexpr const char* kUnderXvfb = "BZG_RENDER_UNDER_XVFB";
+constexpr int kFirstServer = 100, kServerSpread = 10000;
 
 // The program's path on PATH, or "" (what execvp would find).
 std::string on_path(const std::string& program) {
@@ -36,8 +37,7 @@ std::string on_path(const std::string& program) {
 std::string ensure_display(int argc, char** argv, const ImageSize& size) {
   const char* display = std::getenv("DISPLAY");
   if (display && *display) return "";
-  if (std::getenv(kUnderXvfb))
-    return "xvfb-run started but no X display is set (DISPLAY is empty)";
+  if (std::getenv(kUnderXvfb)) return "xvfb-run started but no X display is set (DISPLAY is empty)";
   const std::string xvfb_run = on_path("xvfb-run");
   if (xvfb_run.empty() || on_path("xauth").empty())
     return std::string("no X display (DISPLAY is unset) and ") +
@@ -49,7 +49,11 @@ std::string ensure_display(int argc, char** argv, const ImageSize& size) {
   // Room around the window for the window manager's decorations (there is none under Xvfb).
   const std::string screen = "-screen 0 " + std::to_string(size.width + 64) + "x" +
                              std::to_string(size.height + 64) + "x24";
-  std::vector<std::string> args = {"xvfb-run", "-a", "-s", screen, self};
+  // xvfb-run -a takes the first free server number from -n on; two renders starting at once
+  // from the same number could both take it and one Xvfb would fail, so each starts its
+  // search at a number of its own.
+  const std::string first = std::to_string(kFirstServer + getpid() % kServerSpread);
+  std::vector<std::string> args = {"xvfb-run", "-a", "-n", first, "-s", screen, self};
   for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
   std::vector<char*> c_args;
   for (std::string& a : args) c_args.push_back(a.data());

@@ -11,7 +11,8 @@
 namespace bzg::render {
 
 // Returns "" when DISPLAY is set. Otherwise replaces the process by
-// `xvfb-run -a -s "-screen 0 WxHx24" <this program> argv[1..]` and does not return, or returns
+// `xvfb-run -a -n N -s "-screen 0 WxHx24" <this program> argv[1..]` (N from the process id)
+// and does not return, or returns
 // the one-line reason it could not (no xvfb-run or no xauth on PATH, naming the package; or
 // already under xvfb-run and still no display).
 std::string ensure_display(int argc, char** argv, const ImageSize& size);

@@ -8,13 +8,20 @@ namespace bzg::render {
 
 Rgb kind_colour(RenderKind k) {
   switch (k) {
-    case RenderKind::FacePlus: return {40, 90, 220};
-    case RenderKind::FaceMinus: return {40, 170, 70};
-    case RenderKind::InnerEdge: return {215, 35, 35};
-    case RenderKind::BoundaryEdge: return {145, 55, 200};
-    case RenderKind::Straight: return {120, 120, 120};
-    case RenderKind::Other: return {200, 200, 195};
-    case RenderKind::Failure: return {255, 225, 0};
+    case RenderKind::FacePlus:
+      return {40, 90, 220};
+    case RenderKind::FaceMinus:
+      return {40, 170, 70};
+    case RenderKind::InnerEdge:
+      return {215, 35, 35};
+    case RenderKind::BoundaryEdge:
+      return {145, 55, 200};
+    case RenderKind::Straight:
+      return {120, 120, 120};
+    case RenderKind::Other:
+      return {200, 200, 195};
+    case RenderKind::Failure:
+      return {255, 225, 0};
   }
   return {0, 0, 0};
 }
@@ -32,9 +39,12 @@ Hue hue_of(Rgb c) {
   if (hi <= 0 || hi == lo) return {0, 0};
   const double d = hi - lo;
   double h = 0;
-  if (hi == r) h = std::fmod((g - b) / d + 6.0, 6.0);
-  else if (hi == g) h = (b - r) / d + 2.0;
-  else h = (r - g) / d + 4.0;
+  if (hi == r)
+    h = std::fmod((g - b) / d + 6.0, 6.0);
+  else if (hi == g)
+    h = (b - r) / d + 2.0;
+  else
+    h = (r - g) / d + 4.0;
   return {60.0 * h, d / hi};
 }
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "render/render_command.h"
 
-#include <CLI/CLI.hpp>
 #include <gmsh.h>
+#include <CLI/CLI.hpp>
 
 #include <filesystem>
 #include <ostream>
@@ -61,8 +61,7 @@ std::optional<Scene> read_scene(const RenderOptions& options, const RenderSettin
   }
   if (scene.volume_elements() == scene.left_out + scene.beyond_slice) {
     err << "bzg render: " << options.input << ": nothing to draw: no elements of the kinds '"
-        << options.kinds << "'" << (settings.slice ? " on the near side of the slice" : "")
-        << '\n';
+        << options.kinds << "'" << (settings.slice ? " on the near side of the slice" : "") << '\n';
     return std::nullopt;
   }
   if (!scene.failures_missing.empty()) {
@@ -100,9 +99,8 @@ ExitCode run_render(const RenderOptions& options, int argc, char** argv, std::os
   std::string error;
   const auto settings = check_options(options, error);
   if (!settings || !ends_with_png(options.output)) {
-    err << "bzg render: " << (settings ? "-o must name a .png file, got '" + options.output + "'"
-                                       : error)
-        << '\n';
+    err << "bzg render: "
+        << (settings ? "-o must name a .png file, got '" + options.output + "'" : error) << '\n';
     return ExitCode::Usage;
   }
   std::error_code ec;

@@ -10,9 +10,15 @@ namespace bzg::render {
 
 namespace {
 
-bool is_letter(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; }
-bool is_lower(char c) { return std::islower(static_cast<unsigned char>(c)) != 0; }
-bool is_upper(char c) { return std::isupper(static_cast<unsigned char>(c)) != 0; }
+bool is_letter(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) != 0;
+}
+bool is_lower(char c) {
+  return std::islower(static_cast<unsigned char>(c)) != 0;
+}
+bool is_upper(char c) {
+  return std::isupper(static_cast<unsigned char>(c)) != 0;
+}
 
 std::vector<std::string> words(std::string_view name) {
   std::vector<std::string> out;
@@ -43,9 +49,12 @@ bool has_word(const std::vector<std::string>& w, std::string_view a) {
 bool names_minus_side(std::string_view name) {
   for (std::size_t i = 0; i < name.size(); ++i) {
     std::size_t j = i;
-    if (name[i] == '-') j = i + 1;
-    else if (name.substr(i, 3) == "\xE2\x88\x92") j = i + 3;
-    else continue;
+    if (name[i] == '-')
+      j = i + 1;
+    else if (name.substr(i, 3) == "\xE2\x88\x92")
+      j = i + 3;
+    else
+      continue;
     while (j < name.size() && name[j] == ' ') ++j;
     if (j < name.size() && (name[j] == 'n' || name[j] == 'N') &&
         (j + 1 == name.size() || !is_letter(name[j + 1])))
@@ -97,13 +106,20 @@ std::optional<KindSelection> parse_kind_list(std::string_view list, std::string&
 
 std::string kind_label(RenderKind k) {
   switch (k) {
-    case RenderKind::FacePlus: return "face +n";
-    case RenderKind::FaceMinus: return "face -n";
-    case RenderKind::InnerEdge: return "inner edge";
-    case RenderKind::BoundaryEdge: return "boundary edge";
-    case RenderKind::Straight: return "straight";
-    case RenderKind::Other: return "other";
-    case RenderKind::Failure: return "highlighted";
+    case RenderKind::FacePlus:
+      return "face +n";
+    case RenderKind::FaceMinus:
+      return "face -n";
+    case RenderKind::InnerEdge:
+      return "inner edge";
+    case RenderKind::BoundaryEdge:
+      return "boundary edge";
+    case RenderKind::Straight:
+      return "straight";
+    case RenderKind::Other:
+      return "other";
+    case RenderKind::Failure:
+      return "highlighted";
   }
   return "other";
 }

@@ -23,7 +23,9 @@ enum class RenderKind {
 };
 constexpr std::size_t kRenderKinds = 7;
 
-constexpr std::size_t index(RenderKind k) { return static_cast<std::size_t>(k); }
+constexpr std::size_t index(RenderKind k) {
+  return static_cast<std::size_t>(k);
+}
 
 // The kind a physical-group name names. Case-insensitive words, split at spaces, '-', '_',
 // '.', digits and lower-to-upper case changes ("InnerEdge", "inner-edge", "INNER_EDGE"):

@@ -62,8 +62,7 @@ std::size_t Scene::volume_elements() const {
 Scene classify_current_model(const KindSelection& kinds, const std::set<std::size_t>& failures) {
   Scene scene;
   std::vector<double> parametric;
-  gmsh::model::mesh::getNodes(scene.node_tags, scene.coordinates, parametric, -1, -1, false,
-                              false);
+  gmsh::model::mesh::getNodes(scene.node_tags, scene.coordinates, parametric, -1, -1, false, false);
   std::map<std::pair<RenderKind, int>, ElementBlock> blocks;
   std::map<std::pair<int, std::size_t>, EdgeBlock> edges;  // by line type, nodes per element
   std::set<std::size_t> found;
@@ -142,7 +141,8 @@ std::size_t keep_near_side(std::vector<std::size_t>& nodes, std::size_t per,
 void drop_beyond_slice(Scene& scene, const Slice& slice) {
   std::unordered_map<std::size_t, double> coordinate;
   for (std::size_t i = 0; i < scene.node_tags.size(); ++i)
-    coordinate[scene.node_tags[i]] = scene.coordinates[3 * i + static_cast<std::size_t>(slice.axis)];
+    coordinate[scene.node_tags[i]] =
+        scene.coordinates[3 * i + static_cast<std::size_t>(slice.axis)];
   const auto beyond = [&](std::size_t node) { return coordinate.at(node) > slice.value; };
   for (ElementBlock& block : scene.blocks) {
     const std::size_t dropped =
@@ -152,7 +152,8 @@ void drop_beyond_slice(Scene& scene, const Slice& slice) {
   }
   std::erase_if(scene.blocks, [](const ElementBlock& b) { return b.tags.empty(); });
   for (EdgeBlock& block : scene.straight_edges) {
-    const std::size_t dropped = keep_near_side(block.nodes, block.nodes_per_element, beyond, nullptr);
+    const std::size_t dropped =
+        keep_near_side(block.nodes, block.nodes_per_element, beyond, nullptr);
     scene.drawn[index(RenderKind::Straight)] -= dropped;
     scene.beyond_slice += dropped;
   }
@@ -165,7 +166,8 @@ void load_scene(const Scene& scene) {
   int tag = 1;
   gmsh::model::addDiscreteEntity(kVolume, tag);
   std::unordered_set<std::size_t> used;
-  for (const ElementBlock& block : scene.blocks) used.insert(block.nodes.begin(), block.nodes.end());
+  for (const ElementBlock& block : scene.blocks)
+    used.insert(block.nodes.begin(), block.nodes.end());
   for (const EdgeBlock& block : scene.straight_edges)
     used.insert(block.nodes.begin(), block.nodes.end());
   std::vector<std::size_t> node_tags;
@@ -173,7 +175,8 @@ void load_scene(const Scene& scene) {
   for (std::size_t i = 0; i < scene.node_tags.size(); ++i) {
     if (!used.count(scene.node_tags[i])) continue;
     node_tags.push_back(scene.node_tags[i]);
-    coordinates.insert(coordinates.end(), scene.coordinates.begin() + static_cast<std::ptrdiff_t>(3 * i),
+    coordinates.insert(coordinates.end(),
+                       scene.coordinates.begin() + static_cast<std::ptrdiff_t>(3 * i),
                        scene.coordinates.begin() + static_cast<std::ptrdiff_t>(3 * i + 3));
   }
   gmsh::model::mesh::addNodes(kVolume, tag, node_tags, coordinates);

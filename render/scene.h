@@ -24,9 +24,9 @@ struct ElementBlock {
 };
 
 struct EdgeBlock {
-  int gmsh_line_type = 0;              // a Gmsh line of the elements' order
+  int gmsh_line_type = 0;             // a Gmsh line of the elements' order
   std::size_t nodes_per_element = 0;  // edges per element by (order + 1)
-  std::vector<std::size_t> nodes;      // elements by edges by (order + 1) nodes
+  std::vector<std::size_t> nodes;     // elements by edges by (order + 1) nodes
 };
 
 struct Scene {

@@ -63,6 +63,7 @@ set_tests_properties(render:torus_failures PROPERTIES FIXTURES_REQUIRED "gmsh_me
 # Errors: one line on stderr, exit 2, no picture.
 set(expect ${PROJECT_SOURCE_DIR}/tests/cli/expect_run.sh)
 set(kinds_msh ${dir}/render_kinds.msh)
+bzg_render_test(help ${expect} 0 "--highlight-failures" /usr/bin/env -u DISPLAY ${bzg} render --help)
 bzg_render_test(no_display ${expect} 2 "install the Debian packages xvfb and xauth"
   /usr/bin/env -u DISPLAY PATH=/nonexistent ${bzg} render ${kinds_msh} -o ${dir}/none.png)
 bzg_render_test(bad_slice ${expect} 2 "--slice must be AXIS=VALUE" ${bzg} render ${kinds_msh} -o ${dir}/none.png --slice w=1)

@@ -25,7 +25,7 @@ struct Group {
 const std::vector<Group>& groups() {
   static const std::vector<Group> g = {
       {"Face +n", {0, 1, 4, 5, 8, 2}}, {"Face -n", {9, 12, 13}}, {"face_-n", {3}},
-      {"Straight", {6, 7, 10}},       {"InnerEdge", {11, 14}},   {"boundary-edge", {15}}};
+      {"Straight", {6, 7, 10}},        {"InnerEdge", {11, 14}},  {"boundary-edge", {15}}};
   return g;
 }
 

@@ -120,8 +120,10 @@ TEST_CASE("--view az,el puts the viewer where MATLAB's view(az, el) does, z up")
     CHECK(s[1] == doctest::Approx(0).epsilon(1e-12));
     CHECK(s[2] == doctest::Approx(1));
     // z points up the screen (or, looking straight down, x points right).
-    if (std::fabs(v.elevation) < 90) CHECK(screen(gmsh_rotation(v), {0, 0, 1})[1] > 0);
-    else CHECK(screen(gmsh_rotation(v), {1, 0, 0})[0] == doctest::Approx(1));
+    if (std::fabs(v.elevation) < 90)
+      CHECK(screen(gmsh_rotation(v), {0, 0, 1})[1] > 0);
+    else
+      CHECK(screen(gmsh_rotation(v), {1, 0, 0})[0] == doctest::Approx(1));
   }
 }
 
@@ -150,9 +152,8 @@ std::string temp_file(const std::string& name, const std::string& text) {
 }  // namespace
 
 TEST_CASE("a certifier report names its failed elements and their partners") {
-  const std::string path = temp_file(
-      "bzg_render_report.json",
-      R"({"failures": [{"element": 7, "check": "regularity"},
+  const std::string path = temp_file("bzg_render_report.json",
+                                     R"({"failures": [{"element": 7, "check": "regularity"},
                        {"element": 3, "check": "facet", "witness": {"other_element": 9}},
                        {"element": null, "check": "conformance"}]})");
   CHECK(reported_elements(path) == std::set<std::size_t>{3, 7, 9});
@@ -186,7 +187,8 @@ void add_test_model() {
       }
     std::vector<double> coords;
     for (std::size_t i = 0; i < node_tags.size(); ++i)
-      for (int j = 0; j < 3; ++j) coords.push_back(local[3 * (i % static_cast<std::size_t>(n)) + j]);
+      for (int j = 0; j < 3; ++j)
+        coords.push_back(local[3 * (i % static_cast<std::size_t>(n)) + j]);
     gmsh::model::mesh::addNodes(3, entity, node_tags, coords);
     gmsh::model::mesh::addElementsByType(entity, type, tags, element_nodes);
     if (group.empty()) return;
