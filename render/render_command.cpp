@@ -108,6 +108,12 @@ ExitCode run_render(const RenderOptions& options, int argc, char** argv, std::os
     err << "bzg render: " << options.input << ": cannot open: No such file\n";
     return ExitCode::Usage;
   }
+  const std::filesystem::path parent = std::filesystem::absolute(options.output, ec).parent_path();
+  if (!std::filesystem::is_directory(parent, ec) || access(parent.c_str(), W_OK) != 0) {
+    err << "bzg render: cannot write " << options.output << ": " << parent.string()
+        << " is not a writable directory\n";
+    return ExitCode::Usage;
+  }
   std::set<std::size_t> failures;
   try {
     if (!options.highlight_failures.empty())

@@ -66,6 +66,8 @@ set(kinds_msh ${dir}/render_kinds.msh)
 bzg_render_test(help ${expect} 0 "--highlight-failures" /usr/bin/env -u DISPLAY ${bzg} render --help)
 bzg_render_test(no_display ${expect} 2 "install the Debian packages xvfb and xauth"
   /usr/bin/env -u DISPLAY PATH=/nonexistent ${bzg} render ${kinds_msh} -o ${dir}/none.png)
+bzg_render_test(bad_display ${expect} 2 "Can't open display: :987" /usr/bin/env DISPLAY=:987 ${bzg} render ${kinds_msh} -o ${dir}/none.png)
+bzg_render_test(unwritable ${expect} 2 "cannot write /nonexistent/dir/x.png: /nonexistent/dir is not a writable directory" ${bzg} render ${kinds_msh} -o /nonexistent/dir/x.png)
 bzg_render_test(bad_slice ${expect} 2 "--slice must be AXIS=VALUE" ${bzg} render ${kinds_msh} -o ${dir}/none.png --slice w=1)
 bzg_render_test(empty_slice ${expect} 2 "nothing to draw: no elements of the kinds 'face,inner-edge,boundary-edge,straight,other' on the near side of the slice" ${bzg} render ${kinds_msh} -o ${dir}/none.png --slice z=-1)
 bzg_render_test(bad_size ${expect} 2 "--size must be WxH" ${bzg} render ${kinds_msh} -o ${dir}/none.png --size 10)
