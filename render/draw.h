@@ -17,9 +17,17 @@ struct GmshRotation {
 };
 GmshRotation gmsh_rotation(const View& view);
 
+// Gmsh fits the box's world x and y extents (plus General.DisplayBorderFactor around them)
+// into the window, whatever the rotation; so a rotated box can stick out or look small. The
+// zoom (General.Scale) that makes the rotated box's corners fill kFill of the window instead.
+constexpr double kBorderFactor = 0.2;
+constexpr double kFill = 0.9;
+double fit_scale(const Bounds& box, const View& view, const ImageSize& size);
+
 // Sets Gmsh's display options (size, shrink, curved faces with Mesh.NumSubEdges, colours by
-// entity, the clipping plane of a slice, the view), draws and writes `png`. Gmsh's and X's
-// chatter on stderr is dropped while it draws. Throws std::runtime_error if no PNG appears.
-void draw_png(const RenderSettings& settings, const std::string& png);
+// entity, the clipping plane of a slice, the view and its zoom for `box`), draws and writes
+// `png`. Gmsh's and X's chatter on stderr is dropped while it draws. Throws
+// std::runtime_error if no PNG appears.
+void draw_png(const RenderSettings& settings, const Bounds& box, const std::string& png);
 
 }  // namespace bzg::render

@@ -17,7 +17,7 @@ Rgb kind_colour(RenderKind k) {
     case RenderKind::BoundaryEdge:
       return {145, 55, 200};
     case RenderKind::Straight:
-      return {120, 120, 120};
+      return {179, 179, 179};  // kStraightGrey
     case RenderKind::Other:
       return {200, 200, 195};
     case RenderKind::Failure:

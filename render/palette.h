@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The colours of `bzg render`, as in the paper's figures (Fig. 1, 2, 15-19): face elements
+// The colours of `bzg render`, as in the paper's figures (Fig. 1, 2, 9, 15-19): face elements
 // blue (+n side) and green (-n side), edge elements red, boundary-edge auxiliary elements
-// purple, straight elements grey; a loud yellow for elements a certifier report names.
+// purple (Fig. 9), straight elements grey and see-through (Fig. 1); a loud yellow for
+// elements a certifier report names (the paper's yellow is input patches, never drawn here).
 // Elements of no kind (meshes from other tools) are light grey. The PNG tests classify pixels
 // by these colours (nearest_kind), so the two stay one table.
 #pragma once
@@ -17,6 +18,11 @@ struct Rgb {
 };
 
 Rgb kind_colour(RenderKind k);
+
+// Straight elements are drawn through Gmsh's grayscale colour map at this level (0 black,
+// 1 white), with this opacity: the see-through grey of Fig. 1.
+constexpr double kStraightGrey = 0.7;
+constexpr double kStraightOpacity = 0.2;
 
 // The saturated kind whose colour has the hue nearest to the pixel's, or nullopt for a pixel
 // that is nearly grey (background, edges, highlights, straight and other elements), or whose

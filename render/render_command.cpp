@@ -133,8 +133,8 @@ ExitCode run_render(const RenderOptions& options, int argc, char** argv, std::os
   // Drawn beside the output and renamed: a failed render leaves no file that looks like one.
   const std::string partial = options.output + ".partial.png";
   try {
-    load_scene(*scene);
-    draw_png(*settings, partial);
+    const Bounds box = load_scene(*scene);
+    draw_png(*settings, box, partial);
     std::filesystem::rename(partial, options.output);
   } catch (const std::string& message) {
     std::filesystem::remove(partial, ec);

@@ -44,6 +44,11 @@ std::optional<View> parse_view(std::string_view text);
 // WxH with 16 <= W, H <= 8192.
 std::optional<ImageSize> parse_size(std::string_view text);
 
+// An axis-aligned box: the extent of what is drawn.
+struct Bounds {
+  double min[3] = {0, 0, 0}, max[3] = {0, 0, 0};
+};
+
 // Everything checked: what the drawing needs.
 struct RenderSettings {
   double shrink = 0.8;

@@ -3,6 +3,7 @@
 
 #include <gmsh.h>
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <string>
@@ -16,7 +17,7 @@ namespace bzg::render {
 
 namespace {
 
-constexpr int kVolume = 3, kCurve = 1;
+constexpr int kVolume = 3;
 
 RenderKind entity_kind(int tag) {
   std::vector<int> groups;
@@ -31,6 +32,7 @@ RenderKind entity_kind(int tag) {
 }
 
 struct TypeInfo {
+  std::string family;  // "Tetrahedron", "Hexahedron", ...
   int order = 1;
   int num_nodes = 0;
 };
@@ -40,15 +42,7 @@ TypeInfo type_info(int type) {
   int dim = 0, order = 0, num_nodes = 0, primary = 0;
   std::vector<double> local;
   gmsh::model::mesh::getElementProperties(type, name, dim, order, num_nodes, local, primary);
-  return {order, num_nodes};
-}
-
-// The edges of element e (of n), each order + 1 nodes, appended to `out`.
-void append_edges(const std::vector<std::size_t>& edge_nodes, std::size_t e, std::size_t n,
-                  std::vector<std::size_t>& out) {
-  const std::size_t per_element = edge_nodes.size() / n;
-  out.insert(out.end(), edge_nodes.begin() + static_cast<std::ptrdiff_t>(e * per_element),
-             edge_nodes.begin() + static_cast<std::ptrdiff_t>((e + 1) * per_element));
+  return {name.substr(0, name.find(' ')), order, num_nodes};
 }
 
 }  // namespace
@@ -64,7 +58,6 @@ Scene classify_current_model(const KindSelection& kinds, const std::set<std::siz
   std::vector<double> parametric;
   gmsh::model::mesh::getNodes(scene.node_tags, scene.coordinates, parametric, -1, -1, false, false);
   std::map<std::pair<RenderKind, int>, ElementBlock> blocks;
-  std::map<std::pair<int, std::size_t>, EdgeBlock> edges;  // by line type, nodes per element
   std::set<std::size_t> found;
   gmsh::vectorpair entities;
   gmsh::model::getEntities(entities, kVolume);
@@ -74,10 +67,9 @@ Scene classify_current_model(const KindSelection& kinds, const std::set<std::siz
     gmsh::model::mesh::getElementTypes(types, dim, tag);
     for (int type : types) {
       const TypeInfo info = type_info(type);
-      std::vector<std::size_t> tags, nodes, edge_nodes;
+      std::vector<std::size_t> tags, nodes;
       gmsh::model::mesh::getElementsByType(type, tags, nodes, tag);
-      if (group_kind == RenderKind::Straight)
-        gmsh::model::mesh::getElementEdgeNodes(type, edge_nodes, tag, false);
+      const bool tetrahedron = info.family == "Tetrahedron";
       const auto per = static_cast<std::size_t>(info.num_nodes);
       for (std::size_t e = 0; e < tags.size(); ++e) {
         const bool failed = failures.count(tags[e]) > 0;
@@ -88,10 +80,9 @@ Scene classify_current_model(const KindSelection& kinds, const std::set<std::siz
           continue;
         }
         ++scene.drawn[index(kind)];
-        if (kind == RenderKind::Straight) {
-          const int line = gmsh::model::mesh::getElementType("Line", info.order);
-          EdgeBlock& block = edges[{line, edge_nodes.size() / tags.size()}];
-          append_edges(edge_nodes, e, tags.size(), block.nodes);
+        if (kind == RenderKind::Straight && tetrahedron) {  // corners first in Gmsh's order
+          const auto first = nodes.begin() + static_cast<std::ptrdiff_t>(e * per);
+          scene.straight_corners.insert(scene.straight_corners.end(), first, first + 4);
           continue;
         }
         ElementBlock& block = blocks[{kind, type}];
@@ -104,11 +95,6 @@ Scene classify_current_model(const KindSelection& kinds, const std::set<std::siz
     }
   }
   for (auto& [key, block] : blocks) scene.blocks.push_back(std::move(block));
-  for (auto& [key, block] : edges) {
-    block.gmsh_line_type = key.first;
-    block.nodes_per_element = key.second;
-    scene.straight_edges.push_back(std::move(block));
-  }
   for (std::size_t t : failures)
     if (!found.count(t)) scene.failures_missing.insert(t);
   return scene;
@@ -151,15 +137,35 @@ void drop_beyond_slice(Scene& scene, const Slice& slice) {
     scene.beyond_slice += dropped;
   }
   std::erase_if(scene.blocks, [](const ElementBlock& b) { return b.tags.empty(); });
-  for (EdgeBlock& block : scene.straight_edges) {
-    const std::size_t dropped =
-        keep_near_side(block.nodes, block.nodes_per_element, beyond, nullptr);
-    scene.drawn[index(RenderKind::Straight)] -= dropped;
-    scene.beyond_slice += dropped;
-  }
+  const std::size_t dropped = keep_near_side(scene.straight_corners, 4, beyond, nullptr);
+  scene.drawn[index(RenderKind::Straight)] -= dropped;
+  scene.beyond_slice += dropped;
 }
 
-void load_scene(const Scene& scene) {
+namespace {
+
+// Gmsh list data "SS": per tetrahedron the x, then y, then z of its 4 corners, then a value per
+// corner (one constant: the view's colour map turns it into the grey of palette.h).
+void add_straight_view(const Scene& scene) {
+  if (scene.straight_corners.empty()) return;
+  std::unordered_map<std::size_t, std::size_t> position;
+  for (std::size_t i = 0; i < scene.node_tags.size(); ++i) position[scene.node_tags[i]] = i;
+  std::vector<double> data;
+  const std::size_t tetrahedra = scene.straight_corners.size() / 4;
+  for (std::size_t t = 0; t < tetrahedra; ++t) {
+    for (std::size_t axis = 0; axis < 3; ++axis)
+      for (std::size_t k = 0; k < 4; ++k)
+        data.push_back(
+            scene.coordinates[3 * position.at(scene.straight_corners[4 * t + k]) + axis]);
+    data.insert(data.end(), 4, kStraightGrey);
+  }
+  const int view = gmsh::view::add("straight");
+  gmsh::view::addListData(view, "SS", static_cast<int>(tetrahedra), data);
+}
+
+}  // namespace
+
+Bounds load_scene(const Scene& scene) {
   gmsh::clear();
   gmsh::model::add("bzg-render");
   // The nodes live in an entity of their own with no elements, so any block may use them.
@@ -168,8 +174,7 @@ void load_scene(const Scene& scene) {
   std::unordered_set<std::size_t> used;
   for (const ElementBlock& block : scene.blocks)
     used.insert(block.nodes.begin(), block.nodes.end());
-  for (const EdgeBlock& block : scene.straight_edges)
-    used.insert(block.nodes.begin(), block.nodes.end());
+  used.insert(scene.straight_corners.begin(), scene.straight_corners.end());
   std::vector<std::size_t> node_tags;
   std::vector<double> coordinates;
   for (std::size_t i = 0; i < scene.node_tags.size(); ++i) {
@@ -180,20 +185,20 @@ void load_scene(const Scene& scene) {
                        scene.coordinates.begin() + static_cast<std::ptrdiff_t>(3 * i + 3));
   }
   gmsh::model::mesh::addNodes(kVolume, tag, node_tags, coordinates);
+  Bounds box;
+  for (std::size_t i = 0; i < coordinates.size(); ++i) {
+    const std::size_t axis = i % 3;
+    box.min[axis] = i < 3 ? coordinates[i] : std::min(box.min[axis], coordinates[i]);
+    box.max[axis] = i < 3 ? coordinates[i] : std::max(box.max[axis], coordinates[i]);
+  }
   for (const ElementBlock& block : scene.blocks) {
     gmsh::model::addDiscreteEntity(kVolume, ++tag);
     gmsh::model::mesh::addElementsByType(tag, block.gmsh_type, block.tags, block.nodes);
     const Rgb c = kind_colour(block.kind);
     gmsh::model::setColor({{kVolume, tag}}, c.r, c.g, c.b);
   }
-  int curve = 0;
-  for (const EdgeBlock& block : scene.straight_edges) {
-    gmsh::model::addDiscreteEntity(kCurve, ++curve);
-    // Tag 0: Gmsh numbers the new line elements after the existing ones.
-    gmsh::model::mesh::addElementsByType(curve, block.gmsh_line_type, {}, block.nodes);
-    const Rgb c = kind_colour(RenderKind::Straight);
-    gmsh::model::setColor({{kCurve, curve}}, c.r, c.g, c.b);
-  }
+  add_straight_view(scene);
+  return box;
 }
 
 }  // namespace bzg::render

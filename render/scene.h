@@ -2,8 +2,9 @@
 // What `bzg render` draws: the volume elements of a .msh file sorted into kinds (by the names
 // of the physical groups of their entities, render_kind.h), then loaded into Gmsh as one
 // coloured entity per kind. Element tags stay those of the file, so a certifier report's tags
-// find their elements. Straight elements are drawn as their (curved) edges: Gmsh 4.8 draws
-// mesh faces without alpha blending, so see-through grey is a wireframe here.
+// find their elements. Straight tetrahedra are drawn grey and see-through: Gmsh 4.8 draws mesh
+// faces without alpha blending, so they go into a post-processing view (list data "SS" over
+// their corners; straight-sided, so the corners are the element) whose colours do blend.
 #pragma once
 
 #include <array>
@@ -23,17 +24,11 @@ struct ElementBlock {
   std::vector<std::size_t> nodes;  // tags.size() by the type's node count, Gmsh's order
 };
 
-struct EdgeBlock {
-  int gmsh_line_type = 0;             // a Gmsh line of the elements' order
-  std::size_t nodes_per_element = 0;  // edges per element by (order + 1)
-  std::vector<std::size_t> nodes;     // elements by edges by (order + 1) nodes
-};
-
 struct Scene {
   std::vector<std::size_t> node_tags;
   std::vector<double> coordinates;  // 3 per node
   std::vector<ElementBlock> blocks;
-  std::vector<EdgeBlock> straight_edges;
+  std::vector<std::size_t> straight_corners;      // 4 corner nodes per straight tetrahedron
   std::array<std::size_t, kRenderKinds> drawn{};  // elements drawn, per kind
   std::size_t left_out = 0;                       // elements of kinds not selected
   std::size_t beyond_slice = 0;                   // elements wholly beyond the slice
@@ -50,8 +45,10 @@ Scene classify_current_model(const KindSelection& kinds, const std::set<std::siz
 // counts move from `drawn` to `beyond_slice`. Elements across the plane stay (drawn whole).
 void drop_beyond_slice(Scene& scene, const Slice& slice);
 
-// Replaces every Gmsh model by one holding the scene (only the nodes its elements use, so the
-// view frames what is drawn): an entity per block, coloured by kind.
-void load_scene(const Scene& scene);
+// Replaces every Gmsh model and view by one model holding the scene (only the nodes its
+// elements use, so the view frames what is drawn) and, for straight tetrahedra, one view: an entity
+// per block, coloured by kind.
+// Returns the box of the nodes loaded.
+Bounds load_scene(const Scene& scene);
 
 }  // namespace bzg::render

@@ -30,6 +30,9 @@ endfunction()
 bzg_render_test(kinds ${check} "6 face +n, 4 face -n, 2 inner edge, 1 boundary edge, 3 straight"
   ${dir}/kinds.png 640 480 12 --order face+,face-,inner-edge,boundary-edge --lacks failure --
   ${bzg} render ${dir}/render_kinds.msh -o ${dir}/kinds.png --view 0,90 --size 640x480)
+# Straight elements are see-through: the red element inside the straight one shows.
+bzg_render_test(behind ${check} "1 inner edge, 1 straight" ${dir}/behind.png 640 480 6
+  --has inner-edge -- ${bzg} render ${dir}/render_behind.msh -o ${dir}/behind.png --size 640x480)
 # A slice keeps x <= 2.75: the two left columns, which hold no edge elements.
 bzg_render_test(slice ${check} "kinds_slice.png: 320x240, 5 face +n, 3 face -n, 8 beyond the slice" ${dir}/kinds_slice.png 320 240 8
   --order face+,face- --lacks inner-edge --lacks boundary-edge --

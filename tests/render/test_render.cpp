@@ -127,6 +127,20 @@ TEST_CASE("--view az,el puts the viewer where MATLAB's view(az, el) does, z up")
   }
 }
 
+TEST_CASE("the zoom fills the window with the rotated box") {
+  // From above, a 2 by 1 box in 800x600: Gmsh shows 2 by 1.5 (the aspect), plus 0.2 on each
+  // side: 2.8 by 2.1; the box's 2 by 1 fills 0.9 of it at zoom 0.9 * min(2.8/2, 2.1/1).
+  const Bounds flat{{0, 0, 0}, {2, 1, 0}};
+  CHECK(fit_scale(flat, View{0, 90}, ImageSize{800, 600}) == doctest::Approx(0.9 * 1.4));
+  // From the side (az 0, el 0) a unit cube shows its x, z square: Gmsh shows 4/3 by 1, plus
+  // borders: 1.4 * (4/3, 1); the 1 by 1 square fits at 0.9 * 1.4.
+  const Bounds cube{{0, 0, 0}, {1, 1, 1}};
+  CHECK(fit_scale(cube, View{0, 0}, ImageSize{800, 600}) == doctest::Approx(0.9 * 1.4));
+  // A tall box seen from the side is limited by its height: 1.4 * 1 / 4 (width 1, height 4).
+  const Bounds tall{{0, 0, 0}, {1, 1, 4}};
+  CHECK(fit_scale(tall, View{0, 0}, ImageSize{800, 600}) == doctest::Approx(0.9 * 1.4 / 4));
+}
+
 TEST_CASE("pixels classify by hue: shaded kinds keep their kind, greys have none") {
   for (RenderKind k : {RenderKind::FacePlus, RenderKind::FaceMinus, RenderKind::InnerEdge,
                        RenderKind::BoundaryEdge, RenderKind::Failure}) {
@@ -214,11 +228,9 @@ TEST_CASE("a mesh's elements sort into kinds by group name; reported ones are fa
   CHECK(s.drawn[index(RenderKind::Other)] == 0);
   CHECK(s.failures_missing == std::set<std::size_t>{42});
   CHECK(s.volume_elements() == 4);
-  // The straight quadratic element is drawn as its 6 edges, 3 nodes each.
-  REQUIRE(s.straight_edges.size() == 1);
-  CHECK(s.straight_edges[0].nodes.size() == 6 * 3);
-  CHECK(s.straight_edges[0].nodes_per_element == 6 * 3);
-  CHECK(s.straight_edges[0].gmsh_line_type == gmsh::model::mesh::getElementType("Line", 2));
+  // The straight quadratic tetrahedron is drawn as its 4 corners (Gmsh lists them first).
+  REQUIRE(s.straight_corners.size() == 4);
+  CHECK(s.straight_corners == std::vector<std::size_t>{200, 201, 202, 203});
 
   const Scene faces = classify_current_model(*parse_kind_list("face", bad), {});
   CHECK(faces.drawn[index(RenderKind::FaceMinus)] == 2);
@@ -237,7 +249,7 @@ TEST_CASE("a mesh's elements sort into kinds by group name; reported ones are fa
   CHECK(far.beyond_slice == 4);
   CHECK(far.drawn == std::array<std::size_t, kRenderKinds>{});
   CHECK(far.blocks.empty());
-  CHECK(far.straight_edges[0].nodes.empty());
+  CHECK(far.straight_corners.empty());
   CHECK(far.volume_elements() == 4);
   gmsh::model::remove();
 }
