@@ -94,6 +94,37 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
   return cmd;
 }
 
+namespace {
+
+// The mesh, the output directory and the report, checked before any display starts; false
+// after a one-line error.
+bool check_files(const RenderOptions& options, std::set<std::size_t>& failures, std::ostream& err) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(options.input, ec)) {
+    err << "bzg render: " << options.input << ": "
+        << (std::filesystem::exists(options.input, ec) ? "not a regular file"
+                                                       : "cannot open: No such file")
+        << '\n';
+    return false;
+  }
+  const std::filesystem::path parent = std::filesystem::absolute(options.output, ec).parent_path();
+  if (!std::filesystem::is_directory(parent, ec) || access(parent.c_str(), W_OK) != 0) {
+    err << "bzg render: cannot write " << options.output << ": " << parent.string()
+        << " is not a writable directory\n";
+    return false;
+  }
+  try {
+    if (!options.highlight_failures.empty())
+      failures = reported_elements(options.highlight_failures);
+  } catch (const InputError& e) {
+    err << "bzg render: " << e.what() << '\n';
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 ExitCode run_render(const RenderOptions& options, int argc, char** argv, std::ostream& out,
                     std::ostream& err) {
   std::string error;
@@ -103,25 +134,8 @@ ExitCode run_render(const RenderOptions& options, int argc, char** argv, std::os
         << (settings ? "-o must name a .png file, got '" + options.output + "'" : error) << '\n';
     return ExitCode::Usage;
   }
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(options.input, ec)) {
-    err << "bzg render: " << options.input << ": cannot open: No such file\n";
-    return ExitCode::Usage;
-  }
-  const std::filesystem::path parent = std::filesystem::absolute(options.output, ec).parent_path();
-  if (!std::filesystem::is_directory(parent, ec) || access(parent.c_str(), W_OK) != 0) {
-    err << "bzg render: cannot write " << options.output << ": " << parent.string()
-        << " is not a writable directory\n";
-    return ExitCode::Usage;
-  }
   std::set<std::size_t> failures;
-  try {
-    if (!options.highlight_failures.empty())
-      failures = reported_elements(options.highlight_failures);
-  } catch (const InputError& e) {
-    err << "bzg render: " << e.what() << '\n';
-    return ExitCode::Usage;
-  }
+  if (!check_files(options, failures, err)) return ExitCode::Usage;
   const std::string no_display = ensure_display(argc, argv, settings->size);
   if (!no_display.empty()) {
     err << "bzg render: " << no_display << '\n';
@@ -131,6 +145,7 @@ ExitCode run_render(const RenderOptions& options, int argc, char** argv, std::os
   const auto scene = read_scene(options, *settings, failures, err);
   if (!scene) return ExitCode::Usage;
   // Drawn beside the output and renamed: a failed render leaves no file that looks like one.
+  std::error_code ec;
   const std::string partial = options.output + ".partial.png";
   try {
     const Bounds box = load_scene(*scene);

@@ -77,6 +77,7 @@ bzg_render_test(bad_size ${expect} 2 "--size must be WxH" ${bzg} render ${kinds_
 bzg_render_test(bad_kind ${expect} 2 "--kinds: unknown kind 'edges'" ${bzg} render ${kinds_msh} -o ${dir}/none.png --kinds face,edges)
 bzg_render_test(not_png ${expect} 2 "-o must name a .png file" ${bzg} render ${kinds_msh} -o ${dir}/none.jpg)
 bzg_render_test(missing ${expect} 2 "no_such.msh: cannot open" ${bzg} render ${dir}/no_such.msh -o ${dir}/none.png)
+bzg_render_test(directory ${expect} 2 "render: not a regular file" ${bzg} render ${dir} -o ${dir}/none.png)
 bzg_render_test(not_a_mesh ${expect} 2 "letters.bv: Gmsh could not read it" ${bzg} render ${fx}/malformed/letters.bv -o ${dir}/none.png)
 bzg_render_test(bad_report ${expect} 2 "letters.bv: not a JSON certifier report" ${bzg} render ${kinds_msh} -o ${dir}/none.png --highlight-failures ${fx}/malformed/letters.bv)
 bzg_render_test(other_report ${expect} 2 "torus.json names 31 elements that" ${bzg} render ${kinds_msh} -o ${dir}/none.png --highlight-failures ${dir}/torus.json)
