@@ -44,7 +44,7 @@ bzg_test_suite(test_elements
   elements/test_curved_layer.cpp
   elements/test_conformance.cpp
   ${PROJECT_SOURCE_DIR}/reference/cli/curved_layer_command.cpp)
-target_link_libraries(test_elements PRIVATE bzg_certify)
+target_link_libraries(test_elements PRIVATE bzg_certify bzg_test_gmsh)
 
 # The input conditions of Sec. 3.2 (bzg validate).
 bzg_test_suite(test_validate validate/test_validate.cpp validate/test_common_point.cpp
@@ -83,3 +83,4 @@ bzg_project_target(bzg_bench_certify)
 target_link_libraries(bzg_bench_certify PRIVATE bzg_certify bzg_test_gmsh nlohmann_json::nlohmann_json)
 
 add_subdirectory(cli)
+add_subdirectory(render)

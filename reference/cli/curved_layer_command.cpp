@@ -24,22 +24,28 @@ std::string rotations_text(const std::array<bool, 3>& r) {
   return s.empty() ? "none" : s;
 }
 
-// The physical groups of the layer, by element kind and (for face elements) side; the names
-// are the ones `bzg render` and the README document.
-std::vector<MshGroup> layer_groups(const CurvedLayer& layer, int degree) {
+// The layer's elements with one physical group per kind, named as `bzg render` reads them
+// (README, "Pictures"): face elements by side, inner-edge, boundary-edge (red) and the
+// auxiliary elements of Algorithm 4 (purple in Fig. 9).
+struct LayerMsh {
+  std::vector<MshNodes> elements;
+  std::vector<MshGroup> groups;
+};
+
+LayerMsh layer_msh(const CurvedLayer& layer, int degree) {
   const auto lattice = gmsh_tetrahedron_lattice(degree);
-  std::vector<MshGroup> groups{{"face-positive", {}}, {"face-negative", {}}, {"inner-edge", {}},
-                               {"boundary-edge", {}}, {"boundary-edge-auxiliary", {}}};
-  for (const FaceElement& f : layer.face_elements)
-    groups[f.side == Side::Positive ? 0 : 1].elements.push_back(rounded(lagrange_nodes(f.net, lattice)));
-  for (const EdgeElement& e : layer.edge_elements) {
-    const std::size_t g = e.kind == ElementKind::InnerEdge ? 2 : e.role == EdgeElementRole::Auxiliary ? 4 : 3;
-    groups[g].elements.push_back(rounded(lagrange_nodes(e.net, lattice)));
-  }
-  std::vector<MshGroup> nonempty;
-  for (MshGroup& g : groups)
-    if (!g.elements.empty()) nonempty.push_back(std::move(g));
-  return nonempty;
+  LayerMsh out;
+  out.groups = {{"Face +n", {}}, {"Face -n", {}}, {"InnerEdge", {}}, {"BoundaryEdge", {}},
+                {"BoundaryEdge auxiliary", {}}};
+  const auto add = [&](const BezierTet& net, std::size_t group) {
+    out.groups[group].elements.push_back(out.elements.size());
+    out.elements.push_back(rounded(lagrange_nodes(net, lattice)));
+  };
+  for (const FaceElement& f : layer.face_elements) add(f.net, f.side == Side::Positive ? 0 : 1);
+  for (const EdgeElement& e : layer.edge_elements)
+    add(e.net, e.kind == ElementKind::InnerEdge ? 2 : e.role == EdgeElementRole::Auxiliary ? 4 : 3);
+  std::erase_if(out.groups, [](const MshGroup& g) { return g.elements.empty(); });
+  return out;
 }
 
 void print_counts(const CurvedLayer& layer, const PatchMesh& mesh, std::ostream& out) {
@@ -85,10 +91,10 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
   }
   const CurvedLayer layer = build_curved_layer(nets, mesh, FaceElementOptions{mu.value});
   const std::string path = options.prefix + ".msh";
-  const std::vector<MshGroup> groups = layer_groups(layer, in.degree);
-  if (!groups.empty()) {
+  const LayerMsh msh = layer_msh(layer, in.degree);
+  if (!msh.elements.empty()) {
     try {
-      write_msh_groups(path, in.degree, groups);
+      write_msh_tetrahedra(path, in.degree, msh.elements, msh.groups);
     } catch (const std::runtime_error& e) {
       err << "bzg curved-layer: " << e.what() << '\n';
       return ExitCode::Usage;
@@ -98,7 +104,7 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
       << "strongly guardable     " << in.patches.size() - layer.not_strongly_guardable.size() << '\n'
       << "face elements          " << layer.face_elements.size() << " (both sides)\n";
   print_counts(layer, mesh, out);
-  out << "written                " << (groups.empty() ? "nothing" : path) << '\n'
+  out << "written                " << (msh.elements.empty() ? "nothing" : path) << '\n'
       << "not strongly guardable " << layer.not_strongly_guardable.size() << '\n';
   for (std::size_t p : layer.not_strongly_guardable)
     out << "  " << describe_patch(file, in, p) << ": orthogonally guardable in rotations "

@@ -3,9 +3,10 @@
 // subdivision: face elements (Sec. 4.2, both sides) of every strongly guardable patch and the
 // edge elements (Sec. 4.3, Algorithms 3 and 4) of every edge they make coverable, written to
 // PREFIX.msh (Gmsh 4.1, Lagrange nodes computed exactly from the control points, then
-// rounded, in Gmsh's node order) with one physical group per kind: face-positive,
-// face-negative, inner-edge, boundary-edge, boundary-edge-auxiliary. Reports the patches that
-// are not strongly guardable (Def. 5) and the edges left uncovered, with the reason.
+// rounded, in Gmsh's node order) with one physical group per kind: "Face +n", "Face -n",
+// "InnerEdge", "BoundaryEdge", "BoundaryEdge auxiliary" (the names `bzg render` colours by).
+// Reports the patches that are not strongly guardable (Def. 5) and the edges left uncovered,
+// with the reason.
 #pragma once
 
 #include <iosfwd>
