@@ -3,7 +3,7 @@
 // Fig. 21): the edge is a curve near the segment (0,0,0)-(1,0,0) with its inner control
 // points moved in all directions; patch m is a "wing" leaving the edge in the direction
 // (0, cos a_m, sin a_m), a rational point of the unit circle, its other control points on the
-// lattice of the flat wing moved by up to `bump` in all directions. The wing angles are
+// lattice of the flat wing moved by up to bump / n in all directions. The wing angles are
 // distinct values of 2 atan(t), t in kWingSlopes (0 to 180 degrees in steps as small as 14
 // degrees: sharp and reflex sectors, nearly flat pairs), each patch is randomly reversed and
 // re-indexed (so the edge is any local edge, run either way), and the whole fan is moved by a
@@ -89,13 +89,17 @@ inline rc::Gen<EdgeFanCase> edge_fan_case(int k, int max_degree) {
       slopes.push_back(left[at]);
       left.erase(left.begin() + static_cast<std::ptrdiff_t>(at));
     }
+    // Offsets at most bump / n per coordinate (bump <= 1/64): a wing's direction at the edge,
+    // (p_i1 - p_i0) ~ reach / n >= 1 / (2n) along the wing, turns by at most
+    // atan(2 sqrt(3) / 64 * 2) < 7 degrees, half the smallest angle between two wings, so the
+    // fan stays valid (no zero angle, no crossing) near the edge and its ends.
     std::vector<Vec3> edge_offsets;
-    for (int i = 0; i <= n; ++i) edge_offsets.push_back(Vec3(unit() / (2 * n), unit(), unit()));
+    for (int i = 0; i <= n; ++i) edge_offsets.push_back((rational(1, n)) * Vec3(unit() / 2, unit(), unit()));
     std::vector<std::vector<Vec3>> offsets(static_cast<std::size_t>(k));
     std::vector<Scalar> reach;
     for (auto& o : offsets) {
       for (std::size_t i = 0; i < triangle_size(n) - static_cast<std::size_t>(n + 1); ++i)
-        o.push_back(Vec3(unit(), unit(), unit()));
+        o.push_back(rational(1, n) * Vec3(unit(), unit(), unit()));
       reach.push_back(rational(*rc::gen::inRange(2, 5), 4));
     }
     std::vector<bool> reversed;
@@ -108,7 +112,7 @@ inline rc::Gen<EdgeFanCase> edge_fan_case(int k, int max_degree) {
                                        rational(*rc::gen::inRange(-6, 7), 5),
                                        rational(*rc::gen::inRange(-6, 7), 5));
     const Vec3 shift = *small_vec3();
-    EdgeFanCase c{{}, k, rational(1, 16), slopes};
+    EdgeFanCase c{{}, k, rational(1, 64), slopes};
     for (int attempt = 0; attempt < 12; ++attempt, c.bump /= 2) {
       std::vector<Vec3> e;
       for (int i = 0; i <= n; ++i) {

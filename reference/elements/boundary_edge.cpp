@@ -115,8 +115,10 @@ SectorCover boundary_edge_elements(const BezierTriangle& patch, int edge, const 
     if (surface == 0) return SectorWall{side == Side::Positive ? &positive : &negative, element_edge(side, edge)};
     return SectorWall{side == Side::Positive ? &*k : &*k2, 0};
   };
-  for (const FaceElement* aux : {&*k, &*k2})
+  for (const FaceElement* aux : {&*k, &*k2}) {
+    require_exposed_facets_planar(aux->net);
     out.elements.push_back(EdgeElement{aux->net, ElementKind::BoundaryEdge, EdgeElementRole::Auxiliary, 0, 0});
+  }
   for (std::size_t i = 0; i < fan->sectors.size(); ++i) {
     const Sector& sector = fan->sectors[i];
     SectorCover c = cover_sector(wall(sector.first, sector.first_side), wall(sector.second, sector.second_side),

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "reference/elements/planar_facet.h"
 #include "reference/elements/tet_disjoint.h"
 #include "reference/guard/guardability.h"
 
@@ -13,10 +14,17 @@ namespace {
 Scalar norm_1(const Vec3& v) { return abs(v.x) + abs(v.y) + abs(v.z); }
 
 EdgeElement make(BezierTet net, EdgeElementRole role) {
+  require_exposed_facets_planar(net);
   return EdgeElement{std::move(net), ElementKind::InnerEdge, role, 0, 0};
 }
 
 }  // namespace
+
+void require_exposed_facets_planar(const BezierTet& net) {
+  for (int e : {1, 2})
+    if (!is_planar_with_straight_edges(side_facet(net, e)))
+      throw std::logic_error("edge element with a curved exposed facet (Lemma 6 violated)");
+}
 
 const char* to_string(EdgeElementRole r) {
   switch (r) {

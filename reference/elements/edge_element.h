@@ -49,6 +49,10 @@ struct SectorCover {
   bool covered() const { return uncoverable.empty(); }
 };
 
+// Lemma 6 as an invariant where elements are made: side facets 1 and 2 planar with straight
+// edges, exactly; throws std::logic_error otherwise (a bug, not a property of the input).
+void require_exposed_facets_planar(const BezierTet& net);
+
 // Points strictly inside every half-space (the interior of G).
 bool strictly_inside(const std::vector<HalfSpace>& region, const Vec3& x);
 

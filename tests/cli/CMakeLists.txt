@@ -34,7 +34,8 @@ bzg_cli_test(teapot_lens_rejected 1 "patch 24 (record 12 at line 206) and patch 
 
 # curved-layer: face elements of strongly guardable patches.
 set(out_prefix ${CMAKE_CURRENT_BINARY_DIR}/layer)
-bzg_cli_test(layer_octahedron 0 "16 (both sides) written to ${out_prefix}_octahedron.msh" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_octahedron)
+bzg_cli_test(layer_octahedron 0 "uncovered edges        12" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_octahedron)
+bzg_cli_test(layer_two_quadratic 0 "uncovered edges        0" curved-layer ${fx}/two_quadratic.bv -o ${out_prefix}_two_quadratic)
 bzg_cli_test(layer_teapot 0 "not strongly guardable 48" curved-layer ${fx}/teapot.bpt -o ${out_prefix}_teapot)
 bzg_cli_test(layer_mu 0 "strongly guardable     8" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_mu --mu 1/10)
 bzg_cli_test(layer_bad_mu 2 "--mu must be a positive number" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_bad --mu -1)

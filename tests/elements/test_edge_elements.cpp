@@ -151,7 +151,7 @@ TEST_CASE("Lemmas 5 and 6, fans of k = 2, 3, 4 curved patches on one edge") {
   std::map<std::string, int> count;
   CHECK(rc::check("edge elements: regular, C0 around e, exposed facets planar, fan disjoint", [&] {
     const int k = *rc::gen::inRange(2, 5);
-    const gen::EdgeFanCase c = *gen::edge_fan_case(k, 4);
+    const gen::EdgeFanCase c = *gen::edge_fan_case(k, 5);
     const PatchMesh mesh = build_patch_mesh(c.patches);
     const std::size_t e = shared_edge(mesh, static_cast<std::size_t>(k));
     const CurvedLayer layer = build_curved_layer(c.patches, mesh, {}, {e});
@@ -178,7 +178,7 @@ TEST_CASE("Lemmas 5 and 6, boundary edges (Algorithm 4)") {
   std::map<std::string, int> count;
   CHECK(rc::check("boundary edge elements: regular, C0 around e, planar exposed facets, disjoint", [&] {
     const int k = *rc::gen::inRange(1, 3);
-    const gen::EdgeFanCase c = *gen::edge_fan_case(k, 4);
+    const gen::EdgeFanCase c = *gen::edge_fan_case(k, 5);
     const PatchMesh mesh = build_patch_mesh(c.patches);
     std::vector<std::size_t> boundary;
     for (std::size_t e = 0; e < mesh.edges.size(); ++e)
@@ -206,10 +206,10 @@ TEST_CASE("Lemma 10, measured: uncoverable edges become coverable under 1:4 subd
   // The fan is refined towards one end of the edge: each patch is split 1:4 and the piece on
   // the half of the edge at the fan's first vertex is kept (piece l for a patch that runs the
   // edge forwards from its corner l, piece l + 1 for one that runs it backwards), so the k
-  // pieces share that half-edge exactly. Stated bound: 7 levels (measured: at most 5 over several hundred fans of degree <= 3).
-  constexpr int kMaxLevel = 7;
+  // pieces share that half-edge exactly. Stated bound: 6 levels (measured: at most 4 in several runs of 100 fans of degree <= 3).
+  constexpr int kMaxLevel = 6;
   std::map<int, int> levels;
-  CHECK(rc::check("coverable within 7 levels", [&] {
+  CHECK(rc::check("coverable within 6 levels", [&] {
     const int k = *rc::gen::inRange(2, 5);
     gen::EdgeFanCase c = *gen::edge_fan_case(k, 3);
     std::vector<BezierTriangle> pieces = c.patches;
