@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/cli/curved_layer_command.h"
 
+#include <filesystem>
 #include <map>
 #include <ostream>
 #include <stdexcept>
@@ -89,9 +90,11 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
     err << "bzg curved-layer: " << options.input << ": " << e.what() << '\n';
     return ExitCode::CheckFailed;
   }
-  const CurvedLayer layer = build_curved_layer(nets, mesh, FaceElementOptions{mu.value});
+  const CurvedLayer layer = build_curved_layer(nets, mesh, FaceElementOptions{mu.value, input_length_unit(nets)});
   const std::string path = options.prefix + ".msh";
   const LayerMsh msh = layer_msh(layer, in.degree);
+  std::error_code ignored;
+  std::filesystem::remove(path, ignored);  // an old PREFIX.msh must not pass for this run's result
   if (!msh.elements.empty()) {
     try {
       write_msh_tetrahedra(path, in.degree, msh.elements, msh.groups);
@@ -104,7 +107,10 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
       << "strongly guardable     " << in.patches.size() - layer.not_strongly_guardable.size() << '\n'
       << "face elements          " << layer.face_elements.size() << " (both sides)\n";
   print_counts(layer, mesh, out);
-  out << "written                " << (msh.elements.empty() ? "nothing" : path) << '\n'
+  out << "overlaps between fans  not-checked (Algorithm 1's disjointness pass, Sec. 4.6)\n"
+      << "input                  not validated here (bzg validate checks Sec. 3.2)\n"
+      << "written                " << (msh.elements.empty() ? "nothing" : path + " (nodes rounded to doubles; bzg-certify it)")
+      << '\n'
       << "not strongly guardable " << layer.not_strongly_guardable.size() << '\n';
   for (std::size_t p : layer.not_strongly_guardable)
     out << "  " << describe_patch(file, in, p) << ": orthogonally guardable in rotations "

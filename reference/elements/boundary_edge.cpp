@@ -27,10 +27,12 @@ bool constraint_directions(const PlaneFrame& f, const Vec3& n, const EndpointCon
     if (f.y(u) > 0) out.push_back(u);
     return !(f.y(u) == 0 && f.x(u) > 0);
   };
-  for (const Vec3& m : c.plane_normals) {
-    const Vec3 u = cross(n, m);  // the intersection line's direction
-    if (u == Vec3{}) continue;   // the same plane: its edges come in as chords
-    if (!consider(u) || !consider(-u)) return false;
+  for (const auto& [c1, c2] : c.wedges) {
+    const Vec3 m = cross(c1, c2);  // the triangle's base normal, oriented c1 -> c2
+    const Vec3 u = cross(n, m);    // the intersection line's direction
+    if (u == Vec3{}) continue;     // the same plane: its edges come in as chords
+    for (const Vec3& half : {u, -u})  // the half-line inside the wedge, if any
+      if (dot(cross(c1, half), m) >= 0 && dot(cross(half, c2), m) >= 0 && !consider(half)) return false;
   }
   for (const Vec3& chord : c.chords)
     if (dot(chord, n) == 0 && !consider(chord)) return false;
@@ -122,7 +124,7 @@ SectorCover boundary_edge_elements(const BezierTriangle& patch, int edge, const 
   for (std::size_t i = 0; i < fan->sectors.size(); ++i) {
     const Sector& sector = fan->sectors[i];
     SectorCover c = cover_sector(wall(sector.first, sector.first_side), wall(sector.second, sector.second_side),
-                                 options.mu);
+                                 options);
     if (!c.covered()) return {{}, "sector " + std::to_string(i) + ": " + c.uncoverable};
     for (EdgeElement& el : c.elements) {
       el.kind = ElementKind::BoundaryEdge;

@@ -16,10 +16,14 @@ namespace bzg {
 
 // What limits the angle of S at one endpoint p of e (Sec. 4.3.2: "the closest intersection
 // line of the base plane with the supporting plane of a triangle incident at p_i, or the
-// closest edge incident at p_i contained in the base plane"): the base normals of the other
-// triangles incident at p, and the chord directions (from p) of the edges incident at p.
+// closest edge incident at p_i contained in the base plane"): the corner wedges at p of the
+// other triangles incident at p (their two chords from p), and the chords from p of the edges
+// incident at p. Of an intersection line only the half-line inside the triangle's corner wedge
+// constrains: the triangle's trace on the base plane near p. (The whole line would also forbid
+// the half pointing away from the triangle, and a neighbour touching e's end from a plane
+// through e's chord would then block S at every level of subdivision.)
 struct EndpointConstraints {
-  std::vector<Vec3> plane_normals;
+  std::vector<std::array<Vec3, 2>> wedges;
   std::vector<Vec3> chords;
 };
 

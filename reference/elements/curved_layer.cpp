@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/elements/curved_layer.h"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 
@@ -30,7 +31,7 @@ SectorCover cover_inner_edge(const std::vector<BezierTriangle>& patches, const M
   SectorCover out;
   for (std::size_t i = 0; i < fan->sectors.size(); ++i) {
     const Sector& s = fan->sectors[i];
-    SectorCover c = cover_sector(wall(s.first, s.first_side), wall(s.second, s.second_side), options.mu);
+    SectorCover c = cover_sector(wall(s.first, s.first_side), wall(s.second, s.second_side), options);
     if (!c.covered()) return {{}, "sector " + std::to_string(i) + ": " + c.uncoverable};
     for (EdgeElement& el : c.elements) {
       el.sector = i;
@@ -42,6 +43,18 @@ SectorCover cover_inner_edge(const std::vector<BezierTriangle>& patches, const M
 
 }  // namespace
 
+Scalar input_length_unit(const std::vector<BezierTriangle>& patches) {
+  if (patches.empty()) return 1;
+  Vec3 lo = patches.front().points().front(), hi = lo;
+  for (const BezierTriangle& p : patches)
+    for (const Vec3& x : p.points()) {
+      lo = Vec3(std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z));
+      hi = Vec3(std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z));
+    }
+  const Scalar l = (hi.x - lo.x) + (hi.y - lo.y) + (hi.z - lo.z);
+  return l > 0 ? l : Scalar(1);
+}
+
 EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
                                          std::size_t patch, int edge, std::size_t v) {
   EndpointConstraints c;
@@ -50,7 +63,9 @@ EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patc
     const auto& corners = mesh.patch_vertices[q];
     for (int k = 0; k < 3; ++k) {
       if (corners[static_cast<std::size_t>(k)] != v) continue;
-      if (q != patch) c.plane_normals.push_back(base_normal(patches[q]));
+      const Vec3 to_next = mesh.vertices[corners[static_cast<std::size_t>((k + 1) % 3)]] - at;
+      const Vec3 to_prev = mesh.vertices[corners[static_cast<std::size_t>((k + 2) % 3)]] - at;
+      if (q != patch) c.wedges.push_back({to_next, to_prev});
       // The two edges of q at corner k: edge k (to corner k + 1) and edge k + 2 (from k - 1).
       for (int qe : {k, (k + 2) % 3}) {
         if (q == patch && qe == edge) continue;
@@ -103,6 +118,17 @@ CurvedLayer build_curved_layer(const std::vector<BezierTriangle>& patches, const
                                  layer.face_elements[index.at({u.patch, Side::Negative})], ends, options);
     } else {
       c = cover_inner_edge(patches, e, layer.face_elements, index, options);
+    }
+    if (c.covered()) {
+      // Sec. 4.6 within the whole fan R_e: Algorithm 3 checked each sector against its own
+      // walls; elements of different sectors and the other face elements must not overlap
+      // either.
+      std::vector<const BezierTet*> fan;
+      for (const EdgeUse& u : e.uses)
+        for (Side side : {Side::Positive, Side::Negative})
+          fan.push_back(&layer.face_elements[index.at({u.patch, side})].net);
+      for (const EdgeElement& el : c.elements) fan.push_back(&el.net);
+      if (first_overlap(fan)) c = {{}, "elements of different sectors of the fan overlap (Sec. 4.6)"};
     }
     if (!c.covered()) {
       layer.uncovered.push_back({ei, c.uncoverable});

@@ -3,7 +3,10 @@
 // steps, Sec. 4.2-4.3, for inputs that need none; the loop that subdivides is separate):
 // face elements on both sides of every strongly guardable patch, then for every edge whose
 // incident patches all have them, the edge elements of every sector (Algorithm 3) or of the
-// boundary edge (Algorithm 4). What cannot be built is listed with the reason.
+// boundary edge (Algorithm 4), kept only if the linear versions of the whole fan R_e (the
+// incident patches' face elements and the edge's elements) are pairwise interior-disjoint.
+// What cannot be built is listed with the reason. Overlaps between the fans of different
+// edges are not tested here (Algorithm 1's disjointness pass).
 #pragma once
 
 #include <cstddef>
@@ -29,10 +32,14 @@ struct CurvedLayer {
 };
 
 // The endpoint constraints of Algorithm 4's angles at vertex v for boundary edge `edge` of
-// patch `patch`: the base normals of the other patches at v, and the chords from v of every
-// patch edge at v except `edge` itself.
+// patch `patch`: the corner wedges (chords to the other two corners) of the other patches at
+// v, and the chords from v of every patch edge at v except `edge` itself.
 EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
                                          std::size_t patch, int edge, std::size_t v);
+
+// The L of FaceElementOptions for an input: the 1-norm of its bounding-box diagonal (1 if that
+// is 0), so that the layer does not depend on the unit of length.
+Scalar input_length_unit(const std::vector<BezierTriangle>& patches);
 
 // Precondition: mesh = build_patch_mesh(patches, ...). Edge elements for the edges listed in
 // `edges` only, or for all edges when it is empty.

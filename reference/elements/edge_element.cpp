@@ -65,7 +65,8 @@ Scalar approximate_norm(const Vec3& v) {
   return r;
 }
 
-SectorCover coupled_edge_elements(const SectorWall& first, const SectorWall& second, const Scalar& mu) {
+SectorCover coupled_edge_elements(const SectorWall& first, const SectorWall& second,
+                                  const FaceElementOptions& options) {
   const FacetGuard& g1 = first.guard();
   const FacetGuard& g2 = second.guard();
   if (!g1.guardable() || !g2.guardable()) return {{}, "a side facet over the edge is not guardable"};
@@ -85,8 +86,9 @@ SectorCover coupled_edge_elements(const SectorWall& first, const SectorWall& sec
     if (t > t_star) t_star = t;
   }
   const Vec3 x = p_mid + t_star * n_mid;
-  const Scalar height = t_star > 0 ? t_star : norm_1(c[1] - c[0]) / (2 * norm_1(n_mid));
-  const Vec3 tip = x + (mu * height) * n_mid;
+  const Scalar chord = norm_1(c[1] - c[0]);
+  const Scalar height = t_star > 0 ? t_star : chord * chord / (2 * options.length_unit * norm_1(n_mid));
+  const Vec3 tip = x + (options.mu * height) * n_mid;
   const Scalar s1 = highest_side_exit(g1.region, tip, g1.facet.corners());
   const Scalar s2 = highest_side_exit(g2.region, tip, g2.facet.corners());
   const Scalar s = (s1 < s2 ? s1 : s2) / 2;
@@ -105,8 +107,9 @@ std::optional<std::array<std::size_t, 2>> first_overlap(const std::vector<const 
   return std::nullopt;
 }
 
-SectorCover cover_sector(const SectorWall& first, const SectorWall& second, const Scalar& mu) {
-  if (mu <= 0) throw std::invalid_argument("cover_sector: mu must be positive");
+SectorCover cover_sector(const SectorWall& first, const SectorWall& second, const FaceElementOptions& options) {
+  if (options.mu <= 0 || options.length_unit <= 0)
+    throw std::invalid_argument("cover_sector: mu and length_unit must be positive");
   if (first_overlap({&first.element->net, &second.element->net}))
     return {{}, "the two face elements of the sector overlap (Sec. 4.6)"};
   // Each construction is kept only if its elements are interior-disjoint from both walls and
@@ -125,7 +128,7 @@ SectorCover cover_sector(const SectorWall& first, const SectorWall& second, cons
     SectorCover c{{make(std::move(*k), EdgeElementRole::SingleOnSecond)}, ""};
     if (disjoint(c)) return c;
   }
-  SectorCover c = coupled_edge_elements(first, second, mu);
+  SectorCover c = coupled_edge_elements(first, second, options);
   if (c.covered() && !disjoint(c)) return {{}, "the coupled edge elements overlap the face elements (Sec. 4.6)"};
   return c;
 }

@@ -74,9 +74,11 @@ Scalar approximate_norm(const Vec3& v);
 // with one tip, or the reason it cannot be built. n_mid = n_T / |n_T| + n_T' / |n_T'|
 // (approximate_norm), p_mid the midpoint of e's chord, h_x n_mid-hat = t* n_mid since x =
 // p_mid + t* n_mid (Sec. 4.7: no square root); t* = 0 (everything planar) takes the height
-// |e|_1 / (2 |n_mid|_1). One layer fraction, half the smaller exit fraction of the two, so
-// that the facet K and K' share over e conforms.
-SectorCover coupled_edge_elements(const SectorWall& first, const SectorWall& second, const Scalar& mu);
+// |e|_1^2 / (2 L) along n_mid / |n_mid|_1, L = options.length_unit, as tip_point does for
+// planar face elements. One layer fraction, half the smaller exit fraction of the two, so that
+// the facet K and K' share over e conforms.
+SectorCover coupled_edge_elements(const SectorWall& first, const SectorWall& second,
+                                  const FaceElementOptions& options);
 
 // The first pair (a, b), a < b, of tetrahedra whose linear versions' interiors intersect.
 std::optional<std::array<std::size_t, 2>> first_overlap(const std::vector<const BezierTet*>& nets);
@@ -87,6 +89,6 @@ std::optional<std::array<std::size_t, 2>> first_overlap(const std::vector<const 
 // when the two face elements leave a gap; Algorithm 1 then subdivides, Sec. 4.6 and Lemma 12).
 // Precondition: both walls stand on e (their base edges' control points are e's, in either
 // direction).
-SectorCover cover_sector(const SectorWall& first, const SectorWall& second, const Scalar& mu);
+SectorCover cover_sector(const SectorWall& first, const SectorWall& second, const FaceElementOptions& options);
 
 }  // namespace bzg

@@ -81,9 +81,9 @@ Vec3 center_line_point(const std::vector<HalfSpace>& region, const Corners& c, c
   return centroid + t.value_or(0) * n;
 }
 
-Vec3 tip_point(const Vec3& x, const Corners& c, const Vec3& n, const Scalar& mu) {
+Vec3 tip_point(const Vec3& x, const Corners& c, const Vec3& n, const Scalar& mu, const Scalar& length_unit) {
   const Scalar h = dot(x - c[0], n) / dot(n, n);  // h_x / |n|
-  if (h == 0) return x + (mu / 2) * n;
+  if (h == 0) return x + (mu / (2 * length_unit)) * n;
   return x + (mu * h) * n;
 }
 
@@ -140,6 +140,7 @@ FacetGuard facet_guard(const BezierTriangle& facet) {
 std::optional<FaceElement> face_element(const BezierTriangle& p, const std::vector<int>& rotations,
                                         const FaceElementOptions& options) {
   if (options.mu <= 0) throw std::invalid_argument("face_element: mu must be positive");
+  if (options.length_unit <= 0) throw std::invalid_argument("face_element: length_unit must be positive");
   if (rotations.empty()) return std::nullopt;
   FaceElementSteps steps;
   steps.normal = base_normal(p);
@@ -154,7 +155,7 @@ std::optional<FaceElement> face_element(const BezierTriangle& p, const std::vect
   steps.lowest = lowest_point(steps.region, n);
   steps.used_center_line = !steps.lowest || !in_prism_core(c, n, *steps.lowest);
   steps.x = steps.used_center_line ? center_line_point(steps.region, c, n) : *steps.lowest;
-  steps.tip = tip_point(steps.x, c, n, options.mu);
+  steps.tip = tip_point(steps.x, c, n, options.mu, options.length_unit);
   // Layer 1 halfway between the tip and the highest exit p of the side edges: strictly
   // inside G_P. Through p itself (the paper's Q_1) a layer-1 point can lie on an extreme
   // plane whose maximizing control point is its base point, and det J vanishes there.

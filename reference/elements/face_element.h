@@ -56,9 +56,12 @@ bool in_prism_core(const Corners& c, const Vec3& n, const Vec3& x);
 Vec3 center_line_point(const std::vector<HalfSpace>& region, const Corners& c, const Vec3& n);
 
 // Step "p_00n <- x + mu h_x n", with h_x n-hat = ((x - p_000).n / n.n) n (Sec. 4.7: no square
-// root). When h_x = 0 (planar), h_x n-hat is replaced by n / 2, a height equal to the base
-// triangle's area ("proportional to the base triangle area").
-Vec3 tip_point(const Vec3& x, const Corners& c, const Vec3& n, const Scalar& mu);
+// root). When h_x = 0 (planar), h_x n-hat is replaced by n / (2 L), a height of area / L
+// ("proportional to the base triangle area"), L = length_unit: a length of the whole input, so
+// that the construction does not depend on the unit of length, while the height still shrinks
+// like the area under subdivision (which Lemma 11 needs for planar triangles).
+Vec3 tip_point(const Vec3& x, const Corners& c, const Vec3& n, const Scalar& mu,
+               const Scalar& length_unit = 1);
 
 // Step "p <- highest intersection of the side edges tip-p with the extreme planes", as the
 // fraction s of the way from the tip down the side edges (all three edges reach the height
@@ -109,7 +112,8 @@ struct FaceElement {
 };
 
 struct FaceElementOptions {
-  Scalar mu = 1;  // tip height over x, relative to h_x (Fig. 20); must be > 0
+  Scalar mu = 1;           // tip height over x, relative to h_x (Fig. 20); must be > 0
+  Scalar length_unit = 1;  // L of the planar fallback heights (tip_point); must be > 0
 };
 
 // Algorithm 2 with the guard region of the given rotations: {0} (Lemma 2; P must be
@@ -117,7 +121,7 @@ struct FaceElementOptions {
 // Nothing if the list is empty (no guard region at all: an "element" over it would be
 // vacuously guarded and can be irregular), a rotation has no tangent planes, or a tangent
 // plane does not support n (then P is not orthogonally guardable in that rotation).
-// Throws std::invalid_argument if options.mu <= 0.
+// Throws std::invalid_argument if options.mu <= 0 or options.length_unit <= 0.
 std::optional<FaceElement> face_element(const BezierTriangle& p, const std::vector<int>& rotations,
                                         const FaceElementOptions& options = {});
 

@@ -36,6 +36,11 @@ bzg_cli_test(teapot_lens_rejected 1 "patch 24 (record 12 at line 206) and patch 
 set(out_prefix ${CMAKE_CURRENT_BINARY_DIR}/layer)
 bzg_cli_test(layer_octahedron 0 "uncovered edges        12" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_octahedron)
 bzg_cli_test(layer_two_quadratic 0 "uncovered edges        0" curved-layer ${fx}/two_quadratic.bv -o ${out_prefix}_two_quadratic)
+# A stale PREFIX.msh from an earlier run is removed when nothing is written (a patch that is not
+# strongly guardable alone): nothing that looks like this run's result stays behind.
+add_test(NAME cli:layer_stale_output
+         COMMAND sh -c "cp \"$1\" \"$2.msh\" && \"$3\" curved-layer \"$4\" -o \"$2\" && test ! -e \"$2.msh\""
+                 sh ${fx}/meshes/cube_duplicate.bzg ${out_prefix}_stale $<TARGET_FILE:bzg> ${fx}/invalid/self_fold.bv)
 bzg_cli_test(layer_teapot 0 "not strongly guardable 48" curved-layer ${fx}/teapot.bpt -o ${out_prefix}_teapot)
 bzg_cli_test(layer_mu 0 "strongly guardable     8" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_mu --mu 1/10)
 bzg_cli_test(layer_bad_mu 2 "--mu must be a positive number" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_bad --mu -1)

@@ -39,7 +39,8 @@ Written run(const std::string& fixture) {
   CHECK(err.str().empty());
   const InputPatches in = input_patches(read_patch_file(input));
   const std::vector<BezierTriangle> nets = patch_nets(in);
-  return {build_curved_layer(nets, build_patch_mesh(nets, LensPolicy::AllowLenses)), out.str(),
+  const FaceElementOptions options{1, input_length_unit(nets)};
+  return {build_curved_layer(nets, build_patch_mesh(nets, LensPolicy::AllowLenses), options), out.str(),
           prefix + ".msh", in.degree};
 }
 

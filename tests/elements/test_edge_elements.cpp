@@ -236,3 +236,43 @@ TEST_CASE("Lemma 10, measured: uncoverable edges become coverable under 1:4 subd
   std::cout << "\n";
   CHECK(levels.size() > 1);  // some fans needed subdivision
 }
+
+TEST_CASE("Algorithm 4: a neighbour touching the edge's end from a plane through its chord does not block S") {
+  // A flat triangle A in z = 0 and a triangle C in y = 0 touching A only at A's corner
+  // (1,0,0). The line where C's plane meets A's runs along A's edge (0,0,0)-(1,0,0), but C's
+  // corner wedge at (1,0,0) points away from that edge, so only the half-line away from it
+  // constrains S's angle there (review finding: the whole line made the edge uncoverable at
+  // every level of subdivision).
+  const BezierTriangle a(2, {Vec3(0, 0, 0), Vec3(rational(1, 2), 0, 0), Vec3(1, 0, 0), Vec3(0, rational(1, 2), 0),
+                             Vec3(rational(1, 2), rational(1, 2), 0), Vec3(0, 1, 0)});
+  const BezierTriangle c(2, {Vec3(1, 0, 0), Vec3(rational(3, 2), 0, 0), Vec3(2, 0, 0), Vec3(1, 0, rational(1, 2)),
+                             Vec3(rational(3, 2), 0, rational(1, 2)), Vec3(1, 0, 1)});
+  const std::vector<BezierTriangle> patches{a, c};
+  const PatchMesh mesh = build_patch_mesh(patches);
+  const CurvedLayer layer = build_curved_layer(patches, mesh);
+  CHECK(layer.uncovered.empty());
+  CHECK(layer.edge_elements.size() == 24u);  // 6 boundary edges, 4 elements each
+}
+
+TEST_CASE("the layer does not depend on the unit of length") {
+  // Three flat wings scaled by 100 and by 1/100, with the input's own length unit, give the
+  // same constructions as the original (the planar fallback heights scale with the input).
+  const auto wings = [](const Scalar& s) {
+    std::vector<BezierTriangle> out;
+    for (const Vec3& apex : {Vec3(rational(1, 2), 1, 0), Vec3(rational(1, 2), rational(-1, 5), 1),
+                             Vec3(rational(1, 2), rational(-3, 5), rational(-4, 5))})
+      out.push_back(BezierTriangle(1, {Vec3(0, 0, 0), s * Vec3(1, 0, 0), s * apex}));
+    return out;
+  };
+  std::vector<std::string> roles;
+  for (const Scalar& s : {Scalar(1), Scalar(100), rational(1, 100)}) {
+    const auto patches = wings(s);
+    const CurvedLayer layer =
+        build_curved_layer(patches, build_patch_mesh(patches), FaceElementOptions{1, input_length_unit(patches)});
+    std::string r = std::to_string(layer.uncovered.size()) + ":";
+    for (const EdgeElement& e : layer.edge_elements) r += to_string(e.role) + std::string(",");
+    roles.push_back(r);
+  }
+  CHECK(roles[1] == roles[0]);
+  CHECK(roles[2] == roles[0]);
+}
