@@ -46,7 +46,7 @@ bzg_test_suite(test_elements
 target_link_libraries(test_elements PRIVATE bzg_certify)
 
 # The input conditions of Sec. 3.2 (bzg validate).
-bzg_test_suite(test_validate validate/test_validate.cpp validate/test_common_point.cpp
+bzg_test_suite(test_validate validate/test_validate.cpp validate/test_common_point.cpp validate/test_parallel.cpp
   validate/test_edge_crossing.cpp)
 
 # The certifier's own suite links only the certifier (and bzg_io), like its users.
@@ -54,7 +54,8 @@ add_executable(test_certify
   certify/test_jacobian.cpp
   certify/test_regularity.cpp
   certify/test_lagrange.cpp
-  certify/test_mesh_checks.cpp)
+  certify/test_mesh_checks.cpp
+  certify/test_bad_input.cpp)
 bzg_project_target(test_certify)
 target_include_directories(test_certify PRIVATE ${PROJECT_SOURCE_DIR})
 find_library(TETGEN_LIB tet REQUIRED)

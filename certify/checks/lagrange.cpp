@@ -13,17 +13,29 @@ namespace bzg::certify {
 
 namespace {
 
+// How far a reported reference coordinate may be from its lattice value i/order: generators
+// compute it in doubles, e.g. Gmsh as i * (1.0 / order) (two roundings, each at most 2^-53
+// relative, on values in [0, 1]), so 2^-50 leaves a margin of 4 and is still far below the
+// lattice spacing 1/order >= 1/kMaxCertifyDegree. Anything farther is not a lattice point.
+constexpr double kLatticeTolerance = 0x1p-50;
+
 Index4 lattice_point(int order, const double* uvw, std::size_t node) {
   Index4 a{0, 0, 0, 0};
   for (std::size_t c = 0; c < 3; ++c) {
     const double scaled = uvw[c] * order;
     if (!std::isfinite(scaled) || scaled < -0.5 || scaled > order + 0.5)
-      throw std::invalid_argument("reference node " + std::to_string(node) + " is outside the element");
+      throw std::invalid_argument("reference node " + std::to_string(node) +
+                                  " is outside the element");
     a[c] = static_cast<int>(std::lround(scaled));
+    if (std::fabs(uvw[c] - static_cast<double>(a[c]) / order) > kLatticeTolerance)
+      throw std::invalid_argument("reference node " + std::to_string(node) +
+                                  " is not a lattice point (i, j, k)/" + std::to_string(order) +
+                                  " (coordinate " + std::to_string(uvw[c]) + ")");
   }
   a[3] = order - a[0] - a[1] - a[2];
   if (a[3] < 0)
-    throw std::invalid_argument("reference node " + std::to_string(node) + " is outside the element");
+    throw std::invalid_argument("reference node " + std::to_string(node) +
+                                " is outside the element");
   return a;
 }
 
@@ -48,8 +60,8 @@ LagrangeToBernstein::LagrangeToBernstein(int order, const std::vector<double>& l
     : order_(order) {
   const std::size_t count = simplex3_count(order);
   if (order < 1 || local_coords.size() != 3 * count)
-    throw std::invalid_argument("a complete tetrahedron of order " + std::to_string(order) + " has " +
-                                std::to_string(count) + " nodes, this type has " +
+    throw std::invalid_argument("a complete tetrahedron of order " + std::to_string(order) +
+                                " has " + std::to_string(count) + " nodes, this type has " +
                                 std::to_string(local_coords.size() / 3));
   std::set<std::size_t> seen;
   for (std::size_t k = 0; k < count; ++k) {
@@ -64,8 +76,8 @@ LagrangeToBernstein::LagrangeToBernstein(int order, const std::vector<double>& l
   for (std::size_t k = 0; k < count; ++k) {
     std::size_t col = 0;
     for_each_index4(order, [&](const Index4& alpha) {
-      bernstein_at(fmpq_mat_entry(m, static_cast<slong>(k), static_cast<slong>(col++)), order, alpha,
-                   lattice_[k]);
+      bernstein_at(fmpq_mat_entry(m, static_cast<slong>(k), static_cast<slong>(col++)), order,
+                   alpha, lattice_[k]);
     });
   }
   const int invertible = fmpq_mat_inv(inv, m);
@@ -103,8 +115,9 @@ ElementNet LagrangeToBernstein::convert(const std::vector<RawPoint>& nodes) cons
   fmpz_mat_init(c, rows, 3);
   for (slong k = 0; k < rows; ++k)
     for (slong d = 0; d < 3; ++d) {
-      const mpz_class v = nodes[static_cast<std::size_t>(k)][static_cast<std::size_t>(d)].get_num() *
-                          (lcm / nodes[static_cast<std::size_t>(k)][static_cast<std::size_t>(d)].get_den());
+      const mpz_class v =
+          nodes[static_cast<std::size_t>(k)][static_cast<std::size_t>(d)].get_num() *
+          (lcm / nodes[static_cast<std::size_t>(k)][static_cast<std::size_t>(d)].get_den());
       fmpz_set_mpz(fmpz_mat_entry(x, k, d), v.get_mpz_t());
     }
   fmpz_mat_mul(c, inverse_numerators_, x);

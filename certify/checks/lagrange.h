@@ -22,8 +22,8 @@ namespace bzg::certify {
 class LagrangeToBernstein {
  public:
   // local_coords: num_nodes by 3 reference coordinates (u, v, w) of the nodes, in the element's
-  // node order. Each must be a lattice point (i, j, k)/order: its lattice index is the nearest
-  // integer to order * coordinate, and every lattice point must occur exactly once, else
+  // node order. Each must be a lattice point (i, j, k)/order up to the rounding of its
+  // computation (2^-50, lagrange.cpp), and every lattice point must occur exactly once, else
   // std::invalid_argument (an incomplete or unknown element type). The doubles are only used
   // to identify lattice points; the matrix is built from the exact lattice.
   LagrangeToBernstein(int order, const std::vector<double>& local_coords);

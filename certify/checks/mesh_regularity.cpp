@@ -2,14 +2,13 @@
 #include "certify/checks/mesh_regularity.h"
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
 #include <set>
 #include <stdexcept>
-#include <thread>
 
 #include "certify/bernstein/jacobian.h"
 #include "certify/checks/lagrange.h"
+#include "certify/checks/parallel_jobs.h"
 
 namespace bzg::certify {
 
@@ -24,12 +23,14 @@ struct Job {
 std::unique_ptr<LagrangeToBernstein> conversion_for(const MshElementType& t) {
   if (t.order > kMaxCertifyDegree)
     throw std::invalid_argument("Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
-                                ") has order " + std::to_string(t.order) + "; the certifier supports up to " +
+                                ") has order " + std::to_string(t.order) +
+                                "; the certifier supports up to " +
                                 std::to_string(kMaxCertifyDegree));
   if (static_cast<std::size_t>(t.num_nodes) != simplex3_count(t.order))
-    throw std::invalid_argument("Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
-                                ") is an incomplete (serendipity) tetrahedron; only complete Lagrange "
-                                "tetrahedra are supported");
+    throw std::invalid_argument(
+        "Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
+        ") is an incomplete (serendipity) tetrahedron; only complete Lagrange "
+        "tetrahedra are supported");
   try {
     return std::make_unique<LagrangeToBernstein>(t.order, t.local_coords);
   } catch (const std::invalid_argument& e) {
@@ -40,14 +41,15 @@ std::unique_ptr<LagrangeToBernstein> conversion_for(const MshElementType& t) {
 
 // The filter straight from the nodes' doubles first; the exact conversion and the exact
 // path only for the elements it cannot decide (and for the witnesses of irregular ones).
-RegularityResult certify_job(const MshFile& mesh, const Job& job, const RegularityOptions& options) {
+RegularityResult certify_job(const MshFile& mesh, const Job& job,
+                             const RegularityOptions& options) {
   const auto n = static_cast<std::size_t>(job.block->type.num_nodes);
   const std::size_t* ids = &job.block->nodes[job.element * n];
   if (options.use_filter) {
     const auto coords = job.conversion->convert_bounded(
         [&](std::size_t k) -> const std::array<double, 3>& { return mesh.coordinates[ids[k]]; });
-    if (coords &&
-        classify_filtered(jacobian_scaled(*coords, job.conversion->order())) == FilterOutcome::Regular) {
+    if (coords && classify_filtered(jacobian_scaled(*coords, job.conversion->order())) ==
+                      FilterOutcome::Regular) {
       RegularityResult r;
       r.verdict = Verdict::Regular;
       r.by_filter = true;
@@ -62,39 +64,8 @@ RegularityResult certify_job(const MshFile& mesh, const Job& job, const Regulari
   return certify_regularity(job.conversion->convert(nodes), exact);
 }
 
-
-// Runs job(i) for i < count on the pool, reporting progress from the calling thread.
-template <class Job>
-std::vector<RegularityResult> run_jobs(std::size_t count, const MeshRegularityOptions& options, Job&& job) {
-  std::vector<RegularityResult> results(count);
-  std::atomic<std::size_t> next{0}, done{0};
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < count; i = next++) {
-      results[i] = job(i);
-      ++done;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < std::max(1u, options.threads); ++t) pool.emplace_back(worker);
-  if (options.progress) {
-    std::thread main_worker(worker);
-    auto last = std::chrono::steady_clock::now();
-    while (done < count) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (std::chrono::steady_clock::now() - last < std::chrono::seconds(1)) continue;
-      last = std::chrono::steady_clock::now();
-      options.progress(done, count);
-    }
-    main_worker.join();
-  } else {
-    worker();
-  }
-  for (std::thread& t : pool) t.join();
-  return results;
-}
-
-MeshRegularity summarize(const std::vector<RegularityResult>& results, const std::vector<std::size_t>& tags,
-                         std::vector<int> orders) {
+MeshRegularity summarize(const std::vector<RegularityResult>& results,
+                         const std::vector<std::size_t>& tags, std::vector<int> orders) {
   MeshRegularity out;
   out.elements = results.size();
   out.orders = std::move(orders);
@@ -129,31 +100,55 @@ std::vector<ElementNet> exact_nets(const MshFile& mesh, std::vector<std::size_t>
   return out;
 }
 
-MeshRegularity certify_nets(const std::vector<ElementNet>& nets, const std::vector<std::size_t>& tags,
+MeshRegularity certify_nets(const std::vector<ElementNet>& nets,
+                            const std::vector<std::size_t>& tags,
                             const MeshRegularityOptions& options) {
   std::set<int> orders;
-  for (const ElementNet& e : nets) orders.insert(e.degree);
-  const auto results = run_jobs(nets.size(), options, [&](std::size_t i) {
-    return certify_regularity(nets[i], options.element);
-  });
+  for (std::size_t i = 0; i < nets.size(); ++i) {
+    const ElementNet& e = nets[i];
+    if (e.degree < 1 || e.degree > kMaxCertifyDegree)
+      throw std::invalid_argument(
+          "element " + std::to_string(tags[i]) + " has degree " + std::to_string(e.degree) +
+          "; the certifier supports degrees 1 to " + std::to_string(kMaxCertifyDegree));
+    if (e.points.size() != simplex3_count(e.degree))
+      throw std::invalid_argument("element " + std::to_string(tags[i]) + " has " +
+                                  std::to_string(e.points.size()) + " control points, degree " +
+                                  std::to_string(e.degree) + " needs " +
+                                  std::to_string(simplex3_count(e.degree)));
+    orders.insert(e.degree);
+  }
+  const auto results = parallel_map<RegularityResult>(
+      nets.size(), options.threads, options.progress,
+      [&](std::size_t i) { return certify_regularity(nets[i], options.element); });
   return summarize(results, tags, std::vector<int>(orders.begin(), orders.end()));
 }
 
 MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularityOptions& options) {
+  if (!mesh.other_volume_elements.empty() && !options.tetrahedra_only) {
+    std::string others;
+    for (const auto& [type, count] : mesh.other_volume_elements)
+      others += (others.empty() ? "" : ", ") + std::to_string(count) + " " + type;
+    throw std::invalid_argument(
+        "3-D elements other than tetrahedra (" + others +
+        ") cannot be certified; --tetrahedra-only checks the tetrahedra alone");
+  }
   std::vector<std::unique_ptr<LagrangeToBernstein>> conversions;
   std::vector<Job> jobs;
   std::set<int> orders;
   for (const MshTetrahedra& block : mesh.tetrahedra) {
     conversions.push_back(conversion_for(block.type));
     orders.insert(block.type.order);
-    for (std::size_t e = 0; e < block.tags.size(); ++e) jobs.push_back(Job{&block, conversions.back().get(), e});
+    for (std::size_t e = 0; e < block.tags.size(); ++e)
+      jobs.push_back(Job{&block, conversions.back().get(), e});
   }
-  const auto results = run_jobs(jobs.size(), options, [&](std::size_t i) {
-    return certify_job(mesh, jobs[i], options.element);
-  });
+  const auto results = parallel_map<RegularityResult>(
+      jobs.size(), options.threads, options.progress,
+      [&](std::size_t i) { return certify_job(mesh, jobs[i], options.element); });
   std::vector<std::size_t> tags;
   for (const Job& j : jobs) tags.push_back(j.block->tags[j.element]);
-  return summarize(results, tags, std::vector<int>(orders.begin(), orders.end()));
+  MeshRegularity out = summarize(results, tags, std::vector<int>(orders.begin(), orders.end()));
+  out.skipped = mesh.other_volume_elements;
+  return out;
 }
 
 }  // namespace bzg::certify

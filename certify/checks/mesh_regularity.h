@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "certify/checks/regularity.h"
@@ -23,26 +24,36 @@ struct MeshRegularity {
   std::size_t elements = 0;
   std::vector<int> orders;  // distinct element orders present
   std::size_t regular = 0, irregular = 0, inconclusive = 0;
-  std::size_t by_filter = 0;              // decided by the floating-point filter alone
-  std::vector<ElementFailure> failures;   // every non-regular element, in file order
+  std::size_t by_filter = 0;             // decided by the floating-point filter alone
+  std::vector<ElementFailure> failures;  // every non-regular element, in file order
+  // 3-D elements that are not tetrahedra, not checked (only with tetrahedra_only): type, count.
+  std::vector<std::pair<std::string, std::size_t>> skipped;
 };
 
 struct MeshRegularityOptions {
   RegularityOptions element;
   unsigned threads = 1;
+  // Certify the tetrahedra of a mesh that also has other 3-D elements (reported as skipped);
+  // without it such a mesh is refused (std::invalid_argument naming the types and counts).
+  bool tetrahedra_only = false;
   // Called now and then from the calling thread with (done, total); may be empty.
   std::function<void(std::size_t, std::size_t)> progress;
 };
 
 // Throws std::invalid_argument for element types that are not complete Lagrange tetrahedra
-// (serendipity types) or whose order exceeds kMaxCertifyDegree, naming the Gmsh type.
+// (serendipity types) or whose order exceeds kMaxCertifyDegree, naming the Gmsh type, and for
+// 3-D elements other than tetrahedra unless options.tetrahedra_only. Exceptions thrown while
+// checking (in any worker thread, std::bad_alloc included) reach the caller.
 MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularityOptions& options);
 
 // Every tetrahedron of the mesh as an exact Bezier net, with its tag (same order).
 std::vector<ElementNet> exact_nets(const MshFile& mesh, std::vector<std::size_t>& tags);
 
-// The same regularity report for nets given directly (the exact mesh format).
-MeshRegularity certify_nets(const std::vector<ElementNet>& nets, const std::vector<std::size_t>& tags,
+// The same regularity report for nets given directly (the exact mesh format). Throws
+// std::invalid_argument, naming the element tag, for a degree outside 1..kMaxCertifyDegree
+// or a wrong number of control points, before any work starts.
+MeshRegularity certify_nets(const std::vector<ElementNet>& nets,
+                            const std::vector<std::size_t>& tags,
                             const MeshRegularityOptions& options);
 
 }  // namespace bzg::certify

@@ -25,6 +25,7 @@ struct Options {
   int max_depth = bzg::certify::RegularityOptions{}.max_depth;
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   bool quiet = false;
+  bool tetrahedra_only = false;
 };
 
 bool is_exact_format(const std::string& path) {
@@ -33,8 +34,8 @@ bool is_exact_format(const std::string& path) {
 
 bzg::ExitCode exit_code(const bzg::certify::CertifyReport& r) {
   if (bzg::certify::certified(r)) return bzg::ExitCode::Success;
-  if (r.regularity.irregular > 0 || r.checks.facet_errors == "failed" || r.checks.overlaps == "failed" ||
-      r.checks.conformance == "failed")
+  if (r.regularity.irregular > 0 || r.checks.facet_errors == "failed" ||
+      r.checks.overlaps == "failed" || r.checks.conformance == "failed")
     return bzg::ExitCode::CheckFailed;
   // Every element regular, yet no injectivity certificate (an open or disconnected boundary):
   // a failed check, not a limit.
@@ -49,10 +50,17 @@ int run(const Options& o) {
   bzg::certify::MeshRegularityOptions options;
   options.element.max_depth = o.max_depth;
   options.threads = o.threads;
+  options.tetrahedra_only = o.tetrahedra_only;
   if (!o.quiet)
     options.progress = [](std::size_t done, std::size_t total) {
       std::cerr << "bzg-certify: " << done << " of " << total << " elements\n";
     };
+  if (!o.patches.empty() && !is_exact_format(o.mesh)) {
+    std::cerr << "bzg-certify: " << o.mesh
+              << ": --patches needs the exact format .bzg (a .msh does not say which facets lie on "
+                 "which patch)\n";
+    return bzg::to_int(bzg::ExitCode::Usage);
+  }
   try {
     bzg::PatchFile patch_file;
     if (!o.patches.empty()) patch_file = bzg::read_patch_file(o.patches);
@@ -69,7 +77,8 @@ int run(const Options& o) {
       pairwise.assign(nets.size(), true);
       report.regularity = bzg::certify::certify_nets(nets, tags, options);
       if (!o.patches.empty()) {
-        const auto c = bzg::certify::check_conformance(exact, nets, bzg::certify::patch_triangles(patch_file));
+        const auto c =
+            bzg::certify::check_conformance(exact, nets, bzg::certify::patch_triangles(patch_file));
         report.checks.conformance = c.verdict;
         report.conformance_problems = c.problems;
       }
@@ -108,15 +117,21 @@ int main(int argc, char** argv) {
   CLI::App app{"bzg-certify: exact certificate of a curved tetrahedral mesh (Gmsh .msh)"};
   app.set_version_flag("--version", std::string("bzg-certify ") + BZG_VERSION);
   Options o;
-  app.add_option("MESH", o.mesh, "mesh file: Gmsh .msh (2.2 or 4.1, ASCII or binary) or the exact format .bzg")
+  app.add_option("MESH", o.mesh,
+                 "mesh file: Gmsh .msh (2.2 or 4.1, ASCII or binary) or the exact format .bzg")
       ->required();
   app.add_option("--patches", o.patches, "input patches (.bv/.bpt) for the conformance check");
   app.add_option("--report", o.report, "write the JSON report to this file");
   app.add_option("--max-depth", o.max_depth, "bisection levels per element before Inconclusive")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
-  app.add_option("--threads", o.threads, "worker threads")->check(CLI::Range(1u, 256u))->capture_default_str();
+  app.add_option("--threads", o.threads, "worker threads")
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
   app.add_flag("--quiet", o.quiet, "no progress messages on stderr");
+  app.add_flag("--tetrahedra-only", o.tetrahedra_only,
+               "certify the tetrahedra of a mesh that also has hexahedra, prisms or pyramids (the "
+               "verdict says so)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

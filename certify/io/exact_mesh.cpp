@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "certify/io/exact_mesh.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -81,6 +82,8 @@ ExactMesh parse_exact_mesh(std::string_view text, const std::string& path) {
 }
 
 ExactMesh read_exact_mesh(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open: No such file");
   std::ostringstream buffer;

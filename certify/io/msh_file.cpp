@@ -3,7 +3,9 @@
 
 #include <gmsh.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <unordered_map>
 
 #include "certify/io/input_error.h"
@@ -18,6 +20,47 @@ std::string one_line(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
   return s;
+}
+
+// Whether the file holds `needle` (section markers are ASCII in text and binary .msh alike).
+bool file_contains(std::ifstream& in, const std::string& needle) {
+  in.clear();
+  in.seekg(0);
+  std::string carry;
+  std::vector<char> chunk(1 << 20);
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    carry.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (carry.find(needle) != std::string::npos) return true;
+    carry.erase(0, carry.size() > needle.size() ? carry.size() - needle.size() : 0);
+  }
+  return false;
+}
+
+// Empty and truncated files before Gmsh sees them: Gmsh reads a .msh cut after $EndNodes
+// without complaint (and finds no elements), and an empty file as an empty model.
+void check_complete(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open: Permission denied or unreadable");
+  std::string head(16, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(path, 0, "empty file");
+  if (head.rfind("$MeshFormat", 0) != 0) return;  // another format Gmsh reads: Gmsh's checks
+  if (!file_contains(in, "$Elements"))
+    throw InputError(path, 0, "no $Elements section (truncated file?)");
+  if (!file_contains(in, "$EndElements"))
+    throw InputError(path, 0,
+                     "truncated file: the $Elements section is not closed by $EndElements");
+}
+
+void check_finite(const std::string& name, std::size_t tag, const double* xyz) {
+  for (int c = 0; c < 3; ++c)
+    if (!std::isfinite(xyz[c]))
+      throw InputError(name, 0,
+                       "node " + std::to_string(tag) + " has a non-finite coordinate (" +
+                           std::to_string(xyz[c]) + ")");
 }
 }  // namespace
 
@@ -47,7 +90,13 @@ MshFile current_gmsh_model(const std::string& name) {
   gmsh::model::mesh::getNodes(node_tags, coords, parametric, -1, -1, false, false);
   std::unordered_map<std::size_t, std::size_t> index;
   for (std::size_t i = 0; i < node_tags.size(); ++i) {
-    index[node_tags[i]] = i;
+    check_finite(name, node_tags[i], &coords[3 * i]);
+    // Gmsh reads a node tag 0 (outside the format: tags start at 1) as a second node 1, so
+    // element node lists become ambiguous: refuse rather than guess.
+    if (!index.emplace(node_tags[i], i).second)
+      throw InputError(name, 0,
+                       "node tag " + std::to_string(node_tags[i]) +
+                           " occurs twice (a node tag 0 in the file? .msh node tags start at 1)");
     out.points.push_back(RawPoint{mpq_class(coords[3 * i]), mpq_class(coords[3 * i + 1]),
                                   mpq_class(coords[3 * i + 2])});
     out.coordinates.push_back({coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]});
@@ -61,7 +110,10 @@ MshFile current_gmsh_model(const std::string& name) {
     int dim = 0, primary = 0;
     gmsh::model::mesh::getElementProperties(types[t], block.type.name, dim, block.type.order,
                                             block.type.num_nodes, block.type.local_coords, primary);
-    if (block.type.name.rfind("Tetrahedron", 0) != 0) continue;  // prisms, hexahedra: not ours
+    if (block.type.name.rfind("Tetrahedron", 0) != 0) {  // prisms, hexahedra: reported, not checked
+      out.other_volume_elements.emplace_back(block.type.name, tags[t].size());
+      continue;
+    }
     block.tags = tags[t];
     for (std::size_t n : nodes[t]) block.nodes.push_back(index.at(n));
     out.tetrahedra.push_back(std::move(block));
@@ -80,8 +132,11 @@ MshFile current_gmsh_model(const std::string& name) {
 MshFile read_msh(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path, 0, std::filesystem::exists(path, ec) ? "not a regular file"
-                                                                 : "cannot open: No such file");
+    throw InputError(path, 0,
+                     std::filesystem::is_directory(path, ec) ? "is a directory"
+                     : std::filesystem::exists(path, ec)     ? "not a regular file"
+                                                             : "cannot open: No such file");
+  check_complete(path);
   GmshSession session;
   try {
     gmsh::open(path);
@@ -96,7 +151,13 @@ MshFile read_msh(const std::string& path) {
   } catch (const std::string& message) {
     throw InputError(path, 0, "Gmsh could not read its mesh: " + one_line(message));
   }
-  if (out.tetrahedra.empty()) throw InputError(path, 0, "no tetrahedra in the mesh");
+  if (out.tetrahedra.empty()) {
+    std::string others;
+    for (const auto& [type, count] : out.other_volume_elements)
+      others += (others.empty() ? " (only " : ", ") + std::to_string(count) + " " + type;
+    throw InputError(path, 0,
+                     "no tetrahedra in the mesh" + (others.empty() ? others : others + ")"));
+  }
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "certify/io/patch_file.h"
@@ -18,7 +19,7 @@ namespace bzg {
 
 struct MshElementType {
   int gmsh_type = 0;
-  std::string name;                  // Gmsh's, e.g. "Tetrahedron 20"
+  std::string name;  // Gmsh's, e.g. "Tetrahedron 20"
   int order = 1;
   int num_nodes = 0;
   std::vector<double> local_coords;  // num_nodes by 3: reference (u, v, w) of each local node
@@ -32,13 +33,18 @@ struct MshTetrahedra {
 
 struct MshFile {
   std::string path;
-  std::vector<RawPoint> points;  // every node, exactly
+  std::vector<RawPoint> points;                    // every node, exactly
   std::vector<std::array<double, 3>> coordinates;  // the same nodes as Gmsh's doubles
-  std::vector<MshTetrahedra> tetrahedra;  // one block per tetrahedron type present
-  std::size_t surface_triangles = 0;      // 2D triangle elements of any order
+  std::vector<MshTetrahedra> tetrahedra;           // one block per tetrahedron type present
+  std::size_t surface_triangles = 0;               // 2D triangle elements of any order
+  // 3-D elements that are not tetrahedra (hexahedra, prisms, pyramids): Gmsh's type name
+  // and how many. The certifier refuses them unless asked to check the tetrahedra only.
+  std::vector<std::pair<std::string, std::size_t>> other_volume_elements;
 };
 
-// Throws InputError when the file is missing, unreadable, or holds no tetrahedra. Not thread
+// Throws InputError when the file is missing, a directory, empty, truncated (a $MeshFormat
+// file whose $Elements section is missing or not closed), unreadable, has a non-finite node
+// coordinate or a node tag Gmsh merged with another (tag 0), or holds no tetrahedra. Not thread
 // safe: the Gmsh SDK is one global state. Inside an open GmshSession it replaces the current
 // model; otherwise it opens and closes a session of its own.
 MshFile read_msh(const std::string& path);
@@ -53,7 +59,8 @@ class GmshSession {
   GmshSession& operator=(const GmshSession&) = delete;
 };
 
-// Reads the current Gmsh model (after gmsh::open or after meshing in memory).
+// Reads the current Gmsh model (after gmsh::open or after meshing in memory). Throws
+// InputError (naming `name`) for a NaN or infinite coordinate and for a repeated node tag.
 MshFile current_gmsh_model(const std::string& name);
 
 }  // namespace bzg

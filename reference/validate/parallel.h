@@ -7,7 +7,9 @@
 #include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <exception>
 #include <functional>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -17,13 +19,24 @@ using Progress = std::function<void(std::size_t done, std::size_t total)>;
 
 // Runs job(i) for every i < count on `threads` threads (the caller's among them). With a
 // progress callback, the calling thread reports once a second while jobs are left (so short
-// runs report nothing) and does no job itself.
+// runs report nothing) and does no job itself. The first exception a job throws stops the
+// other workers and is rethrown in the calling thread (never std::terminate).
 template <class Job>
 void parallel_for(std::size_t count, unsigned threads, const Progress& progress, Job&& job) {
   std::atomic<std::size_t> next{0}, done{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
   const auto worker = [&] {
     for (std::size_t i = next++; i < count; i = next++) {
-      job(i);
+      try {
+        job(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        failed = true;
+        next = count;
+      }
       ++done;
     }
   };
@@ -33,7 +46,7 @@ void parallel_for(std::size_t count, unsigned threads, const Progress& progress,
   if (progress) {
     std::thread own(worker);
     auto last = std::chrono::steady_clock::now();
-    while (done < count) {
+    while (done < count && !failed) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (std::chrono::steady_clock::now() - last < std::chrono::seconds(1)) continue;
       last = std::chrono::steady_clock::now();
@@ -44,6 +57,7 @@ void parallel_for(std::size_t count, unsigned threads, const Progress& progress,
     worker();
   }
   for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace bzg
