@@ -17,8 +17,8 @@ struct MeshCheckResult {
   std::vector<OverlapPair> overlaps;  // linear versions whose interiors intersect
   std::size_t pairwise_elements = 0;  // elements in the pairwise test
   BoundaryCheck boundary;
-  // The injectivity certificate: "certified", "certified, assuming the curved boundary is
-  // embedded", or "not certified: <first failed assumption>".
+  // The injectivity certificate: "certified" (every hypothesis checked), or "not certified:
+  // <first failed or unchecked hypothesis>".
   std::string injectivity;
   bool ok() const;  // no facet error, no overlap, and the certificate holds
 };

@@ -246,6 +246,7 @@ BoundaryCheck check_boundary(const std::vector<ElementNet>& elements, const std:
   }
   for (std::size_t i = 0; i < parent.size(); ++i) out.components += root(i) == i ? 1 : 0;
   if (!out.planar) return out;
+  out.checked = true;
   std::vector<Box> boxes;
   for (const Tri& t : tris) boxes.push_back(box_of(t));
   out.embedded = true;

@@ -47,7 +47,8 @@ struct BoundaryCheck {
   bool closed = false;    // every boundary edge is shared by exactly two boundary facets
   std::size_t components = 0;  // connected components of the boundary surface (via edges)
   bool planar = false;    // every boundary facet is a flat triangle (affine control points)
-  bool embedded = false;  // checked (only when planar): no two boundary facets meet wrongly
+  bool checked = false;   // the embedding was checked (so far only for planar boundaries)
+  bool embedded = false;  // when checked: no two boundary facets meet outside shared corners
   std::string problem;    // first failure, if any
 };
 

@@ -10,7 +10,8 @@ namespace bzg::certify {
 namespace {
 
 std::string point_text(const Witness& w) {
-  return "(" + w.point[0].get_str() + ", " + w.point[1].get_str() + ", " + w.point[2].get_str() + ")";
+  return "(" + w.point[0].get_str() + ", " + w.point[1].get_str() + ", " + w.point[2].get_str() +
+         ")";
 }
 
 std::string orders_text(const std::vector<int>& orders) {
@@ -27,10 +28,13 @@ nlohmann::ordered_json failure_json(const ElementFailure& f) {
                {"det_j", w.det_j.get_str()},
                {"det_j_approx", w.det_j.get_d()}};
   } else {
-    witness = {{"reason", f.result.reason}, {"depth", f.result.depth},
+    witness = {{"reason", f.result.reason},
+               {"depth", f.result.depth},
                {"subdomains", f.result.subdomains}};
   }
-  return {{"element", f.tag}, {"check", "regularity"}, {"verdict", to_string(f.result.verdict)},
+  return {{"element", f.tag},
+          {"check", "regularity"},
+          {"verdict", to_string(f.result.verdict)},
           {"witness", witness}};
 }
 
@@ -38,9 +42,10 @@ nlohmann::ordered_json failure_json(const ElementFailure& f) {
 
 void set_mesh_checks(CertifyReport& r, MeshCheckResult mesh) {
   r.checks.facet_errors = mesh.facets.failures.empty() ? "ok" : "failed";
-  if (!mesh.overlaps.empty() || (mesh.boundary.planar && mesh.boundary.closed && !mesh.boundary.embedded))
+  if (!mesh.overlaps.empty() ||
+      (mesh.boundary.checked && mesh.boundary.closed && !mesh.boundary.embedded))
     r.checks.overlaps = "failed";
-  else if (mesh.injectivity.rfind("certified", 0) == 0)
+  else if (mesh.injectivity == "certified")  // no assumption left: the boundary was checked
     r.checks.overlaps = "ok";
   else
     r.checks.overlaps = "not-checked";
@@ -62,19 +67,30 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
       << "inconclusive   " << m.inconclusive << '\n'
       << "filter         decided " << m.by_filter << " of " << m.elements
       << " elements; the others by exact Bernstein bounds and subdivision\n"
-      << "facets         " << r.checks.facet_errors << " (" << r.mesh.facets.interior << " interior, "
-      << r.mesh.facets.boundary.size() << " boundary)\n"
+      << "facets         " << r.checks.facet_errors << " (" << r.mesh.facets.interior
+      << " interior, " << r.mesh.facets.boundary.size() << " boundary)\n"
       << "overlaps       " << r.checks.overlaps << " (" << r.mesh.pairwise_elements
       << " straight or linear elements tested pairwise)\n"
       << "injectivity    " << r.mesh.injectivity << '\n'
       << "conformance    " << r.checks.conformance << '\n'
       << "time           " << r.seconds << " s\n";
-  if (certified(r)) {
-    out << "verdict        CERTIFIED: every element is regular, facets conform, no overlaps (exact)\n";
+  std::string skipped;
+  for (const auto& [type, count] : m.skipped)
+    skipped += (skipped.empty() ? "" : ", ") + std::to_string(count) + " " + type;
+  if (certified(r) && !skipped.empty()) {
+    out << "verdict        CERTIFIED (tetrahedra only; not checked: " << skipped
+        << "): every tetrahedron is regular, facets conform, no overlaps (exact)\n";
+  } else if (certified(r)) {
+    out << "verdict        CERTIFIED: every element is regular, facets conform, no overlaps "
+           "(exact)\n";
   } else {
     out << "verdict        NOT CERTIFIED: " << m.irregular << " irregular, " << m.inconclusive
-        << " inconclusive, " << r.mesh.facets.failures.size() << " facet errors, " << r.mesh.overlaps.size()
-        << " overlapping pairs\n";
+        << " inconclusive, " << r.mesh.facets.failures.size() << " facet errors, "
+        << r.mesh.overlaps.size() << " overlapping pairs";
+    const std::string prefix = "not certified: ";
+    if (r.mesh.injectivity.rfind(prefix, 0) == 0)
+      out << "; " << r.mesh.injectivity.substr(prefix.size());
+    out << '\n';
   }
   for (std::size_t i = 0; i < r.mesh.facets.failures.size() && i < kMaxSummaryFailures; ++i) {
     const FacetFailure& f = r.mesh.facets.failures[i];
@@ -93,8 +109,9 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
     }
     out << "  element " << f.tag << ": " << to_string(f.result.verdict);
     if (f.result.witness)
-      out << ", det J = " << f.result.witness->det_j.get_d() << " at (u, v, w) = "
-          << point_text(*f.result.witness) << " (exact value in the JSON report)";
+      out << ", det J = " << f.result.witness->det_j.get_d()
+          << " at (u, v, w) = " << point_text(*f.result.witness)
+          << " (exact value in the JSON report)";
     else
       out << ", " << f.result.reason;
     out << '\n';
@@ -108,15 +125,20 @@ void write_json(std::ostream& out, const CertifyReport& r) {
     failures.push_back(failure_json(m.failures[i]));
   for (const FacetFailure& f : r.mesh.facets.failures)
     if (failures.size() < kMaxReportedFailures)
-      failures.push_back({{"element", f.element}, {"check", "facet"},
-                          {"witness", {{"other_element", f.other}, {"facet", f.facet}, {"problem", f.what}}}});
+      failures.push_back(
+          {{"element", f.element},
+           {"check", "facet"},
+           {"witness", {{"other_element", f.other}, {"facet", f.facet}, {"problem", f.what}}}});
   for (const std::string& what : r.conformance_problems)
     if (failures.size() < kMaxReportedFailures)
-      failures.push_back({{"element", nullptr}, {"check", "conformance"}, {"witness", {{"problem", what}}}});
+      failures.push_back(
+          {{"element", nullptr}, {"check", "conformance"}, {"witness", {{"problem", what}}}});
   for (const OverlapPair& p : r.mesh.overlaps)
     if (failures.size() < kMaxReportedFailures)
-      failures.push_back({{"element", p.first}, {"check", "overlap"},
-                          {"witness", {{"other_element", p.second}, {"problem", "interiors intersect"}}}});
+      failures.push_back(
+          {{"element", p.first},
+           {"check", "overlap"},
+           {"witness", {{"other_element", p.second}, {"problem", "interiors intersect"}}}});
   const nlohmann::ordered_json j = {
       {"input", r.input},
       {"elements", m.elements},
@@ -137,8 +159,9 @@ void write_json(std::ostream& out, const CertifyReport& r) {
         {"boundary_closed", r.mesh.boundary.closed},
         {"boundary_components", r.mesh.boundary.components},
         {"boundary_planar", r.mesh.boundary.planar},
-        {"boundary_embedded", r.mesh.boundary.planar ? nlohmann::ordered_json(r.mesh.boundary.embedded)
-                                                     : nlohmann::ordered_json("assumed")}}},
+        {"boundary_embedded", r.mesh.boundary.checked
+                                  ? nlohmann::ordered_json(r.mesh.boundary.embedded)
+                                  : nlohmann::ordered_json("not-checked")}}},
       {"certified", certified(r)},
       {"seconds", r.seconds},
       {"failures", failures}};

@@ -120,8 +120,8 @@ function(bzg_certify_test name code pattern)
 endfunction()
 
 bzg_certify_test(torus_invalid 1 "NOT CERTIFIED: 31 irregular, 0 inconclusive" ${gm}/torus_order3.msh)
-bzg_certify_test(torus_optimized 0 "CERTIFIED: every element is regular" ${gm}/torus_order3_optimized.msh)
-bzg_certify_test(bump_subdivision 0 "CERTIFIED" ${gm}/bump_order3.msh)
+bzg_certify_test(torus_optimized 1 "regular        473" ${gm}/torus_order3_optimized.msh)
+bzg_certify_test(bump_subdivision 1 "irregular      0" ${gm}/bump_order3.msh)
 bzg_certify_test(bump_depth0 3 "inconclusive   1" ${gm}/bump_order3.msh --max-depth 0)
 bzg_certify_test(serendipity 2 "Tetrahedron 16) is an incomplete (serendipity) tetrahedron" ${gm}/box_serendipity.msh)
 bzg_certify_test(missing 2 "no_such.msh: cannot open" ${gm}/no_such.msh)
@@ -150,10 +150,25 @@ bzg_certify_test(exact_overlap 1 "elements 1 and 7: interiors intersect" ${fx}/m
 bzg_certify_test(exact_duplicate 1 "facet shared by 3 elements" ${fx}/meshes/cube_duplicate.bzg)
 bzg_certify_test(exact_missing 2 "no_such.bzg: cannot open" ${fx}/meshes/no_such.bzg)
 bzg_certify_test(exact_malformed 2 "letters.bzg:3: expected 'degree'" ${fx}/meshes/malformed/letters.bzg)
-bzg_certify_test(torus_optimized_injective 0 "certified, assuming the curved boundary is embedded" ${gm}/torus_order3_optimized.msh)
+bzg_certify_test(torus_optimized_injective 1 "injectivity    not certified: the embedding of the curved boundary is not checked" ${gm}/torus_order3_optimized.msh)
+bzg_certify_test(torus_optimized_not_checked 1 "overlaps       not-checked" ${gm}/torus_order3_optimized.msh)
+
+# Bad input (issue 14): one line, exit 2, never a crash or a verdict.
+set(bad ${fx}/meshes/malformed)
+bzg_certify_test(nan 2 "nan.msh: node 2 has a non-finite coordinate (nan)" ${bad}/nan.msh)
+bzg_certify_test(inf 2 "inf.msh: node 2 has a non-finite coordinate (inf)" ${bad}/inf.msh)
+bzg_certify_test(node_tag_zero 2 "tag0.msh: node tag 1 occurs twice (a node tag 0 in the file?" ${bad}/tag0.msh)
+bzg_certify_test(truncated 2 "truncated.msh: truncated file" ${bad}/truncated.msh)
+bzg_certify_test(empty 2 "empty.msh: empty file" ${bad}/empty.msh)
+bzg_certify_test(directory 2 "malformed: is a directory" ${bad})
+bzg_certify_test(degree9 2 "degree9.bzg: element 1 has degree 9" ${bad}/degree9.bzg --threads 4)
+bzg_certify_test(hexahedron 2 "3-D elements other than tetrahedra (1 Hexahedron 8) cannot be certified" ${bad}/tet_and_inverted_hex.msh)
+bzg_certify_test(tetrahedra_only 0 "not checked: 1 Hexahedron 8): every tetrahedron is regular" ${bad}/tet_and_inverted_hex.msh --tetrahedra-only)
+bzg_certify_test(patches_with_msh 2 "--patches needs the exact format .bzg" ${gm}/torus_order3_optimized.msh --patches ${fx}/octahedron_quadratic.bv)
 
 # A layer of face elements: every element regular, but an open boundary: exit 1.
 add_test(NAME cli:certify_layer_open
          COMMAND ${expect} 1 "injectivity    not certified: the boundary is not a closed surface"
                  $<TARGET_FILE:bzg-certify> --quiet ${out_prefix}_octahedron.msh)
 set_tests_properties(cli:certify_layer_open PROPERTIES DEPENDS cli:layer_octahedron)
+include(${CMAKE_CURRENT_SOURCE_DIR}/independence.cmake)
