@@ -58,7 +58,8 @@ add_library(bzg_certify STATIC
   certify/checks/overlaps.cpp
   certify/checks/mesh_checks.cpp
   certify/checks/conformance.cpp
-  certify/checks/aabb_tree.cpp)
+  certify/checks/aabb_tree.cpp
+  certify/checks/boundary_embedding.cpp)
 bzg_project_target(bzg_certify)
 target_include_directories(bzg_certify SYSTEM PUBLIC $<BUILD_INTERFACE:${FLINT_INCLUDE_DIR}>)
 find_package(Threads REQUIRED)

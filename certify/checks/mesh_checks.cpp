@@ -7,14 +7,23 @@ bool MeshCheckResult::ok() const {
   return facets.failures.empty() && overlaps.empty() && injectivity.rfind("certified", 0) == 0;
 }
 
+std::string facet_pair_text(const MeshCheckResult& r, const std::vector<std::size_t>& tags,
+                            const std::pair<std::size_t, std::size_t>& pair) {
+  const auto one = [&](std::size_t i) {
+    const BoundaryFacet& f = r.facets.boundary[i];
+    return "element " + std::to_string(tags[f.element_index]) + " facet " + std::to_string(f.facet);
+  };
+  return one(pair.first) + " and " + one(pair.second);
+}
+
 MeshCheckResult check_mesh(const std::vector<ElementNet>& elements,
                            const std::vector<std::size_t>& tags, const std::vector<bool>& pairwise,
-                           bool all_regular) {
+                           bool all_regular, unsigned threads) {
   MeshCheckResult r;
   r.facets = check_facets(elements, tags);
   r.overlaps = overlapping_pairs(elements, tags, pairwise);
   for (bool b : pairwise) r.pairwise_elements += b ? 1 : 0;
-  r.boundary = check_boundary(elements, r.facets.boundary);
+  r.boundary = check_boundary(elements, r.facets.boundary, threads);
   if (!all_regular)
     r.injectivity = "not certified: not every element is regular";
   else if (!r.facets.failures.empty())
@@ -22,13 +31,18 @@ MeshCheckResult check_mesh(const std::vector<ElementNet>& elements,
   else if (!r.boundary.closed)
     r.injectivity =
         "not certified: the boundary is not a closed surface (" + r.boundary.problem + ")";
+  else if (!r.boundary.crossing.empty())
+    r.injectivity = "not certified: boundary facets cross (" +
+                    facet_pair_text(r, tags, r.boundary.crossing[0]) + ", " +
+                    std::to_string(r.boundary.crossing.size()) + " pairs)";
+  else if (!r.boundary.undecided.empty())
+    r.injectivity = "not certified: the boundary's embedding is undecided for " +
+                    std::to_string(r.boundary.undecided.size()) +
+                    " facet pairs (first: " + facet_pair_text(r, tags, r.boundary.undecided[0]) +
+                    "; subdivision budget reached)";
   else if (r.boundary.components != 1)
     r.injectivity = "not certified: the boundary has " + std::to_string(r.boundary.components) +
                     " components (their nesting is not checked)";
-  else if (!r.boundary.checked)
-    r.injectivity = "not certified: the embedding of the curved boundary is not checked";
-  else if (!r.boundary.embedded)
-    r.injectivity = "not certified: " + r.boundary.problem;
   else
     r.injectivity = "certified";
   return r;

@@ -25,7 +25,12 @@ struct MeshCheckResult {
 
 // pairwise[i]: element i takes part in the pairwise overlap test (straight elements, and in
 // the exact format every element's linear version).
-MeshCheckResult check_mesh(const std::vector<ElementNet>& elements, const std::vector<std::size_t>& tags,
-                           const std::vector<bool>& pairwise, bool all_regular);
+MeshCheckResult check_mesh(const std::vector<ElementNet>& elements,
+                           const std::vector<std::size_t>& tags, const std::vector<bool>& pairwise,
+                           bool all_regular, unsigned threads = 1);
+
+// "element T facet f and element U facet g", for a pair of indices into facets.boundary.
+std::string facet_pair_text(const MeshCheckResult& r, const std::vector<std::size_t>& tags,
+                            const std::pair<std::size_t, std::size_t>& pair);
 
 }  // namespace bzg::certify

@@ -6,20 +6,29 @@
 
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/aabb_tree.h"
+#include "certify/checks/boundary_embedding.h"
+#include "certify/checks/parallel_jobs.h"
 
 namespace bzg::certify {
 
 namespace {
 
-RawPoint sub(const RawPoint& a, const RawPoint& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+RawPoint sub(const RawPoint& a, const RawPoint& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 RawPoint cross(const RawPoint& a, const RawPoint& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-mpq_class dot(const RawPoint& a, const RawPoint& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-bool is_zero(const RawPoint& a) { return a[0] == 0 && a[1] == 0 && a[2] == 0; }
+mpq_class dot(const RawPoint& a, const RawPoint& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+bool is_zero(const RawPoint& a) {
+  return a[0] == 0 && a[1] == 0 && a[2] == 0;
+}
 
 template <std::size_t N, std::size_t M>
-bool weakly_separated(const std::array<RawPoint, N>& a, const std::array<RawPoint, M>& b, const RawPoint& m) {
+bool weakly_separated(const std::array<RawPoint, N>& a, const std::array<RawPoint, M>& b,
+                      const RawPoint& m) {
   if (is_zero(m)) return false;
   mpq_class amin = dot(m, a[0]), amax = amin, bmin = dot(m, b[0]), bmax = bmin;
   for (const RawPoint& p : a) {
@@ -86,7 +95,8 @@ std::vector<RawPoint> clip_to_triangle(std::vector<RawPoint> poly, const Tri& t)
       if (sp >= 0) out.push_back(p);
       if ((sp > 0 && sq < 0) || (sp < 0 && sq > 0)) {
         const mpq_class s = sp / (sp - sq);
-        out.push_back({p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1]), p[2] + s * (q[2] - p[2])});
+        out.push_back(
+            {p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1]), p[2] + s * (q[2] - p[2])});
       }
     }
     poly = std::move(out);
@@ -196,13 +206,13 @@ bool meet_only_in_shared_corners(const Tri& a, const Tri& b) {
   return true;
 }
 
-BoundaryCheck check_boundary(const std::vector<ElementNet>& elements, const std::vector<BoundaryFacet>& boundary) {
+BoundaryCheck check_boundary(const std::vector<ElementNet>& elements,
+                             const std::vector<BoundaryFacet>& boundary, unsigned threads) {
   BoundaryCheck out;
   // Closed: edges of boundary facets as sorted corner pairs with their control points.
   std::map<std::vector<RawPoint>, std::vector<std::size_t>,
            bool (*)(const std::vector<RawPoint>&, const std::vector<RawPoint>&)>
-      edges(
-      [](const std::vector<RawPoint>& a, const std::vector<RawPoint>& b) {
+      edges([](const std::vector<RawPoint>& a, const std::vector<RawPoint>& b) {
         return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), point_less);
       });
   std::vector<Tri> tris;
@@ -221,11 +231,13 @@ BoundaryCheck check_boundary(const std::vector<ElementNet>& elements, const std:
       if (point_less(pts.back(), pts.front())) std::reverse(pts.begin(), pts.end());
       edges[pts].push_back(tris.size());
     }
-    const Tri corners{t[simplex2_index(n, 0, 0)], t[simplex2_index(n, n, 0)], t[simplex2_index(n, 0, n)]};
+    const Tri corners{t[simplex2_index(n, 0, 0)], t[simplex2_index(n, n, 0)],
+                      t[simplex2_index(n, 0, n)]};
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i + j <= n; ++i)
         for (std::size_t k = 0; k < 3; ++k) {
-          const mpq_class x = ((n - i - j) * corners[0][k] + i * corners[1][k] + j * corners[2][k]) / n;
+          const mpq_class x =
+              ((n - i - j) * corners[0][k] + i * corners[1][k] + j * corners[2][k]) / n;
           out.planar = out.planar && x == t[simplex2_index(n, i, j)][k];
         }
     tris.push_back(corners);
@@ -240,22 +252,35 @@ BoundaryCheck check_boundary(const std::vector<ElementNet>& elements, const std:
   for (const auto& [edge, users] : edges) {
     if (users.size() != 2 && out.closed) {
       out.closed = false;
-      out.problem = "a boundary edge is used by " + std::to_string(users.size()) + " boundary facets";
+      out.problem =
+          "a boundary edge is used by " + std::to_string(users.size()) + " boundary facets";
     }
     for (std::size_t u : users) parent[root(u)] = root(users.front());
   }
   for (std::size_t i = 0; i < parent.size(); ++i) out.components += root(i) == i ? 1 : 0;
-  if (!out.planar) return out;
-  out.checked = true;
+  std::vector<TrianglePatch> patches;
   std::vector<Box> boxes;
-  for (const Tri& t : tris) boxes.push_back(box_of(t));
-  out.embedded = true;
-  for (const auto& [a, b] : candidate_pairs(boxes))
-    if (!meet_only_in_shared_corners(tris[a], tris[b])) {
-      out.embedded = false;
-      out.problem = "two boundary facets intersect outside their common corners";
-      break;
-    }
+  for (const BoundaryFacet& f : boundary) {
+    const ElementNet& e = elements[f.element_index];
+    patches.push_back(TrianglePatch{e.degree, element_facet(e, f.facet)});
+    boxes.push_back(box_of(patches.back().net));
+  }
+  const auto pairs = candidate_pairs(boxes);
+  out.pairs_tested = pairs.size();
+  const auto verdicts =
+      parallel_map<EmbeddingVerdict>(pairs.size(), threads, {}, [&](std::size_t i) {
+        return check_facet_pair(patches[pairs[i].first], patches[pairs[i].second]).verdict;
+      });
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (verdicts[i] == EmbeddingVerdict::Crossing) out.crossing.push_back(pairs[i]);
+    if (verdicts[i] == EmbeddingVerdict::Undecided) out.undecided.push_back(pairs[i]);
+  }
+  out.checked = out.crossing.size() + out.undecided.size() == 0 || !out.crossing.empty();
+  out.embedded = out.crossing.empty() && out.undecided.empty();
+  if (!out.crossing.empty())
+    out.problem = "two boundary facets intersect outside their common corners";
+  else if (!out.undecided.empty())
+    out.problem = std::to_string(out.undecided.size()) + " pairs of boundary facets undecided";
   return out;
 }
 

@@ -44,14 +44,20 @@ std::vector<OverlapPair> overlapping_pairs(const std::vector<ElementNet>& elemen
 bool meet_only_in_shared_corners(const Tri& a, const Tri& b);
 
 struct BoundaryCheck {
-  bool closed = false;    // every boundary edge is shared by exactly two boundary facets
+  bool closed = false;         // every boundary edge is shared by exactly two boundary facets
   std::size_t components = 0;  // connected components of the boundary surface (via edges)
-  bool planar = false;    // every boundary facet is a flat triangle (affine control points)
-  bool checked = false;   // the embedding was checked (so far only for planar boundaries)
-  bool embedded = false;  // when checked: no two boundary facets meet outside shared corners
-  std::string problem;    // first failure, if any
+  bool planar = false;         // every boundary facet is a flat triangle (affine control points)
+  bool checked = false;        // every pair of boundary facets whose boxes meet was decided
+  bool embedded = false;       // when checked: no two boundary facets meet outside what they share
+  std::string problem;         // first failure, if any
+  // Pairs of indices into the boundary list: proven crossing, and undecided (budget).
+  std::vector<std::pair<std::size_t, std::size_t>> crossing, undecided;
+  std::size_t pairs_tested = 0;  // facet pairs whose boxes meet
 };
 
-BoundaryCheck check_boundary(const std::vector<ElementNet>& elements, const std::vector<BoundaryFacet>& boundary);
+// Closed and components always; embedded by boundary_embedding.h on every pair of boundary
+// facets whose control-point boxes meet, flat or curved, on `threads` threads.
+BoundaryCheck check_boundary(const std::vector<ElementNet>& elements,
+                             const std::vector<BoundaryFacet>& boundary, unsigned threads = 1);
 
 }  // namespace bzg::certify

@@ -37,6 +37,10 @@ bzg::ExitCode exit_code(const bzg::certify::CertifyReport& r) {
   if (r.regularity.irregular > 0 || r.checks.facet_errors == "failed" ||
       r.checks.overlaps == "failed" || r.checks.conformance == "failed")
     return bzg::ExitCode::CheckFailed;
+  // Every element regular, the boundary embedding undecided for some facet pairs: a limit.
+  if (r.regularity.regular == r.regularity.elements && !r.mesh.boundary.undecided.empty() &&
+      r.mesh.boundary.closed && r.mesh.facets.failures.empty())
+    return bzg::ExitCode::LimitReached;
   // Every element regular, yet no injectivity certificate (an open or disconnected boundary):
   // a failed check, not a limit.
   if (r.regularity.regular == r.regularity.elements) return bzg::ExitCode::CheckFailed;
@@ -90,7 +94,8 @@ int run(const Options& o) {
     }
     bzg::certify::set_mesh_checks(
         report, bzg::certify::check_mesh(nets, tags, pairwise,
-                                         report.regularity.regular == report.regularity.elements));
+                                         report.regularity.regular == report.regularity.elements,
+                                         o.threads));
   } catch (const bzg::InputError& e) {
     std::cerr << "bzg-certify: " << e.what() << '\n';
     return bzg::to_int(bzg::ExitCode::Usage);

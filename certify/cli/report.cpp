@@ -159,6 +159,9 @@ void write_json(std::ostream& out, const CertifyReport& r) {
         {"boundary_closed", r.mesh.boundary.closed},
         {"boundary_components", r.mesh.boundary.components},
         {"boundary_planar", r.mesh.boundary.planar},
+        {"boundary_pairs_tested", r.mesh.boundary.pairs_tested},
+        {"boundary_pairs_crossing", r.mesh.boundary.crossing.size()},
+        {"boundary_pairs_undecided", r.mesh.boundary.undecided.size()},
         {"boundary_embedded", r.mesh.boundary.checked
                                   ? nlohmann::ordered_json(r.mesh.boundary.embedded)
                                   : nlohmann::ordered_json("not-checked")}}},

@@ -120,8 +120,8 @@ function(bzg_certify_test name code pattern)
 endfunction()
 
 bzg_certify_test(torus_invalid 1 "NOT CERTIFIED: 31 irregular, 0 inconclusive" ${gm}/torus_order3.msh)
-bzg_certify_test(torus_optimized 1 "regular        473" ${gm}/torus_order3_optimized.msh)
-bzg_certify_test(bump_subdivision 1 "irregular      0" ${gm}/bump_order3.msh)
+bzg_certify_test(torus_optimized 0 "CERTIFIED: every element is regular" ${gm}/torus_order3_optimized.msh)
+bzg_certify_test(bump_subdivision 0 "CERTIFIED" ${gm}/bump_order3.msh)
 bzg_certify_test(bump_depth0 3 "inconclusive   1" ${gm}/bump_order3.msh --max-depth 0)
 bzg_certify_test(serendipity 2 "Tetrahedron 16) is an incomplete (serendipity) tetrahedron" ${gm}/box_serendipity.msh)
 bzg_certify_test(missing 2 "no_such.msh: cannot open" ${gm}/no_such.msh)
@@ -150,8 +150,8 @@ bzg_certify_test(exact_overlap 1 "elements 1 and 7: interiors intersect" ${fx}/m
 bzg_certify_test(exact_duplicate 1 "facet shared by 3 elements" ${fx}/meshes/cube_duplicate.bzg)
 bzg_certify_test(exact_missing 2 "no_such.bzg: cannot open" ${fx}/meshes/no_such.bzg)
 bzg_certify_test(exact_malformed 2 "letters.bzg:3: expected 'degree'" ${fx}/meshes/malformed/letters.bzg)
-bzg_certify_test(torus_optimized_injective 1 "injectivity    not certified: the embedding of the curved boundary is not checked" ${gm}/torus_order3_optimized.msh)
-bzg_certify_test(torus_optimized_not_checked 1 "overlaps       not-checked" ${gm}/torus_order3_optimized.msh)
+# The curved boundary's embedding is checked, not assumed (issue 14).
+bzg_certify_test(torus_optimized_injective 0 "injectivity    certified" ${gm}/torus_order3_optimized.msh)
 
 # Bad input (issue 14): one line, exit 2, never a crash or a verdict.
 set(bad ${fx}/meshes/malformed)

@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The boundary-embedding check (certify/checks/boundary_embedding.h) on pairs of Bezier
+// triangles whose relation is known by construction: graphs z = f over plane triangles that
+// meet only in a shared edge or corner (or not at all) are embedded; a patch whose points lie
+// below and above a graph inside its footprint, or a shared-edge pair whose difference changes
+// sign, cross. Every pair is then moved by a random invertible linear map (general position).
+#include <doctest/doctest.h>
+#include <rapidcheck.h>
+
+#include <array>
+#include <map>
+
+#include "certify/bernstein/simplex.h"
+#include "certify/checks/boundary_embedding.h"
+#include "generators/certify_generators.h"
+
+using namespace bzg::certify;
+using bzg::RawPoint;
+using gen::rational;
+
+namespace {
+
+using Matrix = std::array<RawPoint, 3>;
+
+// A random rational matrix with det != 0 (diagonally dominant: |a_ii| >= 2, |a_ij| <= 1/2).
+rc::Gen<Matrix> invertible_matrix() {
+  return rc::gen::exec([] {
+    Matrix m;
+    for (std::size_t r = 0; r < 3; ++r)
+      for (std::size_t c = 0; c < 3; ++c)
+        m[r][c] = r == c ? rational(*rc::gen::element(-3L, -2L, 2L, 3L), 1)
+                         : rational(*rc::gen::inRange(-4, 5), 8);
+    return m;
+  });
+}
+
+TrianglePatch mapped(const TrianglePatch& t, const Matrix& m) {
+  TrianglePatch out{t.degree, {}};
+  for (const RawPoint& p : t.net) {
+    RawPoint q;
+    for (std::size_t r = 0; r < 3; ++r) q[r] = m[r][0] * p[0] + m[r][1] * p[1] + m[r][2] * p[2];
+    out.net.push_back(q);
+  }
+  return out;
+}
+
+// The graph of z over the plane triangle (c0, c1, c2) (xy, z = 0 at the corners unless
+// given): control points at the affine lattice in xy, z from `z_at(i, j)`.
+template <class Z>
+TrianglePatch graph(int n, const std::array<std::array<mpq_class, 2>, 3>& c, Z&& z_at) {
+  TrianglePatch t{n, std::vector<RawPoint>(simplex2_count(n))};
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i + j <= n; ++i) {
+      RawPoint& p = t.net[simplex2_index(n, i, j)];
+      for (std::size_t k = 0; k < 2; ++k)
+        p[k] = ((n - i - j) * c[0][k] + i * c[1][k] + j * c[2][k]) / n;
+      p[2] = z_at(i, j);
+    }
+  return t;
+}
+
+rc::Gen<mpq_class> small(int range, int den) {
+  return rc::gen::map(rc::gen::inRange(-range, range + 1),
+                      [den](int k) { return rational(k, den); });
+}
+
+// z on the net of degree n, the edge j = 0 shared (values given there by `edge`), others random.
+std::map<std::pair<int, int>, mpq_class> random_z(int n, int range, int den) {
+  std::map<std::pair<int, int>, mpq_class> z;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i + j <= n; ++i) z[{i, j}] = *small(range, den);
+  return z;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "boundary embedding: graphs over plane triangles meeting in an edge or a corner are separate") {
+  std::map<std::string, int> branch;
+  CHECK(rc::check("graphs over adjacent or corner-sharing triangles: Separate", [&] {
+    const int n = *rc::gen::inRange(1, 4);
+    const bool share_edge = *rc::gen::arbitrary<bool>();
+    // Triangle 1 above the x-axis, triangle 2 below it (sharing the edge (0,0)-(1,0)) or
+    // mirrored through the origin (sharing the corner (0,0) only).
+    const mpq_class ax = rational(*rc::gen::inRange(-4, 9), 4),
+                    ay = rational(*rc::gen::inRange(1, 9), 4);
+    const mpq_class bx = rational(*rc::gen::inRange(-4, 9), 4),
+                    by = -rational(*rc::gen::inRange(1, 9), 4);
+    const std::array<std::array<mpq_class, 2>, 3> t1{{{0, 0}, {1, 0}, {ax, ay}}};
+    const std::array<std::array<mpq_class, 2>, 3> t2 =
+        share_edge ? std::array<std::array<mpq_class, 2>, 3>{{{0, 0}, {1, 0}, {bx, by}}}
+                   : std::array<std::array<mpq_class, 2>, 3>{{{0, 0}, {-1, 0}, {-ax, -ay}}};
+    auto z1 = random_z(n, 4, 8), z2 = random_z(n, 4, 8);
+    if (share_edge)
+      for (int i = 0; i <= n; ++i) z2[{i, 0}] = z1[{i, 0}];
+    else
+      z2[{0, 0}] = z1[{0, 0}];
+    const TrianglePatch a = graph(n, t1, [&](int i, int j) { return z1[{i, j}]; });
+    const TrianglePatch b = graph(n, t2, [&](int i, int j) { return z2[{i, j}]; });
+    const Matrix m = *invertible_matrix();
+    const PairEmbedding r = check_facet_pair(mapped(a, m), mapped(b, m));
+    ++branch[std::string(share_edge ? "edge" : "corner") + (n == 1 ? ", flat" : ", curved")];
+    RC_ASSERT(r.verdict == EmbeddingVerdict::Separate);
+  }));
+  for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
+}
+
+TEST_CASE(
+    "boundary embedding: a patch through a graph inside its footprint is never called separate") {
+  std::map<std::string, int> branch;
+  CHECK(rc::check("crossing pairs: not Separate (Crossing when both are flat)", [&] {
+    const int n = *rc::gen::inRange(1, 4);
+    // A: the graph of |z| <= 1/8 over a big triangle around the origin.
+    const std::array<std::array<mpq_class, 2>, 3> big{{{-2, -2}, {3, -2}, {-2, 3}}};
+    auto za = random_z(n, 1, 8);
+    const TrianglePatch a = graph(n, big, [&](int i, int j) { return za[{i, j}]; });
+    // B: x = g(y, z) with |g| <= 1/8 over the triangle (y, z) in {(-1/2, -1), (1/2, -1), (0, 1)}:
+    // its points at z = -1 lie below A, its corner at z = 1 above, all inside A's footprint.
+    TrianglePatch b{n, std::vector<RawPoint>(simplex2_count(n))};
+    const std::array<std::array<mpq_class, 2>, 3> yz{
+        {{rational(-1, 2), -1}, {rational(1, 2), -1}, {0, 1}}};
+    const mpq_class shift = *small(1, 8);
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i + j <= n; ++i) {
+        RawPoint& p = b.net[simplex2_index(n, i, j)];
+        p[0] = n == 1 ? shift : *small(1, 8);
+        for (std::size_t k = 0; k < 2; ++k)
+          p[k + 1] = ((n - i - j) * yz[0][k] + i * yz[1][k] + j * yz[2][k]) / n;
+      }
+    const Matrix m = *invertible_matrix();
+    const PairEmbedding r = check_facet_pair(mapped(a, m), mapped(b, m));
+    ++branch[r.verdict == EmbeddingVerdict::Crossing ? "crossing (proven)" : "undecided"];
+    RC_ASSERT(r.verdict != EmbeddingVerdict::Separate);
+    if (n == 1) RC_ASSERT(r.verdict == EmbeddingVerdict::Crossing);
+  }));
+  for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
+}
+
+TEST_CASE(
+    "boundary embedding: a shared-edge pair folded through each other is never called separate") {
+  CHECK(rc::check("B = A's plane plus c l_apex (l_1 - l_2) over an overlapping triangle", [] {
+    // A: the flat triangle with corners e0 = (1/2, 2, 0) (apex), e1 = (0,0,0), e2 = (1,0,0);
+    // B: degree 2 over (bx, by), (0,0), (1,0), its apex over A, with z = c l_0 (l_1 - l_2):
+    // zero on the shared edge e1-e2 (l_0 = 0) and on the median l_1 = l_2, which lies over A,
+    // so the two meet along that median: a crossing curve.
+    const mpq_class c = rational(*rc::gen::element(-4L, -1L, 1L, 4L), 2);
+    const mpq_class bx = rational(*rc::gen::inRange(3, 6), 10),
+                    by = rational(*rc::gen::inRange(2, 5), 10);
+    TrianglePatch a{2, {}}, b{2, {}};
+    const std::array<RawPoint, 3> ca{RawPoint{rational(1, 2), 2, 0}, RawPoint{0, 0, 0},
+                                     RawPoint{1, 0, 0}};
+    const std::array<RawPoint, 3> cb{RawPoint{bx, by, 0}, RawPoint{0, 0, 0}, RawPoint{1, 0, 0}};
+    for (int j = 0; j <= 2; ++j)
+      for (int i = 0; i + j <= 2; ++i) {
+        RawPoint pa, pb;
+        for (std::size_t k = 0; k < 3; ++k) {
+          pa[k] = ((2 - i - j) * ca[0][k] + i * ca[1][k] + j * ca[2][k]) / 2;
+          pb[k] = ((2 - i - j) * cb[0][k] + i * cb[1][k] + j * cb[2][k]) / 2;
+        }
+        // l_0 l_1 = B_(1,1,0) / 2 and l_0 l_2 = B_(1,0,1) / 2.
+        if (i == 1 && j == 0) pb[2] = c / 2;
+        if (i == 0 && j == 1) pb[2] = -c / 2;
+        a.net.push_back(pa);
+        b.net.push_back(pb);
+      }
+    const Matrix m = *invertible_matrix();
+    RC_ASSERT(check_facet_pair(mapped(a, m), mapped(b, m)).verdict != EmbeddingVerdict::Separate);
+  }));
+}
+
+TEST_CASE("boundary embedding: flat pairs are decided exactly both ways") {
+  const TrianglePatch a{1, {RawPoint{0, 0, 0}, RawPoint{1, 0, 0}, RawPoint{0, 1, 0}}};
+  const TrianglePatch through{1,
+                              {RawPoint{rational(1, 4), rational(1, 4), -1},
+                               RawPoint{rational(1, 4), rational(1, 4), 1}, RawPoint{2, 2, 0}}};
+  const TrianglePatch touching_edge{1, {RawPoint{0, 0, 0}, RawPoint{1, 0, 0}, RawPoint{0, -1, 0}}};
+  CHECK(check_facet_pair(a, through).verdict == EmbeddingVerdict::Crossing);
+  CHECK(check_facet_pair(a, touching_edge).verdict == EmbeddingVerdict::Separate);
+  CHECK(is_flat(a));
+}
