@@ -59,7 +59,8 @@ add_library(bzg_certify STATIC
   certify/checks/mesh_checks.cpp
   certify/checks/conformance.cpp
   certify/checks/aabb_tree.cpp
-  certify/checks/boundary_embedding.cpp)
+  certify/checks/boundary_embedding.cpp
+  certify/checks/enclosed_volume.cpp)
 bzg_project_target(bzg_certify)
 target_include_directories(bzg_certify SYSTEM PUBLIC $<BUILD_INTERFACE:${FLINT_INCLUDE_DIR}>)
 find_package(Threads REQUIRED)

@@ -7,6 +7,19 @@ bool MeshCheckResult::ok() const {
   return facets.failures.empty() && overlaps.empty() && injectivity.rfind("certified", 0) == 0;
 }
 
+namespace {
+
+// Components with positive enclosed volume (outer surfaces). With an embedded boundary the
+// number of preimages of a point off the boundary is the sum of the components' winding
+// numbers, +-1 inside each, so at most one positive component bounds it by 1.
+std::size_t outer_components(const BoundaryCheck& b) {
+  std::size_t count = 0;
+  for (const mpq_class& v : b.component_volumes) count += v > 0 ? 1 : 0;
+  return count;
+}
+
+}  // namespace
+
 std::string facet_pair_text(const MeshCheckResult& r, const std::vector<std::size_t>& tags,
                             const std::pair<std::size_t, std::size_t>& pair) {
   const auto one = [&](std::size_t i) {
@@ -40,9 +53,11 @@ MeshCheckResult check_mesh(const std::vector<ElementNet>& elements,
                     std::to_string(r.boundary.undecided.size()) +
                     " facet pairs (first: " + facet_pair_text(r, tags, r.boundary.undecided[0]) +
                     "; subdivision budget reached)";
-  else if (r.boundary.components != 1)
-    r.injectivity = "not certified: the boundary has " + std::to_string(r.boundary.components) +
-                    " components (their nesting is not checked)";
+  else if (outer_components(r.boundary) != 1)
+    r.injectivity = "not certified: " + std::to_string(outer_components(r.boundary)) + " of the " +
+                    std::to_string(r.boundary.components) +
+                    " boundary components enclose positive volume (one outer surface is required: "
+                    "nested or separate bodies)";
   else
     r.injectivity = "certified";
   return r;

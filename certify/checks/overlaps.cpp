@@ -7,6 +7,7 @@
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/aabb_tree.h"
 #include "certify/checks/boundary_embedding.h"
+#include "certify/checks/enclosed_volume.h"
 #include "certify/checks/parallel_jobs.h"
 
 namespace bzg::certify {
@@ -258,13 +259,17 @@ BoundaryCheck check_boundary(const std::vector<ElementNet>& elements,
     for (std::size_t u : users) parent[root(u)] = root(users.front());
   }
   for (std::size_t i = 0; i < parent.size(); ++i) out.components += root(i) == i ? 1 : 0;
+  if (!out.closed) return out;  // neither the embedding nor the volumes mean anything then
   std::vector<TrianglePatch> patches;
   std::vector<Box> boxes;
-  for (const BoundaryFacet& f : boundary) {
-    const ElementNet& e = elements[f.element_index];
-    patches.push_back(TrianglePatch{e.degree, element_facet(e, f.facet)});
+  std::map<std::size_t, mpq_class> volume;  // by component root
+  for (std::size_t i = 0; i < boundary.size(); ++i) {
+    const ElementNet& e = elements[boundary[i].element_index];
+    patches.push_back(TrianglePatch{e.degree, element_facet(e, boundary[i].facet)});
     boxes.push_back(box_of(patches.back().net));
+    volume[root(i)] += outward_sign(boundary[i].facet) * facet_volume_term(patches.back());
   }
+  for (const auto& [component, v] : volume) out.component_volumes.push_back(v);
   const auto pairs = candidate_pairs(boxes);
   out.pairs_tested = pairs.size();
   const auto verdicts =

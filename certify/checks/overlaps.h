@@ -53,6 +53,9 @@ struct BoundaryCheck {
   // Pairs of indices into the boundary list: proven crossing, and undecided (budget).
   std::vector<std::pair<std::size_t, std::size_t>> crossing, undecided;
   std::size_t pairs_tested = 0;  // facet pairs whose boxes meet
+  // Signed volume each component encloses with the orientation the elements induce
+  // (enclosed_volume.h): > 0 for an outer surface, < 0 for a cavity. Only when closed.
+  std::vector<mpq_class> component_volumes;
 };
 
 // Closed and components always; embedded by boundary_embedding.h on every pair of boundary

@@ -20,6 +20,14 @@ std::string orders_text(const std::vector<int>& orders) {
   return s;
 }
 
+// Exact signed volumes (strings) with a double for display: > 0 outer surface, < 0 cavity.
+nlohmann::ordered_json component_volumes(const BoundaryCheck& b) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const mpq_class& v : b.component_volumes)
+    out.push_back({{"exact", v.get_str()}, {"approx", v.get_d()}});
+  return out;
+}
+
 nlohmann::ordered_json failure_json(const ElementFailure& f) {
   nlohmann::ordered_json witness;
   if (f.result.witness) {
@@ -162,6 +170,7 @@ void write_json(std::ostream& out, const CertifyReport& r) {
         {"boundary_pairs_tested", r.mesh.boundary.pairs_tested},
         {"boundary_pairs_crossing", r.mesh.boundary.crossing.size()},
         {"boundary_pairs_undecided", r.mesh.boundary.undecided.size()},
+        {"boundary_component_volumes", component_volumes(r.mesh.boundary)},
         {"boundary_embedded", r.mesh.boundary.checked
                                   ? nlohmann::ordered_json(r.mesh.boundary.embedded)
                                   : nlohmann::ordered_json("not-checked")}}},

@@ -3,6 +3,7 @@
 
 #include <gmsh.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -10,10 +11,14 @@ namespace bzg::test {
 
 const char* shape_name(Shape s) {
   switch (s) {
-    case Shape::Sphere: return "sphere";
-    case Shape::Torus: return "torus";
-    case Shape::SphericalShell: return "spherical shell";
-    case Shape::FilletedBox: return "filleted box";
+    case Shape::Sphere:
+      return "sphere";
+    case Shape::Torus:
+      return "torus";
+    case Shape::SphericalShell:
+      return "spherical shell";
+    case Shape::FilletedBox:
+      return "filleted box";
   }
   return "?";
 }
@@ -22,8 +27,12 @@ namespace {
 void add_shape(Shape s) {
   namespace occ = gmsh::model::occ;
   switch (s) {
-    case Shape::Sphere: occ::addSphere(0, 0, 0, 1); break;
-    case Shape::Torus: occ::addTorus(0, 0, 0, 1, 0.3); break;
+    case Shape::Sphere:
+      occ::addSphere(0, 0, 0, 1);
+      break;
+    case Shape::Torus:
+      occ::addTorus(0, 0, 0, 1, 0.3);
+      break;
     case Shape::SphericalShell: {
       const int outer = occ::addSphere(0, 0, 0, 1);
       const int inner = occ::addSphere(0, 0, 0, 0.7);
@@ -57,6 +66,33 @@ void make_mesh(const MeshSpec& spec) {
   gmsh::model::mesh::generate(3);
   gmsh::model::mesh::setOrder(spec.order);
   if (spec.optimize) gmsh::model::mesh::optimize("HighOrder");
+}
+
+void add_shifted_copy(double dx, double dy, double dz) {
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coords, parametric;
+  gmsh::model::mesh::getNodes(node_tags, coords, parametric, -1, -1, false, false);
+  std::size_t node_offset = 0, element_offset = 0;
+  for (std::size_t t : node_tags) node_offset = std::max(node_offset, t);
+  std::vector<int> types;
+  std::vector<std::vector<std::size_t>> tags, nodes;
+  gmsh::model::mesh::getElements(types, tags, nodes);
+  for (const auto& block : tags)
+    for (std::size_t t : block) element_offset = std::max(element_offset, t);
+  gmsh::model::mesh::getElements(types, tags, nodes, 3);
+  const int entity = gmsh::model::addDiscreteEntity(3);
+  for (std::size_t i = 0; i < node_tags.size(); ++i) {
+    node_tags[i] += node_offset;
+    coords[3 * i] += dx;
+    coords[3 * i + 1] += dy;
+    coords[3 * i + 2] += dz;
+  }
+  gmsh::model::mesh::addNodes(3, entity, node_tags, coords);
+  for (std::size_t b = 0; b < types.size(); ++b) {
+    for (std::size_t& t : tags[b]) t += element_offset;
+    for (std::size_t& n : nodes[b]) n += node_offset;
+    gmsh::model::mesh::addElementsByType(entity, types[b], tags[b], nodes[b]);
+  }
 }
 
 std::map<std::size_t, double> gmsh_jacobian_ratio() {

@@ -23,6 +23,10 @@ struct MeshSpec {
 // Replaces the current model by a meshed one.
 void make_mesh(const MeshSpec& spec);
 
+// Adds to the current model a copy of its 3-D elements moved by (dx, dy, dz), as a new
+// discrete volume with fresh node and element tags (an overlapping mesh when they meet).
+void add_shifted_copy(double dx, double dy, double dz);
+
 // Gmsh's minJ/maxJ per 3D element tag, from AnalyseMeshQuality on the current model.
 std::map<std::size_t, double> gmsh_jacobian_ratio();
 

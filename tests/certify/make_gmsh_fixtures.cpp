@@ -7,6 +7,9 @@
 //   bump_order3.msh             one valid curved element whose Bernstein coefficients are
 //                               not all positive (det J = (1 - 2u)^2 + 1/20): certified only
 //                               after subdivision, Inconclusive with --max-depth 0
+//   shell_order2.msh            a spherical shell (two boundary components), optimized
+//   sphere_overlap_order1.msh   a sphere mesh and a copy moved by 1.6: boundaries cross
+//   sphere_overlap_order2.msh   the same with curved (order-2) elements
 #include <gmsh.h>
 
 #include <iostream>
@@ -63,5 +66,12 @@ int main(int argc, char** argv) {
   write(dir, "box_serendipity.msh");
   bump_element();
   write(dir, "bump_order3.msh");
+  bzg::test::make_mesh(MeshSpec{Shape::SphericalShell, 2, true, 0.5, false});
+  write(dir, "shell_order2.msh");
+  for (int order : {1, 2}) {
+    bzg::test::make_mesh(MeshSpec{Shape::Sphere, order, order > 1, 1.0, false});
+    bzg::test::add_shifted_copy(1.6, 0, 0);
+    write(dir, "sphere_overlap_order" + std::to_string(order) + ".msh");
+  }
   return 0;
 }

@@ -12,6 +12,9 @@
 
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/boundary_embedding.h"
+#include "certify/checks/enclosed_volume.h"
+#include "certify/checks/facets.h"
+#include "certify/checks/lagrange.h"
 #include "generators/certify_generators.h"
 
 using namespace bzg::certify;
@@ -177,4 +180,46 @@ TEST_CASE("boundary embedding: flat pairs are decided exactly both ways") {
   CHECK(check_facet_pair(a, through).verdict == EmbeddingVerdict::Crossing);
   CHECK(check_facet_pair(a, touching_edge).verdict == EmbeddingVerdict::Separate);
   CHECK(is_flat(a));
+}
+
+namespace {
+
+// The signed volume the four facets of an element enclose (outward for a positive element).
+mpq_class boundary_volume(const ElementNet& e) {
+  mpq_class v = 0;
+  for (int f = 0; f < 4; ++f)
+    v += outward_sign(f) * facet_volume_term(TrianglePatch{e.degree, element_facet(e, f)});
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("enclosed volume: an affine tetrahedron of any degree encloses det / 6") {
+  CHECK(rc::check("sum over facets = det(c1 - c0, c2 - c0, c3 - c0) / 6", [] {
+    const int n = *rc::gen::inRange(1, 5);
+    std::array<RawPoint, 4> c;
+    for (RawPoint& p : c) p = *gen::small_point(8, 4);
+    const ElementNet e = gen::affine_element(n, c);
+    RawPoint a, b, d;
+    for (std::size_t k = 0; k < 3; ++k)
+      a[k] = c[1][k] - c[0][k], b[k] = c[2][k] - c[0][k], d[k] = c[3][k] - c[0][k];
+    const mpq_class det = a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) +
+                          a[2] * (b[0] * d[1] - b[1] * d[0]);
+    RC_ASSERT(boundary_volume(e) == det / 6);
+  }));
+}
+
+TEST_CASE("enclosed volume: a curved element encloses the integral of det J") {
+  // H(u, v, w) = (x(u), v, w), x' = (1 - 2u)^2 + 1/20: volume = int x'(u) (1 - u)^2 / 2 du
+  // = 3/40 (by hand: the slice at u is a right triangle of legs 1 - u).
+  std::vector<double> coords;
+  std::vector<RawPoint> nodes;
+  const mpq_class e = rational(1, 20);
+  for_each_index4(3, [&](const Index4& a) {
+    const mpq_class u = rational(a[0], 3), v = rational(a[1], 3), w = rational(a[2], 3);
+    for (std::size_t k = 0; k < 3; ++k) coords.push_back(a[k] / 3.0);
+    nodes.push_back(RawPoint{(1 + e) * u - 2 * u * u + rational(4, 3) * u * u * u, v, w});
+  });
+  const ElementNet bump = LagrangeToBernstein(3, coords).convert(nodes);
+  CHECK(boundary_volume(bump) == rational(3, 40));
 }

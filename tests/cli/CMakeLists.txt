@@ -153,6 +153,14 @@ bzg_certify_test(exact_malformed 2 "letters.bzg:3: expected 'degree'" ${fx}/mesh
 # The curved boundary's embedding is checked, not assumed (issue 14).
 bzg_certify_test(torus_optimized_injective 0 "injectivity    certified" ${gm}/torus_order3_optimized.msh)
 
+# Several boundary components (issue 14): a shell is certified (one outer surface, one
+# cavity); two overlapping copies of a sphere are not, with the crossing facets named (flat
+# facets: proven crossing, exit 1; curved: the pairs left undecided, exit 3).
+bzg_certify_test(shell 0 "injectivity    certified" ${gm}/shell_order2.msh)
+bzg_certify_test(overlap_flat 1 "injectivity    not certified: boundary facets cross (element" ${gm}/sphere_overlap_order1.msh)
+bzg_certify_test(overlap_curved 3 "the boundary's embedding is undecided for" ${gm}/sphere_overlap_order2.msh)
+bzg_certify_test(overlap_curved_not_checked 3 "overlaps       not-checked" ${gm}/sphere_overlap_order2.msh)
+
 # Bad input (issue 14): one line, exit 2, never a crash or a verdict.
 set(bad ${fx}/meshes/malformed)
 bzg_certify_test(nan 2 "nan.msh: node 2 has a non-finite coordinate (nan)" ${bad}/nan.msh)

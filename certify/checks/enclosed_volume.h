@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The signed volume a closed oriented surface of Bezier triangles encloses, exactly:
+// V = integral over S of z n_z dA (divergence theorem with the field (0, 0, z)), so per facet
+// the integral of z (x_u y_v - x_v y_u) over the parameter triangle, a polynomial of degree
+// 3n - 2 in Bernstein form whose integral is the mean of its coefficients times the area
+// (proofs_notes/injectivity_certificate.md, several boundary components). For an embedded
+// closed connected surface, V = +-vol(inside), + when the orientation points outward.
+#pragma once
+
+#include <gmpxx.h>
+
+#include <vector>
+
+#include "certify/checks/boundary_embedding.h"
+
+namespace bzg::certify {
+
+// The integral of z (x_u y_v - x_v y_u) du dv over {u, v >= 0, u + v <= 1} for the facet
+// F(u, v) = sum B_(1-u-v, u, v) p: its contribution to V with its corner order's orientation.
+mpq_class facet_volume_term(const TrianglePatch& facet);
+
+}  // namespace bzg::certify
