@@ -56,7 +56,8 @@ add_executable(test_certify
   certify/test_lagrange.cpp
   certify/test_mesh_checks.cpp
   certify/test_bad_input.cpp
-  certify/test_boundary_embedding.cpp)
+  certify/test_boundary_embedding.cpp
+  certify/test_irregularity_kind.cpp)
 bzg_project_target(test_certify)
 target_include_directories(test_certify PRIVATE ${PROJECT_SOURCE_DIR})
 find_library(TETGEN_LIB tet REQUIRED)

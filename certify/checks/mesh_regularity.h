@@ -24,8 +24,9 @@ struct MeshRegularity {
   std::size_t elements = 0;
   std::vector<int> orders;  // distinct element orders present
   std::size_t regular = 0, irregular = 0, inconclusive = 0;
-  std::size_t by_filter = 0;             // decided by the floating-point filter alone
-  std::vector<ElementFailure> failures;  // every non-regular element, in file order
+  std::size_t inverted = 0, tangled = 0;  // of the irregular ones (Irregularity)
+  std::size_t by_filter = 0;              // decided by the floating-point filter alone
+  std::vector<ElementFailure> failures;   // every non-regular element, in file order
   // 3-D elements that are not tetrahedra, not checked (only with tetrahedra_only): type, count.
   std::vector<std::pair<std::string, std::size_t>> skipped;
 };

@@ -41,9 +41,21 @@ Witness witness_at(const ElementNet& e, const Barycentric& b) {
   return Witness{{b[0], b[1], b[2]}, jacobian_determinant_at(e.points, e.degree, b)};
 }
 
+// Exact: max det J <= max coefficient, and the corner coefficients are values of det J.
+Irregularity classify_irregular(const ElementNet& e) {
+  const TetPoly<Integer> d = jacobian_bernstein(integer_coords(e), e.degree);
+  bool all_negative = true;
+  for (const Integer& c : d.coeffs) all_negative = all_negative && c.sign() < 0;
+  if (all_negative) return Irregularity::Inverted;
+  for (int corner = 0; corner < 4; ++corner)
+    if (d.corner(corner).sign() > 0) return Irregularity::Tangled;
+  return Irregularity::Unclassified;
+}
+
 RegularityResult irregular(const ElementNet& e, const Barycentric& b, bool by_filter) {
   RegularityResult r;
   r.verdict = Verdict::Irregular;
+  r.kind = classify_irregular(e);
   r.witness = witness_at(e, b);
   r.by_filter = by_filter;
   return r;
@@ -53,16 +65,34 @@ RegularityResult irregular(const ElementNet& e, const Barycentric& b, bool by_fi
 
 const char* to_string(Verdict v) {
   switch (v) {
-    case Verdict::Regular: return "regular";
-    case Verdict::Irregular: return "irregular";
-    case Verdict::Inconclusive: return "inconclusive";
+    case Verdict::Regular:
+      return "regular";
+    case Verdict::Irregular:
+      return "irregular";
+    case Verdict::Inconclusive:
+      return "inconclusive";
+  }
+  return "?";
+}
+
+const char* to_string(Irregularity k) {
+  switch (k) {
+    case Irregularity::None:
+      return "none";
+    case Irregularity::Inverted:
+      return "inverted";
+    case Irregularity::Tangled:
+      return "tangled";
+    case Irregularity::Unclassified:
+      return "irregular";
   }
   return "?";
 }
 
 FilterOutcome classify_filtered(const TetPoly<BoundedDouble>& s) {
   for (int corner = 0; corner < 4; ++corner)
-    if (s.corner(corner).sign_if_certain() == std::optional<int>(-1)) return FilterOutcome::NegativeCorner;
+    if (s.corner(corner).sign_if_certain() == std::optional<int>(-1))
+      return FilterOutcome::NegativeCorner;
   for (const BoundedDouble& c : s.coeffs)
     if (c.sign_if_certain() != std::optional<int>(1)) return FilterOutcome::Undecided;
   return FilterOutcome::Regular;
@@ -89,11 +119,13 @@ std::optional<RegularityResult> filter_regularity(const ElementNet& e) {
     case FilterOutcome::NegativeCorner:
       for (int corner = 0; corner < 4; ++corner) {
         if (s.corner(corner).sign_if_certain() != std::optional<int>(-1)) continue;
-        RegularityResult r = irregular(e, reference_domain()[static_cast<std::size_t>(corner)], true);
+        RegularityResult r =
+            irregular(e, reference_domain()[static_cast<std::size_t>(corner)], true);
         if (r.witness->det_j < 0) return r;  // the exact value confirms the filter's sign
       }
       return std::nullopt;
-    case FilterOutcome::Undecided: return std::nullopt;
+    case FilterOutcome::Undecided:
+      return std::nullopt;
   }
   return std::nullopt;
 }
@@ -127,9 +159,10 @@ RegularityResult exact_regularity(const ElementNet& e, const RegularityOptions& 
     if (all_positive) continue;
     if (node.depth >= options.max_depth || result.subdomains >= options.max_subdomains) {
       result.verdict = Verdict::Inconclusive;
-      result.reason = node.depth >= options.max_depth
-                          ? "depth limit " + std::to_string(options.max_depth) + " reached"
-                          : "subdomain budget " + std::to_string(options.max_subdomains) + " reached";
+      result.reason =
+          node.depth >= options.max_depth
+              ? "depth limit " + std::to_string(options.max_depth) + " reached"
+              : "subdomain budget " + std::to_string(options.max_subdomains) + " reached";
       continue;  // an Irregular witness elsewhere still outranks Inconclusive
     }
     const auto [p, q] = longest_edge(node.domain);

@@ -35,18 +35,28 @@ struct RegularityOptions {
   bool use_filter = true;
 };
 
+// For an Irregular element, how det J fails (issue 14): Inverted when det J < 0 on the whole
+// element (every Bernstein coefficient negative: typically a node-order or orientation
+// convention, not a bad shape); Tangled when det J takes both signs (a corner with det J > 0
+// beside the witness); Unclassified otherwise (e.g. det J = 0 somewhere, <= 0 everywhere).
+enum class Irregularity { None, Inverted, Tangled, Unclassified };
+
+const char* to_string(Irregularity k);
+
 struct RegularityResult {
   Verdict verdict = Verdict::Inconclusive;
-  std::optional<Witness> witness;  // for Irregular
-  bool by_filter = false;          // decided by the floating-point filter alone
-  std::size_t subdomains = 0;      // sub-tetrahedra examined by the exact path
-  int depth = 0;                   // deepest bisection level reached
-  std::string reason;              // for Inconclusive: which limit stopped it
+  std::optional<Witness> witness;          // for Irregular
+  bool by_filter = false;                  // decided by the floating-point filter alone
+  std::size_t subdomains = 0;              // sub-tetrahedra examined by the exact path
+  int depth = 0;                           // deepest bisection level reached
+  std::string reason;                      // for Inconclusive: which limit stopped it
+  Irregularity kind = Irregularity::None;  // for Irregular
 };
 
 // Precondition: 1 <= degree <= kMaxCertifyDegree and points.size() == simplex3_count(degree);
 // throws std::invalid_argument otherwise.
-RegularityResult certify_regularity(const ElementNet& element, const RegularityOptions& options = {});
+RegularityResult certify_regularity(const ElementNet& element,
+                                    const RegularityOptions& options = {});
 
 // What the filter's bounded coefficients prove: all positive (Regular), a corner certainly
 // negative (Irregular; the exact path then computes the witness), or nothing.

@@ -40,10 +40,11 @@ nlohmann::ordered_json failure_json(const ElementFailure& f) {
                {"depth", f.result.depth},
                {"subdomains", f.result.subdomains}};
   }
-  return {{"element", f.tag},
-          {"check", "regularity"},
-          {"verdict", to_string(f.result.verdict)},
-          {"witness", witness}};
+  nlohmann::ordered_json j = {
+      {"element", f.tag}, {"check", "regularity"}, {"verdict", to_string(f.result.verdict)}};
+  if (f.result.verdict == Verdict::Irregular) j["kind"] = to_string(f.result.kind);
+  j["witness"] = witness;
+  return j;
 }
 
 }  // namespace
@@ -71,7 +72,8 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
   out << "mesh           " << r.input << '\n'
       << "elements       " << m.elements << " tetrahedra of order " << orders_text(m.orders) << '\n'
       << "regular        " << m.regular << '\n'
-      << "irregular      " << m.irregular << '\n'
+      << "irregular      " << m.irregular << " (" << m.tangled << " tangled: det J of both signs, "
+      << m.inverted << " inverted: det J < 0 everywhere)\n"
       << "inconclusive   " << m.inconclusive << '\n'
       << "filter         decided " << m.by_filter << " of " << m.elements
       << " elements; the others by exact Bernstein bounds and subdivision\n"
@@ -109,6 +111,10 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
   for (std::size_t i = 0; i < r.mesh.overlaps.size() && i < kMaxSummaryFailures; ++i)
     out << "  elements " << r.mesh.overlaps[i].first << " and " << r.mesh.overlaps[i].second
         << ": interiors intersect\n";
+  if (m.inverted > 0)
+    out << "  note: " << m.inverted
+        << " inverted elements (det J < 0 everywhere) usually mean a node-order or orientation "
+           "convention that differs from Gmsh's, not a bad shape\n";
   std::size_t shown = 0;
   for (const ElementFailure& f : m.failures) {
     if (shown++ == kMaxSummaryFailures) {
@@ -116,6 +122,7 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
       break;
     }
     out << "  element " << f.tag << ": " << to_string(f.result.verdict);
+    if (f.result.verdict == Verdict::Irregular) out << " (" << to_string(f.result.kind) << ")";
     if (f.result.witness)
       out << ", det J = " << f.result.witness->det_j.get_d()
           << " at (u, v, w) = " << point_text(*f.result.witness)
@@ -154,6 +161,8 @@ void write_json(std::ostream& out, const CertifyReport& r) {
                                       : nlohmann::ordered_json(m.orders)},
       {"regular", m.regular},
       {"irregular", m.irregular},
+      {"tangled", m.tangled},
+      {"inverted", m.inverted},
       {"inconclusive", m.inconclusive},
       {"decided_by_filter", m.by_filter},
       {"facet_errors", r.checks.facet_errors},

@@ -161,6 +161,11 @@ bzg_certify_test(overlap_flat 1 "injectivity    not certified: boundary facets c
 bzg_certify_test(overlap_curved 3 "the boundary's embedding is undecided for" ${gm}/sphere_overlap_order2.msh)
 bzg_certify_test(overlap_curved_not_checked 3 "overlaps       not-checked" ${gm}/sphere_overlap_order2.msh)
 
+# Inverted (det J < 0 everywhere: a node-order convention) vs tangled (both signs).
+bzg_certify_test(inverted 1 "note: 1 inverted elements (det J < 0 everywhere) usually mean a node-order" ${fx}/meshes/inverted_tet.msh)
+bzg_certify_test(inverted_element 1 "element 1: irregular (inverted)" ${fx}/meshes/inverted_tet.msh)
+bzg_certify_test(torus_tangled 1 "irregular      31 (31 tangled" ${gm}/torus_order3.msh)
+
 # Bad input (issue 14): one line, exit 2, never a crash or a verdict.
 set(bad ${fx}/meshes/malformed)
 bzg_certify_test(nan 2 "nan.msh: node 2 has a non-finite coordinate (nan)" ${bad}/nan.msh)

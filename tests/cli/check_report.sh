@@ -6,7 +6,7 @@ set -u
 "$1" --quiet "$2" --report "$3" >/dev/null
 rc=$?
 [ "$rc" -eq 1 ] || { echo "FAIL: exit $rc, expected 1"; exit 1; }
-for key in '"elements"' '"degree": 3' '"regular"' '"irregular": 31' '"inconclusive": 0' \
+for key in '"elements"' '"degree": 3' '"regular"' '"irregular": 31' '"tangled": 31' '"kind": "tangled"' '"inconclusive": 0' \
            '"facet_errors": "ok"' '"overlaps": "not-checked"' '"injectivity"' '"conformance": "not-checked"' \
            '"certified": false' '"seconds"' '"failures"' '"element": 424' '"check": "regularity"' \
            '"det_j": "-'; do
