@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "certify/checks/regularity.h"
 
+#include <algorithm>
 #include <cmath>
+#include <queue>
 #include <stdexcept>
 #include <vector>
 
@@ -130,46 +132,91 @@ std::optional<RegularityResult> filter_regularity(const ElementNet& e) {
   return std::nullopt;
 }
 
+namespace {
+
+// log2 of a nonzero integer's magnitude and its sign, as a double: fmpz_get_d_2exp does not
+// overflow however many bits bisection adds.
+double scaled_value(const Integer& c, long shift) {
+  slong exp = 0;
+  const double m = fmpz_get_d_2exp(&exp, c.raw());
+  return std::ldexp(m,
+                    static_cast<int>(std::max<long>(-100000, std::min<long>(100000, exp - shift))));
+}
+
+struct Piece {
+  TetPoly<Integer> coeffs;
+  SubDomain domain;
+  int depth;
+  double lower;  // min coefficient / 2^(N depth): det J's lower bound up to the element's scale
+};
+
+struct WorstFirst {  // the piece with the smallest lower bound on top
+  bool operator()(const Piece& a, const Piece& b) const { return a.lower > b.lower; }
+};
+
+Piece make_piece(TetPoly<Integer> c, SubDomain d, int depth) {
+  const long shift = static_cast<long>(c.degree) * depth;  // bisect multiplies by 2^N
+  double lower = INFINITY;
+  for (const Integer& x : c.coeffs) lower = std::min(lower, scaled_value(x, shift));
+  return Piece{std::move(c), d, depth, lower};
+}
+
+}  // namespace
+
+// Best-first (issue 14): always refine the piece whose lower bound is smallest, so the budget
+// goes where the minimum of det J is, not everywhere; corners are exact values of det J, so a
+// corner <= 0 is a witness found as early as the bounds point to it.
 RegularityResult exact_regularity(const ElementNet& e, const RegularityOptions& options) {
   check_element(e);
-  struct Node {
-    TetPoly<Integer> coeffs;
-    SubDomain domain;
-    int depth;
-  };
-  std::vector<Node> stack;
-  stack.push_back(Node{jacobian_bernstein(integer_coords(e), e.degree), reference_domain(), 0});
+  mpz_class lcm = 1;
+  for (const RawPoint& p : e.points)
+    for (const mpq_class& x : p) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), x.get_den_mpz_t());
+  // The true Bernstein coefficients of det J are the integers times n^3 / (N! L^3 2^(N depth)).
+  const TetPoly<Integer> root = jacobian_bernstein(integer_coords(e), e.degree);
+  const double scale = std::pow(static_cast<double>(e.degree), 3) /
+                       (static_cast<double>(factorial(root.degree)) * std::pow(lcm.get_d(), 3));
+  std::priority_queue<Piece, std::vector<Piece>, WorstFirst> queue;
+  queue.push(make_piece(root, reference_domain(), 0));
   RegularityResult result;
   result.verdict = Verdict::Regular;
-  while (!stack.empty()) {
-    Node node = std::move(stack.back());
-    stack.pop_back();
+  double smallest_corner = INFINITY;
+  while (!queue.empty()) {
+    Piece piece = queue.top();
+    queue.pop();
     ++result.subdomains;
-    result.depth = std::max(result.depth, node.depth);
+    result.depth = std::max(result.depth, piece.depth);
+    const long shift = static_cast<long>(piece.coeffs.degree) * piece.depth;
     for (int corner = 0; corner < 4; ++corner) {
-      if (node.coeffs.corner(corner).sign() <= 0) {
-        RegularityResult r = irregular(e, node.domain[static_cast<std::size_t>(corner)], false);
+      const Integer& c = piece.coeffs.corner(corner);
+      if (c.sign() <= 0) {
+        RegularityResult r = irregular(e, piece.domain[static_cast<std::size_t>(corner)], false);
         r.subdomains = result.subdomains;
         r.depth = result.depth;
         return r;
       }
+      smallest_corner = std::min(smallest_corner, scaled_value(c, shift));
     }
-    bool all_positive = true;
-    for (const Integer& c : node.coeffs.coeffs) all_positive = all_positive && c.sign() > 0;
+    bool all_positive = true;  // exact signs decide; the doubles only order the queue
+    for (const Integer& c : piece.coeffs.coeffs) all_positive = all_positive && c.sign() > 0;
     if (all_positive) continue;
-    if (node.depth >= options.max_depth || result.subdomains >= options.max_subdomains) {
+    if (piece.depth >= options.max_depth || result.subdomains >= options.max_subdomains) {
+      // The queue is worst-first: this piece has the smallest lower bound left.
       result.verdict = Verdict::Inconclusive;
+      result.min_lower_bound = piece.lower * scale;
+      result.min_upper_bound = smallest_corner * scale;
       result.reason =
-          node.depth >= options.max_depth
-              ? "depth limit " + std::to_string(options.max_depth) + " reached"
-              : "subdomain budget " + std::to_string(options.max_subdomains) + " reached";
-      continue;  // an Irregular witness elsewhere still outranks Inconclusive
+          (piece.depth >= options.max_depth
+               ? "depth limit " + std::to_string(options.max_depth) + " reached"
+               : "subdomain budget " + std::to_string(options.max_subdomains) + " reached") +
+          "; min det J is between " + std::to_string(result.min_lower_bound) + " and " +
+          std::to_string(result.min_upper_bound);
+      return result;
     }
-    const auto [p, q] = longest_edge(node.domain);
-    auto [c1, c2] = bisect(node.coeffs, p, q);
-    auto [d1, d2] = bisect(node.domain, p, q);
-    stack.push_back(Node{std::move(c2), d2, node.depth + 1});
-    stack.push_back(Node{std::move(c1), d1, node.depth + 1});
+    const auto [p, q] = longest_edge(piece.domain);
+    auto [c1, c2] = bisect(piece.coeffs, p, q);
+    auto [d1, d2] = bisect(piece.domain, p, q);
+    queue.push(make_piece(std::move(c1), d1, piece.depth + 1));
+    queue.push(make_piece(std::move(c2), d2, piece.depth + 1));
   }
   return result;
 }

@@ -30,7 +30,7 @@ struct Witness {
 };
 
 struct RegularityOptions {
-  int max_depth = 24;                   // bisection levels below the element
+  int max_depth = 96;                   // bisection levels below the element
   std::size_t max_subdomains = 200000;  // sub-tetrahedra examined, per element
   bool use_filter = true;
 };
@@ -51,6 +51,9 @@ struct RegularityResult {
   int depth = 0;                           // deepest bisection level reached
   std::string reason;                      // for Inconclusive: which limit stopped it
   Irregularity kind = Irregularity::None;  // for Irregular
+  // For Inconclusive: the smallest lower bound on det J left (min Bernstein coefficient of
+  // the worst piece) and the smallest value of det J found (at piece corners), approximately.
+  double min_lower_bound = 0, min_upper_bound = 0;
 };
 
 // Precondition: 1 <= degree <= kMaxCertifyDegree and points.size() == simplex3_count(degree);

@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
   app.add_option("--patches", o.patches, "input patches (.bv/.bpt) for the conformance check");
   app.add_option("--report", o.report, "write the JSON report to this file");
   app.add_option("--max-depth", o.max_depth, "bisection levels per element before Inconclusive")
-      ->check(CLI::Range(0, 64))
+      ->check(CLI::Range(0, 256))
       ->capture_default_str();
   app.add_option("--threads", o.threads, "worker threads")
       ->check(CLI::Range(1u, 256u))

@@ -38,7 +38,9 @@ nlohmann::ordered_json failure_json(const ElementFailure& f) {
   } else {
     witness = {{"reason", f.result.reason},
                {"depth", f.result.depth},
-               {"subdomains", f.result.subdomains}};
+               {"subdomains", f.result.subdomains},
+               {"min_det_j_lower_bound", f.result.min_lower_bound},
+               {"min_det_j_upper_bound", f.result.min_upper_bound}};
   }
   nlohmann::ordered_json j = {
       {"element", f.tag}, {"check", "regularity"}, {"verdict", to_string(f.result.verdict)}};

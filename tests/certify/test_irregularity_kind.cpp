@@ -8,6 +8,7 @@
 #include <map>
 
 #include "certify/bernstein/evaluate.h"
+#include "certify/checks/lagrange.h"
 #include "certify/checks/regularity.h"
 #include "generators/certify_generators.h"
 
@@ -34,7 +35,8 @@ TEST_CASE("inverted and tangled verdicts agree with det J sampled exactly") {
     const int n = e.degree;
     if (r.kind == Irregularity::Inverted) {
       for (int s = 0; s < 20; ++s) {
-        const int a = *rc::gen::inRange(0, 9), b = *rc::gen::inRange(0, 9 - a), c = *rc::gen::inRange(0, 9 - a - b);
+        const int a = *rc::gen::inRange(0, 9), b = *rc::gen::inRange(0, 9 - a),
+                  c = *rc::gen::inRange(0, 9 - a - b);
         const Barycentric x{gen::rational(a, 8), gen::rational(b, 8), gen::rational(c, 8),
                             gen::rational(8 - a - b - c, 8)};
         RC_ASSERT(jacobian_determinant_at(e.points, n, x) < 0);
@@ -54,4 +56,46 @@ TEST_CASE("inverted and tangled verdicts agree with det J sampled exactly") {
   for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
   CHECK(branch["inverted"] > 0);
   CHECK(branch["tangled"] > 0);
+}
+
+namespace {
+
+// H(u, v, w) = (x, v, w) with x = e u + (u - 1/3)^3 / 3 + u (v - 1/5)^2 + u (w - 1/7)^2, so
+// det J = x_u = e + (u - 1/3)^2 + (v - 1/5)^2 + (w - 1/7)^2 (by hand): smallest, e, at the
+// interior point (1/3, 1/5, 1/7), which no bisection vertex reaches; about 1 at the corners.
+ElementNet dipping_element(const mpq_class& e) {
+  std::vector<double> coords;
+  std::vector<RawPoint> nodes;
+  const mpq_class c1 = gen::rational(1, 3), c2 = gen::rational(1, 5), c3 = gen::rational(1, 7);
+  for_each_index4(3, [&](const Index4& a) {
+    const mpq_class u = gen::rational(a[0], 3), v = gen::rational(a[1], 3),
+                    w = gen::rational(a[2], 3);
+    for (std::size_t k = 0; k < 3; ++k) coords.push_back(a[k] / 3.0);
+    const mpq_class x = e * u + (u - c1) * (u - c1) * (u - c1) / 3 + u * (v - c2) * (v - c2) +
+                        u * (w - c3) * (w - c3);
+    nodes.push_back(RawPoint{x, v, w});
+  });
+  return LagrangeToBernstein(3, coords).convert(nodes);
+}
+
+}  // namespace
+
+TEST_CASE("best-first subdivision decides an element whose det J dips to 1e-8 inside") {
+  const mpq_class e = gen::rational(1, 100000000);
+  const RegularityResult valid = certify_regularity(dipping_element(e));
+  CHECK(valid.verdict == Verdict::Regular);
+  CHECK(valid.depth > 24);  // deeper than the old uniform limit: it needed the budget there
+  MESSAGE("regular after " << valid.subdomains << " pieces, depth " << valid.depth);
+  const RegularityResult invalid = certify_regularity(dipping_element(-e));
+  REQUIRE(invalid.verdict == Verdict::Irregular);
+  CHECK(invalid.witness->det_j <= 0);
+  CHECK(invalid.kind == Irregularity::Tangled);
+  MESSAGE("irregular after " << invalid.subdomains << " pieces");
+  RegularityOptions tiny;
+  tiny.max_subdomains = 10;
+  const RegularityResult cut = certify_regularity(dipping_element(e), tiny);
+  CHECK(cut.verdict == Verdict::Inconclusive);
+  CHECK(cut.min_lower_bound < 1e-8);                // a lower bound of the minimum
+  CHECK(cut.min_upper_bound >= 1e-8 * (1 - 1e-6));  // a value of det J
+  CHECK(cut.reason.find("min det J is between") != std::string::npos);
 }
