@@ -63,10 +63,11 @@ namespace {
 // H(u, v, w) = (x, v, w) with x = e u + (u - 1/3)^3 / 3 + u (v - 1/5)^2 + u (w - 1/7)^2, so
 // det J = x_u = e + (u - 1/3)^2 + (v - 1/5)^2 + (w - 1/7)^2 (by hand): smallest, e, at the
 // interior point (1/3, 1/5, 1/7), which no bisection vertex reaches; about 1 at the corners.
-ElementNet dipping_element(const mpq_class& e) {
+ElementNet dipping_element(const mpq_class& e, const mpq_class& c1 = gen::rational(1, 3),
+                           const mpq_class& c2 = gen::rational(1, 5),
+                           const mpq_class& c3 = gen::rational(1, 7)) {
   std::vector<double> coords;
   std::vector<RawPoint> nodes;
-  const mpq_class c1 = gen::rational(1, 3), c2 = gen::rational(1, 5), c3 = gen::rational(1, 7);
   for_each_index4(3, [&](const Index4& a) {
     const mpq_class u = gen::rational(a[0], 3), v = gen::rational(a[1], 3),
                     w = gen::rational(a[2], 3);
@@ -98,4 +99,30 @@ TEST_CASE("best-first subdivision decides an element whose det J dips to 1e-8 in
   CHECK(cut.min_lower_bound < 1e-8);                // a lower bound of the minimum
   CHECK(cut.min_upper_bound >= 1e-8 * (1 - 1e-6));  // a value of det J
   CHECK(cut.reason.find("min det J is between") != std::string::npos);
+}
+
+TEST_CASE(
+    "elements pushed to a tiny positive minimum are Regular, to a tiny negative one Irregular") {
+  std::map<std::string, int> branch;
+  CHECK(rc::check("det J = e + |x - c|^2 with c inside, |e| = 10^-k, k in 2..8", [&] {
+    const int k = *rc::gen::element(2, 3, 4, 5, 6, 7, 8);
+    mpz_class power;
+    mpz_ui_pow_ui(power.get_mpz_t(), 10, static_cast<unsigned long>(k));
+    const bool positive = *rc::gen::arbitrary<bool>();
+    const mpq_class e = mpq_class(positive ? 1 : -1) / mpq_class(power);
+    // c in the open tetrahedron: positive integer weights over 4 corners.
+    const int a = *rc::gen::inRange(1, 20), b = *rc::gen::inRange(1, 20),
+              c = *rc::gen::inRange(1, 20), d = *rc::gen::inRange(1, 20);
+    const int sum = a + b + c + d;
+    const RegularityResult r = certify_regularity(
+        dipping_element(e, gen::rational(a, sum), gen::rational(b, sum), gen::rational(c, sum)));
+    ++branch[std::string(positive ? "positive" : "negative") + (k >= 6 ? ", 1e-6 or less" : "")];
+    if (positive) {
+      RC_ASSERT(r.verdict == Verdict::Regular);
+    } else {
+      RC_ASSERT(r.verdict == Verdict::Irregular);
+      RC_ASSERT(r.witness->det_j <= 0);  // exact value at an exact point
+    }
+  }));
+  for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
 }
