@@ -301,8 +301,10 @@ std::vector<RawPoint> elevated(std::vector<RawPoint> c, int n) {
     for (int k = 0; k <= m + 1; ++k)
       for (std::size_t x = 0; x < 3; ++x) {
         mpq_class v = 0;
-        if (k > 0) v += mpq_class(k, m + 1) * c[static_cast<std::size_t>(k - 1)][x];
-        if (k <= m) v += mpq_class(m + 1 - k, m + 1) * c[static_cast<std::size_t>(k)][x];
+        // (k * c_(k-1) + (m + 1 - k) * c_k) / (m + 1): integer factors, one exact division
+        if (k > 0) v += k * c[static_cast<std::size_t>(k - 1)][x];
+        if (k <= m) v += (m + 1 - k) * c[static_cast<std::size_t>(k)][x];
+        v /= m + 1;
         d[static_cast<std::size_t>(k)][x] = v;
       }
     c = std::move(d);

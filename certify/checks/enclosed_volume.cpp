@@ -8,70 +8,108 @@ namespace bzg::certify {
 namespace {
 
 // A polynomial on the triangle in Bernstein form of degree n, coefficients simplex2_index order.
+template <class Num>
 struct TriPoly {
   int degree = 0;
-  std::vector<mpq_class> c;
+  std::vector<Num> c;
 };
 
-mpq_class trinomial(int n, int i, int j) {  // n! / ((n-i-j)! i! j!)
-  return mpq_class(factorial(n)) / (factorial(n - i - j) * factorial(i) * factorial(j));
+// The weight num / den (0 < num, den < 2^53, so exact as doubles; one rounding to divide).
+template <class Num>
+Num weight(long num, long den);
+template <>
+mpq_class weight(long num, long den) {
+  mpq_class q(num, den);
+  q.canonicalize();  // gmpxx does not reduce a fraction built from two integers
+  return q;
+}
+template <>
+BoundedDouble weight(long num, long den) {
+  return BoundedDouble::rounded(static_cast<double>(num) / static_cast<double>(den));
+}
+
+long trinomial(int n, int i, int j) {  // n! / ((n-i-j)! i! j!), exact for n <= 19
+  return factorial(n) / (factorial(n - i - j) * factorial(i) * factorial(j));
 }
 
 // (sum a_al B^p_al)(sum b_be B^q_be) = sum a_al b_be C(p,al) C(q,be) / C(p+q,al+be)
 // B^(p+q)_(al+be).
-TriPoly multiply(const TriPoly& a, const TriPoly& b) {
+template <class Num>
+TriPoly<Num> multiply(const TriPoly<Num>& a, const TriPoly<Num>& b) {
   const int p = a.degree, q = b.degree, m = p + q;
-  TriPoly out{m, std::vector<mpq_class>(simplex2_count(m))};
+  TriPoly<Num> out{m, std::vector<Num>(simplex2_count(m), Num(0))};
   for (int j = 0; j <= p; ++j)
     for (int i = 0; i + j <= p; ++i) {
-      const mpq_class& x = a.c[simplex2_index(p, i, j)];
-      if (x == 0) continue;
+      const Num& x = a.c[simplex2_index(p, i, j)];
       for (int l = 0; l <= q; ++l)
         for (int k = 0; k + l <= q; ++k) {
-          const mpq_class& y = b.c[simplex2_index(q, k, l)];
-          if (y == 0) continue;
-          out.c[simplex2_index(m, i + k, j + l)] +=
-              x * y * trinomial(p, i, j) * trinomial(q, k, l) / trinomial(m, i + k, j + l);
+          const Num& y = b.c[simplex2_index(q, k, l)];
+          const Num w =
+              weight<Num>(trinomial(p, i, j) * trinomial(q, k, l), trinomial(m, i + k, j + l));
+          out.c[simplex2_index(m, i + k, j + l)] += x * y * w;
         }
     }
   return out;
 }
 
-TriPoly subtract(TriPoly a, const TriPoly& b) {
+template <class Num>
+TriPoly<Num> subtract(TriPoly<Num> a, const TriPoly<Num>& b) {
   for (std::size_t k = 0; k < a.c.size(); ++k) a.c[k] -= b.c[k];
   return a;
 }
 
 // Coordinate `axis` of the facet, and its derivatives along u (corner 1) and v (corner 2):
 // d/du F = n sum_(|be| = n-1) (p_(be+e1) - p_(be+e0)) B_be, likewise for v with e2.
-TriPoly coordinate(const TrianglePatch& f, std::size_t axis, int direction) {
-  const int n = f.degree;
+template <class Num>
+TriPoly<Num> coordinate(const std::vector<std::array<Num, 3>>& net, int n, std::size_t axis,
+                        int direction) {
   if (direction == 0) {
-    TriPoly out{n, {}};
-    for (const RawPoint& p : f.net) out.c.push_back(p[axis]);
+    TriPoly<Num> out{n, {}};
+    for (const auto& p : net) out.c.push_back(p[axis]);
     return out;
   }
-  TriPoly out{n - 1, std::vector<mpq_class>(simplex2_count(n - 1))};
+  TriPoly<Num> out{n - 1, std::vector<Num>(simplex2_count(n - 1), Num(0))};
   for (int j = 0; j <= n - 1; ++j)
     for (int i = 0; i + j <= n - 1; ++i) {
-      const mpq_class& base = f.net[simplex2_index(n, i, j)][axis];
-      const mpq_class& step = direction == 1 ? f.net[simplex2_index(n, i + 1, j)][axis]
-                                             : f.net[simplex2_index(n, i, j + 1)][axis];
-      out.c[simplex2_index(n - 1, i, j)] = n * (step - base);
+      const Num& base = net[simplex2_index(n, i, j)][axis];
+      const Num& step = direction == 1 ? net[simplex2_index(n, i + 1, j)][axis]
+                                       : net[simplex2_index(n, i, j + 1)][axis];
+      out.c[simplex2_index(n - 1, i, j)] = Num(static_cast<long>(n)) * (step - base);
     }
   return out;
+}
+
+template <class Num>
+Num volume_term(const std::vector<std::array<Num, 3>>& net, int n) {
+  const TriPoly<Num> normal_z =
+      subtract(multiply(coordinate(net, n, 0, 1), coordinate(net, n, 1, 2)),
+               multiply(coordinate(net, n, 0, 2), coordinate(net, n, 1, 1)));
+  const TriPoly<Num> g = multiply(coordinate(net, n, 2, 0), normal_z);
+  Num sum(0);
+  for (const Num& x : g.c) sum += x;
+  // Each B^m_ga integrates to 1 / ((m + 1)(m + 2)) over the parameter triangle (area 1/2).
+  return sum * weight<Num>(1, (g.degree + 1) * (g.degree + 2));
 }
 
 }  // namespace
 
 mpq_class facet_volume_term(const TrianglePatch& f) {
-  const TriPoly normal_z = subtract(multiply(coordinate(f, 0, 1), coordinate(f, 1, 2)),
-                                    multiply(coordinate(f, 0, 2), coordinate(f, 1, 1)));
-  const TriPoly g = multiply(coordinate(f, 2, 0), normal_z);
-  mpq_class sum = 0;
-  for (const mpq_class& x : g.c) sum += x;
-  // Each B^m_ga integrates to 1 / ((m + 1)(m + 2)) over the parameter triangle (area 1/2).
-  return sum / ((g.degree + 1) * (g.degree + 2));
+  std::vector<std::array<mpq_class, 3>> net(f.net.begin(), f.net.end());
+  return volume_term(net, f.degree);
+}
+
+std::optional<BoundedDouble> facet_volume_filtered(const TrianglePatch& f) {
+  std::vector<std::array<BoundedDouble, 3>> net;
+  for (const RawPoint& p : f.net) {
+    std::array<BoundedDouble, 3> q;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double x = p[k].get_d();
+      if (!in_filter_range(x)) return std::nullopt;
+      q[k] = BoundedDouble::rounded(x);
+    }
+    net.push_back(q);
+  }
+  return volume_term(net, f.degree);
 }
 
 }  // namespace bzg::certify

@@ -9,7 +9,10 @@
 
 #include <gmpxx.h>
 
+#include <optional>
 #include <vector>
+
+#include "certify/bernstein/bounded_double.h"
 
 #include "certify/checks/boundary_embedding.h"
 
@@ -18,5 +21,9 @@ namespace bzg::certify {
 // The integral of z (x_u y_v - x_v y_u) du dv over {u, v >= 0, u + v <= 1} for the facet
 // F(u, v) = sum B_(1-u-v, u, v) p: its contribution to V with its corner order's orientation.
 mpq_class facet_volume_term(const TrianglePatch& facet);
+
+// The same computation in doubles with a forward-error bound (bounded_double.h), for the
+// filter that decides a component's sign; nothing when a coordinate is outside its range.
+std::optional<BoundedDouble> facet_volume_filtered(const TrianglePatch& facet);
 
 }  // namespace bzg::certify

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "certify/checks/mesh_checks.h"
 
+#include <chrono>
+
 namespace bzg::certify {
 
 bool MeshCheckResult::ok() const {
@@ -14,7 +16,7 @@ namespace {
 // numbers, +-1 inside each, so at most one positive component bounds it by 1.
 std::size_t outer_components(const BoundaryCheck& b) {
   std::size_t count = 0;
-  for (const mpq_class& v : b.component_volumes) count += v > 0 ? 1 : 0;
+  for (int s : b.component_signs) count += s > 0 ? 1 : 0;
   return count;
 }
 
@@ -33,10 +35,19 @@ MeshCheckResult check_mesh(const std::vector<ElementNet>& elements,
                            const std::vector<std::size_t>& tags, const std::vector<bool>& pairwise,
                            bool all_regular, unsigned threads) {
   MeshCheckResult r;
+  auto start = std::chrono::steady_clock::now();
+  const auto lap = [&start] {
+    const auto now = std::chrono::steady_clock::now();
+    const double t = std::chrono::duration<double>(now - start).count();
+    start = now;
+    return t;
+  };
   r.facets = check_facets(elements, tags);
   r.overlaps = overlapping_pairs(elements, tags, pairwise);
   for (bool b : pairwise) r.pairwise_elements += b ? 1 : 0;
+  r.facet_seconds = lap();
   r.boundary = check_boundary(elements, r.facets.boundary, threads);
+  r.boundary_seconds = lap();
   if (!all_regular)
     r.injectivity = "not certified: not every element is regular";
   else if (!r.facets.failures.empty())

@@ -20,7 +20,9 @@ struct MeshCheckResult {
   // The injectivity certificate: "certified" (every hypothesis checked), or "not certified:
   // <first failed or unchecked hypothesis>".
   std::string injectivity;
-  bool ok() const;  // no facet error, no overlap, and the certificate holds
+  double facet_seconds = 0;     // facet conformity and the pairwise test
+  double boundary_seconds = 0;  // closedness, embedding, enclosed volumes
+  bool ok() const;              // no facet error, no overlap, and the certificate holds
 };
 
 // pairwise[i]: element i takes part in the pairwise overlap test (straight elements, and in

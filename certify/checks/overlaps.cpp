@@ -262,14 +262,36 @@ BoundaryCheck check_boundary(const std::vector<ElementNet>& elements,
   if (!out.closed) return out;  // neither the embedding nor the volumes mean anything then
   std::vector<TrianglePatch> patches;
   std::vector<Box> boxes;
-  std::map<std::size_t, mpq_class> volume;  // by component root
+  std::map<std::size_t, std::vector<std::size_t>> members;  // facets by component root
   for (std::size_t i = 0; i < boundary.size(); ++i) {
     const ElementNet& e = elements[boundary[i].element_index];
     patches.push_back(TrianglePatch{e.degree, element_facet(e, boundary[i].facet)});
     boxes.push_back(box_of(patches.back().net));
-    volume[root(i)] += outward_sign(boundary[i].facet) * facet_volume_term(patches.back());
+    members[root(i)].push_back(i);
   }
-  for (const auto& [component, v] : volume) out.component_volumes.push_back(v);
+  // Each component's volume sign: the filter first, the exact sum only where it cannot tell.
+  for (const auto& [component, facets] : members) {
+    std::optional<BoundedDouble> filtered = BoundedDouble(0);
+    for (std::size_t i : facets) {
+      const auto v = facet_volume_filtered(patches[i]);
+      if (!v || !filtered) {
+        filtered.reset();
+        break;
+      }
+      *filtered += BoundedDouble(outward_sign(boundary[i].facet)) * *v;
+    }
+    int sign = filtered ? filtered->sign_if_certain().value_or(0) : 0;
+    double approx = filtered ? filtered->value : 0;
+    if (sign == 0) {
+      mpq_class exact = 0;
+      for (std::size_t i : facets)
+        exact += outward_sign(boundary[i].facet) * facet_volume_term(patches[i]);
+      sign = sgn(exact);
+      approx = exact.get_d();
+    }
+    out.component_volumes.push_back(approx);
+    out.component_signs.push_back(sign);
+  }
   const auto pairs = candidate_pairs(boxes);
   out.pairs_tested = pairs.size();
   const auto verdicts =

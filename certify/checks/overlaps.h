@@ -55,7 +55,10 @@ struct BoundaryCheck {
   std::size_t pairs_tested = 0;  // facet pairs whose boxes meet
   // Signed volume each component encloses with the orientation the elements induce
   // (enclosed_volume.h): > 0 for an outer surface, < 0 for a cavity. Only when closed.
-  std::vector<mpq_class> component_volumes;
+  // (approximately), and its sign exactly (a floating-point filter with a written error bound,
+  // the exact sum where it cannot tell).
+  std::vector<double> component_volumes;
+  std::vector<int> component_signs;
 };
 
 // Closed and components always; embedded by boundary_embedding.h on every pair of boundary

@@ -65,6 +65,13 @@ int run(const Options& o) {
                  "which patch)\n";
     return bzg::to_int(bzg::ExitCode::Usage);
   }
+  auto stage_start = start;
+  const auto lap = [&stage_start] {
+    const auto now = std::chrono::steady_clock::now();
+    const double t = std::chrono::duration<double>(now - stage_start).count();
+    stage_start = now;
+    return t;
+  };
   try {
     bzg::PatchFile patch_file;
     if (!o.patches.empty()) patch_file = bzg::read_patch_file(o.patches);
@@ -79,7 +86,9 @@ int run(const Options& o) {
       }
       // Face, edge and straight elements: their union is that of their linear versions.
       pairwise.assign(nets.size(), true);
+      report.stages.read = lap();
       report.regularity = bzg::certify::certify_nets(nets, tags, options);
+      report.stages.regularity = lap();
       if (!o.patches.empty()) {
         const auto c =
             bzg::certify::check_conformance(exact, nets, bzg::certify::patch_triangles(patch_file));
@@ -88,14 +97,19 @@ int run(const Options& o) {
       }
     } else {
       const bzg::MshFile mesh = bzg::read_msh(o.mesh);
+      report.stages.read = lap();
       report.regularity = bzg::certify::certify_mesh_regularity(mesh, options);
+      report.stages.regularity = lap();
       nets = bzg::certify::exact_nets(mesh, tags);
       for (const auto& e : nets) pairwise.push_back(bzg::certify::is_straight(e));
     }
+    const double conversion = lap();  // the exact nets for the mesh checks
     bzg::certify::set_mesh_checks(
         report, bzg::certify::check_mesh(nets, tags, pairwise,
                                          report.regularity.regular == report.regularity.elements,
                                          o.threads));
+    report.stages.facets = conversion + report.mesh.facet_seconds;
+    report.stages.boundary = report.mesh.boundary_seconds;
   } catch (const bzg::InputError& e) {
     std::cerr << "bzg-certify: " << e.what() << '\n';
     return bzg::to_int(bzg::ExitCode::Usage);

@@ -20,11 +20,11 @@ std::string orders_text(const std::vector<int>& orders) {
   return s;
 }
 
-// Exact signed volumes (strings) with a double for display: > 0 outer surface, < 0 cavity.
+// Signed volumes (approximate) and their exact signs: > 0 outer surface, < 0 cavity.
 nlohmann::ordered_json component_volumes(const BoundaryCheck& b) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  for (const mpq_class& v : b.component_volumes)
-    out.push_back({{"exact", v.get_str()}, {"approx", v.get_d()}});
+  for (std::size_t i = 0; i < b.component_volumes.size(); ++i)
+    out.push_back({{"approx", b.component_volumes[i]}, {"sign", b.component_signs[i]}});
   return out;
 }
 
@@ -85,7 +85,9 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
       << " straight or linear elements tested pairwise)\n"
       << "injectivity    " << r.mesh.injectivity << '\n'
       << "conformance    " << r.checks.conformance << '\n'
-      << "time           " << r.seconds << " s\n";
+      << "time           " << r.seconds << " s (read " << r.stages.read << ", regularity "
+      << r.stages.regularity << ", facets " << r.stages.facets << ", boundary " << r.stages.boundary
+      << ")\n";
   std::string skipped;
   for (const auto& [type, count] : m.skipped)
     skipped += (skipped.empty() ? "" : ", ") + std::to_string(count) + " " + type;
@@ -186,7 +188,12 @@ void write_json(std::ostream& out, const CertifyReport& r) {
                                   ? nlohmann::ordered_json(r.mesh.boundary.embedded)
                                   : nlohmann::ordered_json("not-checked")}}},
       {"certified", certified(r)},
-      {"seconds", r.seconds},
+      {"seconds",
+       {{"read", r.stages.read},
+        {"regularity", r.stages.regularity},
+        {"facets", r.stages.facets},
+        {"boundary", r.stages.boundary},
+        {"total", r.seconds}}},
       {"failures", failures}};
   out << j.dump(2) << '\n';
 }

@@ -23,7 +23,12 @@ struct CertifyReport {
   MeshChecks checks;
   MeshCheckResult mesh;  // facets, overlaps, boundary, injectivity
   std::vector<std::string> conformance_problems;
-  double seconds = 0;
+  double seconds = 0;  // total wall time
+  // Wall time by stage: reading (and the exact conversion for the mesh checks), regularity,
+  // facets (conformity and the pairwise test), boundary (closed, embedded, volumes).
+  struct Stages {
+    double read = 0, regularity = 0, facets = 0, boundary = 0;
+  } stages;
 };
 
 // Fills checks.facet_errors and checks.overlaps from mesh: "ok" or "failed"; overlaps is
