@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_regularity.h"
 #include "certify/io/msh_file.h"
 #include "tests/certify/gmsh_meshes.h"
@@ -35,8 +36,29 @@ nlohmann::ordered_json run(int order, double size) {
   const auto ours = bzg::certify::certify_mesh_regularity(mesh, options);
   const double our_seconds = seconds_since(start);
 
+  options.threads = 2;
+  start = Clock::now();
+  (void)bzg::certify::certify_mesh_regularity(mesh, options);
+  const double two_thread_seconds = seconds_since(start);
+
+  // The full certificate after regularity, one thread: exact nets, facets, boundary.
+  start = Clock::now();
+  std::vector<std::size_t> tags;
+  const auto nets = bzg::certify::exact_nets(mesh, tags);
+  std::vector<bool> pairwise;
+  for (const auto& e : nets) pairwise.push_back(bzg::certify::is_straight(e));
+  const auto checks = bzg::certify::check_mesh(nets, tags, pairwise, ours.regular == ours.elements, 1);
+  const double full_seconds = our_seconds + seconds_since(start);
+
   const double n = static_cast<double>(ours.elements);
   return {{"order", order},
+          {"full_certificate_seconds", full_seconds},
+          {"full_certificate_elements_per_second", n / full_seconds},
+          {"full_certificate_facets_seconds", checks.facet_seconds},
+          {"full_certificate_boundary_seconds", checks.boundary_seconds},
+          {"injectivity", checks.injectivity},
+          {"ratio_full_over_gmsh_check", gmsh_seconds / full_seconds},
+          {"regularity_two_threads_speedup", our_seconds / two_thread_seconds},
           {"elements", ours.elements},
           {"gmsh_elements_checked", gmsh_ratio.size()},
           {"bzg_seconds", our_seconds},
