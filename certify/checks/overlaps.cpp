@@ -134,6 +134,42 @@ bool on_segment(const RawPoint& p, const RawPoint& a, const RawPoint& b) {
   return t >= 0 && t <= dot(ab, ab);
 }
 
+// A closed surface is a 2-manifold at its vertices too: the boundary facets around each corner
+// point form one fan, joined through the edges at that point. Two fans at one point (a pinch:
+// two parts of the boundary touching at a vertex) make the boundary not a closed surface.
+template <class EdgeMap>
+void check_vertex_fans(const std::vector<Tri>& tris, const EdgeMap& edges, BoundaryCheck& out) {
+  std::vector<std::size_t> parent(3 * tris.size());  // node 3 f + c: corner c of facet f
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  const auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  const auto corner_of = [&](std::size_t f, const RawPoint& p) {
+    for (std::size_t c = 0; c < 3; ++c)
+      if (tris[f][c] == p) return 3 * f + c;
+    return 3 * f;  // not reached: an edge's endpoints are corners of its facets
+  };
+  for (const auto& [edge, users] : edges)
+    for (const RawPoint* end : {&edge.front(), &edge.back()})
+      for (std::size_t u : users)
+        parent[root(corner_of(u, *end))] = root(corner_of(users.front(), *end));
+  std::map<RawPoint, std::size_t, bool (*)(const RawPoint&, const RawPoint&)> fan(point_less);
+  for (std::size_t f = 0; f < tris.size(); ++f)
+    for (std::size_t c = 0; c < 3; ++c) {
+      const auto [it, fresh] = fan.emplace(tris[f][c], root(3 * f + c));
+      if (!fresh && root(it->second) != root(3 * f + c)) {
+        out.closed = false;
+        out.problem = "the boundary is pinched at the vertex (" +
+                      std::to_string(tris[f][c][0].get_d()) + ", " +
+                      std::to_string(tris[f][c][1].get_d()) + ", " +
+                      std::to_string(tris[f][c][2].get_d()) +
+                      "): two fans of boundary facets meet only there";
+        return;
+      }
+    }
+}
+
 }  // namespace
 
 bool interiors_disjoint(const Tet& a, const Tet& b) {
@@ -259,6 +295,7 @@ BoundaryCheck check_boundary(const std::vector<ElementNet>& elements,
     for (std::size_t u : users) parent[root(u)] = root(users.front());
   }
   for (std::size_t i = 0; i < parent.size(); ++i) out.components += root(i) == i ? 1 : 0;
+  if (out.closed) check_vertex_fans(tris, edges, out);
   if (!out.closed) return out;  // neither the embedding nor the volumes mean anything then
   std::vector<TrianglePatch> patches;
   std::vector<Box> boxes;

@@ -160,6 +160,7 @@ bzg_certify_test(shell 0 "injectivity    certified" ${gm}/shell_order2.msh)
 bzg_certify_test(overlap_flat 1 "injectivity    not certified: boundary facets cross (element" ${gm}/sphere_overlap_order1.msh)
 bzg_certify_test(overlap_curved 3 "the boundary's embedding is undecided for" ${gm}/sphere_overlap_order2.msh)
 bzg_certify_test(overlap_curved_not_checked 3 "overlaps       not-checked" ${gm}/sphere_overlap_order2.msh)
+bzg_certify_test(pinched_vertex 1 "the boundary is pinched at the vertex (0.000000, 0.000000, 0.000000)" ${fx}/meshes/touching_vertex.bzg)
 
 # Inverted (det J < 0 everywhere: a node-order convention) vs tangled (both signs).
 bzg_certify_test(inverted 1 "note: 1 inverted elements (det J < 0 everywhere) usually mean a node-order" ${fx}/meshes/inverted_tet.msh)
