@@ -1,34 +1,76 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "certify/checks/mesh_checks.h"
 
+#include <chrono>
+
 namespace bzg::certify {
 
 bool MeshCheckResult::ok() const {
   return facets.failures.empty() && overlaps.empty() && injectivity.rfind("certified", 0) == 0;
 }
 
-MeshCheckResult check_mesh(const std::vector<ElementNet>& elements, const std::vector<std::size_t>& tags,
-                           const std::vector<bool>& pairwise, bool all_regular) {
+namespace {
+
+// Components with positive enclosed volume (outer surfaces). With an embedded boundary the
+// number of preimages of a point off the boundary is the sum of the components' winding
+// numbers, +-1 inside each, so at most one positive component bounds it by 1.
+std::size_t outer_components(const BoundaryCheck& b) {
+  std::size_t count = 0;
+  for (int s : b.component_signs) count += s > 0 ? 1 : 0;
+  return count;
+}
+
+}  // namespace
+
+std::string facet_pair_text(const MeshCheckResult& r, const std::vector<std::size_t>& tags,
+                            const std::pair<std::size_t, std::size_t>& pair) {
+  const auto one = [&](std::size_t i) {
+    const BoundaryFacet& f = r.facets.boundary[i];
+    return "element " + std::to_string(tags[f.element_index]) + " facet " + std::to_string(f.facet);
+  };
+  return one(pair.first) + " and " + one(pair.second);
+}
+
+MeshCheckResult check_mesh(const std::vector<ElementNet>& elements,
+                           const std::vector<std::size_t>& tags, const std::vector<bool>& pairwise,
+                           bool all_regular, unsigned threads) {
   MeshCheckResult r;
+  auto start = std::chrono::steady_clock::now();
+  const auto lap = [&start] {
+    const auto now = std::chrono::steady_clock::now();
+    const double t = std::chrono::duration<double>(now - start).count();
+    start = now;
+    return t;
+  };
   r.facets = check_facets(elements, tags);
   r.overlaps = overlapping_pairs(elements, tags, pairwise);
   for (bool b : pairwise) r.pairwise_elements += b ? 1 : 0;
-  r.boundary = check_boundary(elements, r.facets.boundary);
+  r.facet_seconds = lap();
+  r.boundary = check_boundary(elements, r.facets.boundary, threads);
+  r.boundary_seconds = lap();
   if (!all_regular)
     r.injectivity = "not certified: not every element is regular";
   else if (!r.facets.failures.empty())
     r.injectivity = "not certified: facets do not conform";
   else if (!r.boundary.closed)
-    r.injectivity = "not certified: the boundary is not a closed surface (" + r.boundary.problem + ")";
-  else if (r.boundary.components != 1)
-    r.injectivity = "not certified: the boundary has " + std::to_string(r.boundary.components) +
-                    " components (their nesting is not checked)";
-  else if (r.boundary.planar && !r.boundary.embedded)
-    r.injectivity = "not certified: " + r.boundary.problem;
-  else if (r.boundary.planar)
-    r.injectivity = "certified";
+    r.injectivity =
+        "not certified: the boundary is not a closed surface (" + r.boundary.problem + ")";
+  else if (!r.boundary.crossing.empty())
+    r.injectivity = "not certified: boundary facets cross (" +
+                    facet_pair_text(r, tags, r.boundary.crossing[0]) + ", " +
+                    std::to_string(r.boundary.crossing.size()) + " pairs)";
+  else if (!r.boundary.undecided.empty())
+    r.injectivity = "not certified: the boundary's embedding is undecided for " +
+                    std::to_string(r.boundary.undecided.size()) +
+                    " facet pairs (first: " + facet_pair_text(r, tags, r.boundary.undecided[0]) +
+                    "; subdivision budget reached)";
+  else if (outer_components(r.boundary) != 1)
+    r.injectivity = "not certified: " + std::to_string(outer_components(r.boundary)) + " of the " +
+                    std::to_string(r.boundary.components) +
+                    " boundary components enclose positive volume (one outer surface is required: "
+                    "nested or separate bodies)";
   else
-    r.injectivity = "certified, assuming the curved boundary is embedded";
+    r.injectivity = "certified";
   return r;
 }
 

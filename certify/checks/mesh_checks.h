@@ -17,15 +17,22 @@ struct MeshCheckResult {
   std::vector<OverlapPair> overlaps;  // linear versions whose interiors intersect
   std::size_t pairwise_elements = 0;  // elements in the pairwise test
   BoundaryCheck boundary;
-  // The injectivity certificate: "certified", "certified, assuming the curved boundary is
-  // embedded", or "not certified: <first failed assumption>".
+  // The injectivity certificate: "certified" (every hypothesis checked), or "not certified:
+  // <first failed or unchecked hypothesis>".
   std::string injectivity;
-  bool ok() const;  // no facet error, no overlap, and the certificate holds
+  double facet_seconds = 0;     // facet conformity and the pairwise test
+  double boundary_seconds = 0;  // closedness, embedding, enclosed volumes
+  bool ok() const;              // no facet error, no overlap, and the certificate holds
 };
 
 // pairwise[i]: element i takes part in the pairwise overlap test (straight elements, and in
 // the exact format every element's linear version).
-MeshCheckResult check_mesh(const std::vector<ElementNet>& elements, const std::vector<std::size_t>& tags,
-                           const std::vector<bool>& pairwise, bool all_regular);
+MeshCheckResult check_mesh(const std::vector<ElementNet>& elements,
+                           const std::vector<std::size_t>& tags, const std::vector<bool>& pairwise,
+                           bool all_regular, unsigned threads = 1);
+
+// "element T facet f and element U facet g", for a pair of indices into facets.boundary.
+std::string facet_pair_text(const MeshCheckResult& r, const std::vector<std::size_t>& tags,
+                            const std::pair<std::size_t, std::size_t>& pair);
 
 }  // namespace bzg::certify

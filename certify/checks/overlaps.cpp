@@ -6,20 +6,30 @@
 
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/aabb_tree.h"
+#include "certify/checks/boundary_embedding.h"
+#include "certify/checks/enclosed_volume.h"
+#include "certify/checks/parallel_jobs.h"
 
 namespace bzg::certify {
 
 namespace {
 
-RawPoint sub(const RawPoint& a, const RawPoint& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+RawPoint sub(const RawPoint& a, const RawPoint& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 RawPoint cross(const RawPoint& a, const RawPoint& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-mpq_class dot(const RawPoint& a, const RawPoint& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-bool is_zero(const RawPoint& a) { return a[0] == 0 && a[1] == 0 && a[2] == 0; }
+mpq_class dot(const RawPoint& a, const RawPoint& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+bool is_zero(const RawPoint& a) {
+  return a[0] == 0 && a[1] == 0 && a[2] == 0;
+}
 
 template <std::size_t N, std::size_t M>
-bool weakly_separated(const std::array<RawPoint, N>& a, const std::array<RawPoint, M>& b, const RawPoint& m) {
+bool weakly_separated(const std::array<RawPoint, N>& a, const std::array<RawPoint, M>& b,
+                      const RawPoint& m) {
   if (is_zero(m)) return false;
   mpq_class amin = dot(m, a[0]), amax = amin, bmin = dot(m, b[0]), bmax = bmin;
   for (const RawPoint& p : a) {
@@ -86,7 +96,8 @@ std::vector<RawPoint> clip_to_triangle(std::vector<RawPoint> poly, const Tri& t)
       if (sp >= 0) out.push_back(p);
       if ((sp > 0 && sq < 0) || (sp < 0 && sq > 0)) {
         const mpq_class s = sp / (sp - sq);
-        out.push_back({p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1]), p[2] + s * (q[2] - p[2])});
+        out.push_back(
+            {p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1]), p[2] + s * (q[2] - p[2])});
       }
     }
     poly = std::move(out);
@@ -121,6 +132,42 @@ bool on_segment(const RawPoint& p, const RawPoint& a, const RawPoint& b) {
   if (!is_zero(cross(ab, ap))) return false;
   const mpq_class t = dot(ap, ab);
   return t >= 0 && t <= dot(ab, ab);
+}
+
+// A closed surface is a 2-manifold at its vertices too: the boundary facets around each corner
+// point form one fan, joined through the edges at that point. Two fans at one point (a pinch:
+// two parts of the boundary touching at a vertex) make the boundary not a closed surface.
+template <class EdgeMap>
+void check_vertex_fans(const std::vector<Tri>& tris, const EdgeMap& edges, BoundaryCheck& out) {
+  std::vector<std::size_t> parent(3 * tris.size());  // node 3 f + c: corner c of facet f
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  const auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  const auto corner_of = [&](std::size_t f, const RawPoint& p) {
+    for (std::size_t c = 0; c < 3; ++c)
+      if (tris[f][c] == p) return 3 * f + c;
+    return 3 * f;  // not reached: an edge's endpoints are corners of its facets
+  };
+  for (const auto& [edge, users] : edges)
+    for (const RawPoint* end : {&edge.front(), &edge.back()})
+      for (std::size_t u : users)
+        parent[root(corner_of(u, *end))] = root(corner_of(users.front(), *end));
+  std::map<RawPoint, std::size_t, bool (*)(const RawPoint&, const RawPoint&)> fan(point_less);
+  for (std::size_t f = 0; f < tris.size(); ++f)
+    for (std::size_t c = 0; c < 3; ++c) {
+      const auto [it, fresh] = fan.emplace(tris[f][c], root(3 * f + c));
+      if (!fresh && root(it->second) != root(3 * f + c)) {
+        out.closed = false;
+        out.problem = "the boundary is pinched at the vertex (" +
+                      std::to_string(tris[f][c][0].get_d()) + ", " +
+                      std::to_string(tris[f][c][1].get_d()) + ", " +
+                      std::to_string(tris[f][c][2].get_d()) +
+                      "): two fans of boundary facets meet only there";
+        return;
+      }
+    }
 }
 
 }  // namespace
@@ -196,13 +243,13 @@ bool meet_only_in_shared_corners(const Tri& a, const Tri& b) {
   return true;
 }
 
-BoundaryCheck check_boundary(const std::vector<ElementNet>& elements, const std::vector<BoundaryFacet>& boundary) {
+BoundaryCheck check_boundary(const std::vector<ElementNet>& elements,
+                             const std::vector<BoundaryFacet>& boundary, unsigned threads) {
   BoundaryCheck out;
   // Closed: edges of boundary facets as sorted corner pairs with their control points.
   std::map<std::vector<RawPoint>, std::vector<std::size_t>,
            bool (*)(const std::vector<RawPoint>&, const std::vector<RawPoint>&)>
-      edges(
-      [](const std::vector<RawPoint>& a, const std::vector<RawPoint>& b) {
+      edges([](const std::vector<RawPoint>& a, const std::vector<RawPoint>& b) {
         return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), point_less);
       });
   std::vector<Tri> tris;
@@ -221,11 +268,13 @@ BoundaryCheck check_boundary(const std::vector<ElementNet>& elements, const std:
       if (point_less(pts.back(), pts.front())) std::reverse(pts.begin(), pts.end());
       edges[pts].push_back(tris.size());
     }
-    const Tri corners{t[simplex2_index(n, 0, 0)], t[simplex2_index(n, n, 0)], t[simplex2_index(n, 0, n)]};
+    const Tri corners{t[simplex2_index(n, 0, 0)], t[simplex2_index(n, n, 0)],
+                      t[simplex2_index(n, 0, n)]};
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i + j <= n; ++i)
         for (std::size_t k = 0; k < 3; ++k) {
-          const mpq_class x = ((n - i - j) * corners[0][k] + i * corners[1][k] + j * corners[2][k]) / n;
+          const mpq_class x =
+              ((n - i - j) * corners[0][k] + i * corners[1][k] + j * corners[2][k]) / n;
           out.planar = out.planar && x == t[simplex2_index(n, i, j)][k];
         }
     tris.push_back(corners);
@@ -240,21 +289,62 @@ BoundaryCheck check_boundary(const std::vector<ElementNet>& elements, const std:
   for (const auto& [edge, users] : edges) {
     if (users.size() != 2 && out.closed) {
       out.closed = false;
-      out.problem = "a boundary edge is used by " + std::to_string(users.size()) + " boundary facets";
+      out.problem =
+          "a boundary edge is used by " + std::to_string(users.size()) + " boundary facets";
     }
     for (std::size_t u : users) parent[root(u)] = root(users.front());
   }
   for (std::size_t i = 0; i < parent.size(); ++i) out.components += root(i) == i ? 1 : 0;
-  if (!out.planar) return out;
+  if (out.closed) check_vertex_fans(tris, edges, out);
+  if (!out.closed) return out;  // neither the embedding nor the volumes mean anything then
+  std::vector<TrianglePatch> patches;
   std::vector<Box> boxes;
-  for (const Tri& t : tris) boxes.push_back(box_of(t));
-  out.embedded = true;
-  for (const auto& [a, b] : candidate_pairs(boxes))
-    if (!meet_only_in_shared_corners(tris[a], tris[b])) {
-      out.embedded = false;
-      out.problem = "two boundary facets intersect outside their common corners";
-      break;
+  std::map<std::size_t, std::vector<std::size_t>> members;  // facets by component root
+  for (std::size_t i = 0; i < boundary.size(); ++i) {
+    const ElementNet& e = elements[boundary[i].element_index];
+    patches.push_back(TrianglePatch{e.degree, element_facet(e, boundary[i].facet)});
+    boxes.push_back(box_of(patches.back().net));
+    members[root(i)].push_back(i);
+  }
+  // Each component's volume sign: the filter first, the exact sum only where it cannot tell.
+  for (const auto& [component, facets] : members) {
+    std::optional<BoundedDouble> filtered = BoundedDouble(0);
+    for (std::size_t i : facets) {
+      const auto v = facet_volume_filtered(patches[i]);
+      if (!v || !filtered) {
+        filtered.reset();
+        break;
+      }
+      *filtered += BoundedDouble(outward_sign(boundary[i].facet)) * *v;
     }
+    int sign = filtered ? filtered->sign_if_certain().value_or(0) : 0;
+    double approx = filtered ? filtered->value : 0;
+    if (sign == 0) {
+      mpq_class exact = 0;
+      for (std::size_t i : facets)
+        exact += outward_sign(boundary[i].facet) * facet_volume_term(patches[i]);
+      sign = sgn(exact);
+      approx = exact.get_d();
+    }
+    out.component_volumes.push_back(approx);
+    out.component_signs.push_back(sign);
+  }
+  const auto pairs = candidate_pairs(boxes);
+  out.pairs_tested = pairs.size();
+  const auto verdicts =
+      parallel_map<EmbeddingVerdict>(pairs.size(), threads, {}, [&](std::size_t i) {
+        return check_facet_pair(patches[pairs[i].first], patches[pairs[i].second]).verdict;
+      });
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (verdicts[i] == EmbeddingVerdict::Crossing) out.crossing.push_back(pairs[i]);
+    if (verdicts[i] == EmbeddingVerdict::Undecided) out.undecided.push_back(pairs[i]);
+  }
+  out.checked = out.crossing.size() + out.undecided.size() == 0 || !out.crossing.empty();
+  out.embedded = out.crossing.empty() && out.undecided.empty();
+  if (!out.crossing.empty())
+    out.problem = "two boundary facets intersect outside their common corners";
+  else if (!out.undecided.empty())
+    out.problem = std::to_string(out.undecided.size()) + " pairs of boundary facets undecided";
   return out;
 }
 

@@ -30,23 +30,36 @@ struct Witness {
 };
 
 struct RegularityOptions {
-  int max_depth = 24;                   // bisection levels below the element
+  int max_depth = 96;                   // bisection levels below the element
   std::size_t max_subdomains = 200000;  // sub-tetrahedra examined, per element
   bool use_filter = true;
 };
 
+// For an Irregular element, how det J fails (issue 14): Inverted when det J < 0 on the whole
+// element (every Bernstein coefficient negative: typically a node-order or orientation
+// convention, not a bad shape); Tangled when det J takes both signs (a corner with det J > 0
+// beside the witness); Unclassified otherwise (e.g. det J = 0 somewhere, <= 0 everywhere).
+enum class Irregularity { None, Inverted, Tangled, Unclassified };
+
+const char* to_string(Irregularity k);
+
 struct RegularityResult {
   Verdict verdict = Verdict::Inconclusive;
-  std::optional<Witness> witness;  // for Irregular
-  bool by_filter = false;          // decided by the floating-point filter alone
-  std::size_t subdomains = 0;      // sub-tetrahedra examined by the exact path
-  int depth = 0;                   // deepest bisection level reached
-  std::string reason;              // for Inconclusive: which limit stopped it
+  std::optional<Witness> witness;          // for Irregular
+  bool by_filter = false;                  // decided by the floating-point filter alone
+  std::size_t subdomains = 0;              // sub-tetrahedra examined by the exact path
+  int depth = 0;                           // deepest bisection level reached
+  std::string reason;                      // for Inconclusive: which limit stopped it
+  Irregularity kind = Irregularity::None;  // for Irregular
+  // For Inconclusive: the smallest lower bound on det J left (min Bernstein coefficient of
+  // the worst piece) and the smallest value of det J found (at piece corners), approximately.
+  double min_lower_bound = 0, min_upper_bound = 0;
 };
 
 // Precondition: 1 <= degree <= kMaxCertifyDegree and points.size() == simplex3_count(degree);
 // throws std::invalid_argument otherwise.
-RegularityResult certify_regularity(const ElementNet& element, const RegularityOptions& options = {});
+RegularityResult certify_regularity(const ElementNet& element,
+                                    const RegularityOptions& options = {});
 
 // What the filter's bounded coefficients prove: all positive (Regular), a corner certainly
 // negative (Irregular; the exact path then computes the witness), or nothing.

@@ -25,6 +25,7 @@ struct Options {
   int max_depth = bzg::certify::RegularityOptions{}.max_depth;
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   bool quiet = false;
+  bool tetrahedra_only = false;
 };
 
 bool is_exact_format(const std::string& path) {
@@ -33,9 +34,13 @@ bool is_exact_format(const std::string& path) {
 
 bzg::ExitCode exit_code(const bzg::certify::CertifyReport& r) {
   if (bzg::certify::certified(r)) return bzg::ExitCode::Success;
-  if (r.regularity.irregular > 0 || r.checks.facet_errors == "failed" || r.checks.overlaps == "failed" ||
-      r.checks.conformance == "failed")
+  if (r.regularity.irregular > 0 || r.checks.facet_errors == "failed" ||
+      r.checks.overlaps == "failed" || r.checks.conformance == "failed")
     return bzg::ExitCode::CheckFailed;
+  // Every element regular, the boundary embedding undecided for some facet pairs: a limit.
+  if (r.regularity.regular == r.regularity.elements && !r.mesh.boundary.undecided.empty() &&
+      r.mesh.boundary.closed && r.mesh.facets.failures.empty())
+    return bzg::ExitCode::LimitReached;
   // Every element regular, yet no injectivity certificate (an open or disconnected boundary):
   // a failed check, not a limit.
   if (r.regularity.regular == r.regularity.elements) return bzg::ExitCode::CheckFailed;
@@ -49,10 +54,24 @@ int run(const Options& o) {
   bzg::certify::MeshRegularityOptions options;
   options.element.max_depth = o.max_depth;
   options.threads = o.threads;
+  options.tetrahedra_only = o.tetrahedra_only;
   if (!o.quiet)
     options.progress = [](std::size_t done, std::size_t total) {
       std::cerr << "bzg-certify: " << done << " of " << total << " elements\n";
     };
+  if (!o.patches.empty() && !is_exact_format(o.mesh)) {
+    std::cerr << "bzg-certify: " << o.mesh
+              << ": --patches needs the exact format .bzg (a .msh does not say which facets lie on "
+                 "which patch)\n";
+    return bzg::to_int(bzg::ExitCode::Usage);
+  }
+  auto stage_start = start;
+  const auto lap = [&stage_start] {
+    const auto now = std::chrono::steady_clock::now();
+    const double t = std::chrono::duration<double>(now - stage_start).count();
+    stage_start = now;
+    return t;
+  };
   try {
     bzg::PatchFile patch_file;
     if (!o.patches.empty()) patch_file = bzg::read_patch_file(o.patches);
@@ -67,21 +86,30 @@ int run(const Options& o) {
       }
       // Face, edge and straight elements: their union is that of their linear versions.
       pairwise.assign(nets.size(), true);
+      report.stages.read = lap();
       report.regularity = bzg::certify::certify_nets(nets, tags, options);
+      report.stages.regularity = lap();
       if (!o.patches.empty()) {
-        const auto c = bzg::certify::check_conformance(exact, nets, bzg::certify::patch_triangles(patch_file));
+        const auto c =
+            bzg::certify::check_conformance(exact, nets, bzg::certify::patch_triangles(patch_file));
         report.checks.conformance = c.verdict;
         report.conformance_problems = c.problems;
       }
     } else {
       const bzg::MshFile mesh = bzg::read_msh(o.mesh);
+      report.stages.read = lap();
       report.regularity = bzg::certify::certify_mesh_regularity(mesh, options);
+      report.stages.regularity = lap();
       nets = bzg::certify::exact_nets(mesh, tags);
       for (const auto& e : nets) pairwise.push_back(bzg::certify::is_straight(e));
     }
+    const double conversion = lap();  // the exact nets for the mesh checks
     bzg::certify::set_mesh_checks(
         report, bzg::certify::check_mesh(nets, tags, pairwise,
-                                         report.regularity.regular == report.regularity.elements));
+                                         report.regularity.regular == report.regularity.elements,
+                                         o.threads));
+    report.stages.facets = conversion + report.mesh.facet_seconds;
+    report.stages.boundary = report.mesh.boundary_seconds;
   } catch (const bzg::InputError& e) {
     std::cerr << "bzg-certify: " << e.what() << '\n';
     return bzg::to_int(bzg::ExitCode::Usage);
@@ -108,15 +136,21 @@ int main(int argc, char** argv) {
   CLI::App app{"bzg-certify: exact certificate of a curved tetrahedral mesh (Gmsh .msh)"};
   app.set_version_flag("--version", std::string("bzg-certify ") + BZG_VERSION);
   Options o;
-  app.add_option("MESH", o.mesh, "mesh file: Gmsh .msh (2.2 or 4.1, ASCII or binary) or the exact format .bzg")
+  app.add_option("MESH", o.mesh,
+                 "mesh file: Gmsh .msh (2.2 or 4.1, ASCII or binary) or the exact format .bzg")
       ->required();
   app.add_option("--patches", o.patches, "input patches (.bv/.bpt) for the conformance check");
   app.add_option("--report", o.report, "write the JSON report to this file");
   app.add_option("--max-depth", o.max_depth, "bisection levels per element before Inconclusive")
-      ->check(CLI::Range(0, 64))
+      ->check(CLI::Range(0, 256))
       ->capture_default_str();
-  app.add_option("--threads", o.threads, "worker threads")->check(CLI::Range(1u, 256u))->capture_default_str();
+  app.add_option("--threads", o.threads, "worker threads")
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
   app.add_flag("--quiet", o.quiet, "no progress messages on stderr");
+  app.add_flag("--tetrahedra-only", o.tetrahedra_only,
+               "certify the tetrahedra of a mesh that also has hexahedra, prisms or pyramids (the "
+               "verdict says so)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -156,10 +156,39 @@ bzg_certify_test(exact_overlap 1 "elements 1 and 7: interiors intersect" ${fx}/m
 bzg_certify_test(exact_duplicate 1 "facet shared by 3 elements" ${fx}/meshes/cube_duplicate.bzg)
 bzg_certify_test(exact_missing 2 "no_such.bzg: cannot open" ${fx}/meshes/no_such.bzg)
 bzg_certify_test(exact_malformed 2 "letters.bzg:3: expected 'degree'" ${fx}/meshes/malformed/letters.bzg)
-bzg_certify_test(torus_optimized_injective 0 "certified, assuming the curved boundary is embedded" ${gm}/torus_order3_optimized.msh)
+# The curved boundary's embedding is checked, not assumed (issue 14).
+bzg_certify_test(torus_optimized_injective 0 "injectivity    certified" ${gm}/torus_order3_optimized.msh)
+
+# Several boundary components (issue 14): a shell is certified (one outer surface, one
+# cavity); two overlapping copies of a sphere are not, with the crossing facets named (flat
+# facets: proven crossing, exit 1; curved: the pairs left undecided, exit 3).
+bzg_certify_test(shell 0 "injectivity    certified" ${gm}/shell_order2.msh)
+bzg_certify_test(overlap_flat 1 "injectivity    not certified: boundary facets cross (element" ${gm}/sphere_overlap_order1.msh)
+bzg_certify_test(overlap_curved 3 "the boundary's embedding is undecided for" ${gm}/sphere_overlap_order2.msh)
+bzg_certify_test(overlap_curved_not_checked 3 "overlaps       not-checked" ${gm}/sphere_overlap_order2.msh)
+bzg_certify_test(pinched_vertex 1 "the boundary is pinched at the vertex (0.000000, 0.000000, 0.000000)" ${fx}/meshes/touching_vertex.bzg)
+
+# Inverted (det J < 0 everywhere: a node-order convention) vs tangled (both signs).
+bzg_certify_test(inverted 1 "note: 1 inverted elements (det J < 0 everywhere) usually mean a node-order" ${fx}/meshes/inverted_tet.msh)
+bzg_certify_test(inverted_element 1 "element 1: irregular (inverted)" ${fx}/meshes/inverted_tet.msh)
+bzg_certify_test(torus_tangled 1 "irregular      31 (31 tangled" ${gm}/torus_order3.msh)
+
+# Bad input (issue 14): one line, exit 2, never a crash or a verdict.
+set(bad ${fx}/meshes/malformed)
+bzg_certify_test(nan 2 "nan.msh: node 2 has a non-finite coordinate (nan)" ${bad}/nan.msh)
+bzg_certify_test(inf 2 "inf.msh: node 2 has a non-finite coordinate (inf)" ${bad}/inf.msh)
+bzg_certify_test(node_tag_zero 2 "tag0.msh: node tag 1 occurs twice (a node tag 0 in the file?" ${bad}/tag0.msh)
+bzg_certify_test(truncated 2 "truncated.msh: truncated file" ${bad}/truncated.msh)
+bzg_certify_test(empty 2 "empty.msh: empty file" ${bad}/empty.msh)
+bzg_certify_test(directory 2 "malformed: is a directory" ${bad})
+bzg_certify_test(degree9 2 "degree9.bzg: element 1 has degree 9" ${bad}/degree9.bzg --threads 4)
+bzg_certify_test(hexahedron 2 "3-D elements other than tetrahedra (1 Hexahedron 8) cannot be certified" ${bad}/tet_and_inverted_hex.msh)
+bzg_certify_test(tetrahedra_only 0 "not checked: 1 Hexahedron 8): every tetrahedron is regular" ${bad}/tet_and_inverted_hex.msh --tetrahedra-only)
+bzg_certify_test(patches_with_msh 2 "--patches needs the exact format .bzg" ${gm}/torus_order3_optimized.msh --patches ${fx}/octahedron_quadratic.bv)
 
 # A layer of face elements: every element regular, but an open boundary: exit 1.
 add_test(NAME cli:certify_layer_open
          COMMAND ${expect} 1 "injectivity    not certified: the boundary is not a closed surface"
                  $<TARGET_FILE:bzg-certify> --quiet ${out_prefix}_octahedron.msh)
 set_tests_properties(cli:certify_layer_open PROPERTIES DEPENDS cli:layer_octahedron)
+include(${CMAKE_CURRENT_SOURCE_DIR}/independence.cmake)

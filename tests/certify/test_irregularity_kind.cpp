@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Irregular elements are told apart (issue 14): inverted (det J < 0 everywhere) or tangled
+// (det J takes both signs). Checked against det J evaluated exactly at sample points and at
+// the corners (certify/bernstein/evaluate.h), independently of the Bernstein coefficients.
+#include <doctest/doctest.h>
+#include <rapidcheck.h>
+
+#include <map>
+
+#include "certify/bernstein/evaluate.h"
+#include "certify/checks/lagrange.h"
+#include "certify/checks/regularity.h"
+#include "generators/certify_generators.h"
+
+using namespace bzg::certify;
+using bzg::RawPoint;
+
+TEST_CASE("an affine element with two corners swapped is inverted, exactly") {
+  const ElementNet e = gen::affine_element(
+      3, {RawPoint{0, 0, 0}, RawPoint{0, 1, 0}, RawPoint{1, 0, 0}, RawPoint{0, 0, 1}});
+  const RegularityResult r = certify_regularity(e);
+  CHECK(r.verdict == Verdict::Irregular);
+  CHECK(r.kind == Irregularity::Inverted);
+}
+
+TEST_CASE("inverted and tangled verdicts agree with det J sampled exactly") {
+  std::map<std::string, int> branch;
+  CHECK(rc::check("inverted: det J < 0 at every sample; tangled: a corner with det J > 0", [&] {
+    ElementNet e = *gen::perturbed_element(1, 4);
+    if (*rc::gen::arbitrary<bool>())  // mirror: mostly inverted, sometimes tangled
+      for (RawPoint& p : e.points) p[0] = -p[0];
+    const RegularityResult r = certify_regularity(e);
+    ++branch[r.verdict == Verdict::Irregular ? to_string(r.kind) : to_string(r.verdict)];
+    if (r.verdict != Verdict::Irregular) return;
+    const int n = e.degree;
+    if (r.kind == Irregularity::Inverted) {
+      for (int s = 0; s < 20; ++s) {
+        const int a = *rc::gen::inRange(0, 9), b = *rc::gen::inRange(0, 9 - a),
+                  c = *rc::gen::inRange(0, 9 - a - b);
+        const Barycentric x{gen::rational(a, 8), gen::rational(b, 8), gen::rational(c, 8),
+                            gen::rational(8 - a - b - c, 8)};
+        RC_ASSERT(jacobian_determinant_at(e.points, n, x) < 0);
+      }
+    }
+    if (r.kind == Irregularity::Tangled) {
+      bool positive_corner = false;
+      for (int k = 0; k < 4; ++k) {
+        Barycentric x{0, 0, 0, 0};
+        x[static_cast<std::size_t>(k)] = 1;
+        positive_corner = positive_corner || jacobian_determinant_at(e.points, n, x) > 0;
+      }
+      RC_ASSERT(positive_corner);
+      RC_ASSERT(r.witness->det_j <= 0);
+    }
+  }));
+  for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
+  CHECK(branch["inverted"] > 0);
+  CHECK(branch["tangled"] > 0);
+}
+
+namespace {
+
+// H(u, v, w) = (x, v, w) with x = e u + (u - 1/3)^3 / 3 + u (v - 1/5)^2 + u (w - 1/7)^2, so
+// det J = x_u = e + (u - 1/3)^2 + (v - 1/5)^2 + (w - 1/7)^2 (by hand): smallest, e, at the
+// interior point (1/3, 1/5, 1/7), which no bisection vertex reaches; about 1 at the corners.
+ElementNet dipping_element(const mpq_class& e, const mpq_class& c1 = gen::rational(1, 3),
+                           const mpq_class& c2 = gen::rational(1, 5),
+                           const mpq_class& c3 = gen::rational(1, 7)) {
+  std::vector<double> coords;
+  std::vector<RawPoint> nodes;
+  for_each_index4(3, [&](const Index4& a) {
+    const mpq_class u = gen::rational(a[0], 3), v = gen::rational(a[1], 3),
+                    w = gen::rational(a[2], 3);
+    for (std::size_t k = 0; k < 3; ++k) coords.push_back(a[k] / 3.0);
+    const mpq_class x = e * u + (u - c1) * (u - c1) * (u - c1) / 3 + u * (v - c2) * (v - c2) +
+                        u * (w - c3) * (w - c3);
+    nodes.push_back(RawPoint{x, v, w});
+  });
+  return LagrangeToBernstein(3, coords).convert(nodes);
+}
+
+}  // namespace
+
+TEST_CASE("best-first subdivision decides an element whose det J dips to 1e-8 inside") {
+  const mpq_class e = gen::rational(1, 100000000);
+  const RegularityResult valid = certify_regularity(dipping_element(e));
+  CHECK(valid.verdict == Verdict::Regular);
+  CHECK(valid.depth > 24);  // deeper than the old uniform limit: it needed the budget there
+  MESSAGE("regular after " << valid.subdomains << " pieces, depth " << valid.depth);
+  const RegularityResult invalid = certify_regularity(dipping_element(-e));
+  REQUIRE(invalid.verdict == Verdict::Irregular);
+  CHECK(invalid.witness->det_j <= 0);
+  CHECK(invalid.kind == Irregularity::Tangled);
+  MESSAGE("irregular after " << invalid.subdomains << " pieces");
+  RegularityOptions tiny;
+  tiny.max_subdomains = 10;
+  const RegularityResult cut = certify_regularity(dipping_element(e), tiny);
+  CHECK(cut.verdict == Verdict::Inconclusive);
+  CHECK(cut.min_lower_bound < 1e-8);                // a lower bound of the minimum
+  CHECK(cut.min_upper_bound >= 1e-8 * (1 - 1e-6));  // a value of det J
+  CHECK(cut.reason.find("min det J is between") != std::string::npos);
+}
+
+TEST_CASE(
+    "elements pushed to a tiny positive minimum are Regular, to a tiny negative one Irregular") {
+  std::map<std::string, int> branch;
+  CHECK(rc::check("det J = e + |x - c|^2 with c inside, |e| = 10^-k, k in 2..8", [&] {
+    const int k = *rc::gen::element(2, 3, 4, 5, 6, 7, 8);
+    mpz_class power;
+    mpz_ui_pow_ui(power.get_mpz_t(), 10, static_cast<unsigned long>(k));
+    const bool positive = *rc::gen::arbitrary<bool>();
+    const mpq_class e = mpq_class(positive ? 1 : -1) / mpq_class(power);
+    // c in the open tetrahedron: positive integer weights over 4 corners.
+    const int a = *rc::gen::inRange(1, 20), b = *rc::gen::inRange(1, 20),
+              c = *rc::gen::inRange(1, 20), d = *rc::gen::inRange(1, 20);
+    const int sum = a + b + c + d;
+    const RegularityResult r = certify_regularity(
+        dipping_element(e, gen::rational(a, sum), gen::rational(b, sum), gen::rational(c, sum)));
+    ++branch[std::string(positive ? "positive" : "negative") + (k >= 6 ? ", 1e-6 or less" : "")];
+    if (positive) {
+      RC_ASSERT(r.verdict == Verdict::Regular);
+    } else {
+      RC_ASSERT(r.verdict == Verdict::Irregular);
+      RC_ASSERT(r.witness->det_j <= 0);  // exact value at an exact point
+    }
+  }));
+  for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
+}
