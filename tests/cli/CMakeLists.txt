@@ -191,4 +191,10 @@ add_test(NAME cli:certify_layer_open
          COMMAND ${expect} 1 "injectivity    not certified: the boundary is not a closed surface"
                  $<TARGET_FILE:bzg-certify> --quiet ${out_prefix}_octahedron.msh)
 set_tests_properties(cli:certify_layer_open PROPERTIES DEPENDS cli:layer_octahedron)
+# The whole layer of two patches (face and edge elements): closed planar free boundary, so the
+# full certificate holds.
+add_test(NAME cli:certify_layer_two_quadratic
+         COMMAND ${expect} 0 "CERTIFIED: every element is regular, facets conform, no overlaps (exact)"
+                 $<TARGET_FILE:bzg-certify> --quiet ${out_prefix}_two_quadratic.msh)
+set_tests_properties(cli:certify_layer_two_quadratic PROPERTIES DEPENDS cli:layer_two_quadratic)
 include(${CMAKE_CURRENT_SOURCE_DIR}/independence.cmake)
