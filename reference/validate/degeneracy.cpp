@@ -33,7 +33,12 @@ EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const Bezi
                                      int eq, int max_depth) {
   const auto np = edge_control_points(normal_net(p), ep);
   auto nq = edge_control_points(normal_net(q), eq);
-  if (edge_control_points(p, ep) != edge_control_points(q, eq)) std::reverse(nq.begin(), nq.end());
+  const bool same_direction = edge_control_points(p, ep) == edge_control_points(q, eq);
+  if (!same_direction) std::reverse(nq.begin(), nq.end());
+  // Same way round: one patch is reversed relative to a consistent orientation, whose zero
+  // angle N_P = -lambda (-N_Q) is tested as opposite to -N_Q.
+  if (same_direction)
+    for (Vec3& v : nq) v = Vec3{} - v;
   struct Piece {
     std::vector<Vec3> a, b;
     Scalar t0, t1;
@@ -41,13 +46,14 @@ EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const Bezi
   };
   std::vector<Piece> stack{Piece{np, nq, 0, 1, 0}};
   EdgeDegeneracy result;
+  result.same_direction = same_direction;
   while (!stack.empty()) {
     Piece piece = std::move(stack.back());
     stack.pop_back();
     if (opposite(piece.a.front(), piece.b.front()))
-      return EdgeDegeneracy{Validity::Invalid, piece.t0};
+      return EdgeDegeneracy{Validity::Invalid, piece.t0, same_direction};
     if (opposite(piece.a.back(), piece.b.back()))
-      return EdgeDegeneracy{Validity::Invalid, piece.t1};
+      return EdgeDegeneracy{Validity::Invalid, piece.t1, same_direction};
     std::vector<Vec3> both = piece.a;
     both.insert(both.end(), piece.b.begin(), piece.b.end());
     if (find_half_space_normal(both)) continue;
@@ -64,14 +70,11 @@ EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const Bezi
   return result;
 }
 
-bool opposite_normals_at_corner(const BezierTriangle& p, int cp, const BezierTriangle& q, int cq) {
+Vec3 corner_normal(const BezierTriangle& t, int c) {
   // N at corner c is n^2 (p_10 - p_00) x (p_01 - p_00) of the net rotated to start there
   // (rotation keeps the orientation): the corner coefficient of normal_net, without the rest.
-  const auto corner_normal = [](const BezierTriangle& t, int c) {
-    const BezierTriangle r = rotated(t, c);
-    return cross(r.at(1, 0) - r.at(0, 0), r.at(0, 1) - r.at(0, 0));
-  };
-  return opposite(corner_normal(p, cp), corner_normal(q, cq));
+  const BezierTriangle r = rotated(t, c);
+  return cross(r.at(1, 0) - r.at(0, 0), r.at(0, 1) - r.at(0, 0));
 }
 
 namespace {
@@ -92,6 +95,27 @@ std::optional<std::pair<int, int>> common_tangent_at_corner(const BezierTriangle
     for (const auto& [eq, tq] : corner_tangents(q, cq))
       if (tp != Vec3{} && cross(tp, tq) == Vec3{} && dot(tp, tq) > 0) return std::pair{ep, eq};
   return std::nullopt;
+}
+
+namespace {
+
+// x (in the plane of a and b) lies in the closed cone {alpha a + beta b : alpha, beta >= 0},
+// a x b != 0: with x = alpha a + beta b, a x x = beta (a x b) and x x b = alpha (a x b).
+bool in_sector(const Vec3& x, const Vec3& a, const Vec3& b) {
+  const Vec3 n = cross(a, b);
+  return dot(cross(a, x), n) >= 0 && dot(cross(x, b), n) >= 0;
+}
+
+}  // namespace
+
+bool zero_angle_at_corner(const BezierTriangle& p, int cp, const BezierTriangle& q, int cq) {
+  if (!(cross(corner_normal(p, cp), corner_normal(q, cq)) == Vec3{})) return false;
+  // Two convex plane cones, each less than pi, share a direction iff a bounding ray of one
+  // lies in the other: their intersection is a cone bounded by rays of the two.
+  const auto tp = corner_tangents(p, cp), tq = corner_tangents(q, cq);
+  const Vec3 &a0 = tp[0].second, &a1 = tp[1].second, &b0 = tq[0].second, &b1 = tq[1].second;
+  return in_sector(b0, a0, a1) || in_sector(b1, a0, a1) || in_sector(a0, b0, b1) ||
+         in_sector(a1, b0, b1);
 }
 
 }  // namespace bzg

@@ -184,13 +184,15 @@ void check_degeneracy(const BezierTriangle& p, const BezierTriangle& q, std::siz
     const EdgeDegeneracy d = check_edge_degeneracy(p, ep, q, eq, depth);
     if (d.verdict == Validity::Valid) continue;
     InputProblem prob{InputCheck::Degeneracy, d.verdict, {i, j}, "", {}};
+    const std::string way = d.same_direction ? " (both run the edge the same way)" : "";
     if (d.at) {
       prob.location =
-          "normals opposite (zero angle) on their shared edge at t = " + d.at->get_str() +
-          " along patch " + std::to_string(i) + "'s edge " + std::to_string(ep);
+          std::string(d.same_direction ? "normals the same direction" : "normals opposite") +
+          " (zero angle) on their shared edge at t = " + d.at->get_str() + " along patch " +
+          std::to_string(i) + "'s edge " + std::to_string(ep) + way;
     } else {
-      prob.location = "normals not proven non-opposite along their shared edge at depth " +
-                      std::to_string(depth);
+      prob.location = "a zero angle along their shared edge not excluded at depth " +
+                      std::to_string(depth) + way;
     }
     out.push_back(prob);
   }
@@ -198,14 +200,16 @@ void check_degeneracy(const BezierTriangle& p, const BezierTriangle& q, std::siz
     bool on_shared_edge = false;  // already covered by the edge check
     for (const auto& [ep, eq] : s.edges)
       on_shared_edge = on_shared_edge || cp == ep || cp == (ep + 1) % 3;
-    if (!on_shared_edge && opposite_normals_at_corner(p, cp, q, cq)) {
-      const Vec3& corner = p.corners()[static_cast<std::size_t>(cp)];
+    if (!on_shared_edge && zero_angle_at_corner(p, cp, q, cq)) {
+      // A copy: corners() returns its array by value.
+      const Vec3 corner = p.corners()[static_cast<std::size_t>(cp)];
       const ParamTriangle unit = unit_param_triangle();
       out.push_back(InputProblem{
           InputCheck::Degeneracy,
           Validity::Invalid,
           {i, j},
-          "normals opposite (zero angle) at their shared corner " + point_text(corner),
+          "zero angle at their shared corner " + point_text(corner) +
+              ": one tangent plane, and the patches leave the corner in a common direction",
           ProblemWitness{corner,
                          true,
                          {unit[static_cast<std::size_t>(cp)], unit[static_cast<std::size_t>(cq)]},

@@ -55,6 +55,12 @@ bzg_cli_test(validate_inconclusive 3 "touching_irrational.bv: inconclusive: 2 pa
 # Two different edges between the same corners (a lens) are legal input for validate.
 bzg_cli_test(validate_lens 0 "mismatched_edge.bv: valid: 2 patches, 0 problems" validate --quiet ${fx}/invalid/mismatched_edge.bv)
 bzg_cli_test(validate_zero_angle 1 "degenerate (invalid)" validate ${fx}/invalid/zero_angle.bv)
+# Orientation is free (issue 13): the same geometry, either orientation, the same verdict.
+bzg_cli_test(validate_corner_only 0 "corner_only.bv: valid: 2 patches, 0 problems" validate --quiet ${fx}/corner_only.bv)
+bzg_cli_test(validate_flat_square 0 "flat_square.bv: valid: 2 patches, 0 problems" validate --quiet ${fx}/flat_square.bv)
+bzg_cli_test(validate_flat_square_same_way 0 "flat_square_same_way.bv: valid: 2 patches, 0 problems" validate --quiet ${fx}/flat_square_same_way.bv)
+bzg_cli_test(validate_zero_angle_same_way 1 "normals the same direction (zero angle) on their shared edge at t = 0 along patch 0's edge 1 (both run the edge the same way)" validate ${fx}/invalid/zero_angle_same_way.bv)
+bzg_cli_test(validate_corner_zero_angle 1 "zero angle at their shared corner (0, 0, 0)" validate ${fx}/invalid/corner_zero_angle.bv)
 bzg_cli_test(validate_json 1 "\"check\": \"irregular\"" validate --json ${fx}/invalid/collapsed_edge.bv)
 bzg_cli_test(validate_json_witness 1 "\"exact\": true" validate --json ${fx}/invalid/touching_point.bv)
 bzg_cli_test(validate_unreadable 2 "nan.bv:3:" validate ${fx}/malformed/nan.bv)

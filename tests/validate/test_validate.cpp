@@ -82,6 +82,77 @@ TEST_CASE("a zero-angle crease is degenerate") {
   CHECK(has_problem(v, InputCheck::Degeneracy, Validity::Invalid, {0, 1}));
 }
 
+std::vector<BezierTriangle> with_reversed(std::vector<BezierTriangle> nets, std::size_t k) {
+  nets[k] = reverse(nets[k]);
+  return nets;
+}
+
+TEST_CASE("two flat triangles sharing only a corner, in opposite quadrants: valid either way") {
+  // Was a crash (a reference into the temporary corners()). The sectors at the origin, the
+  // first and the third quadrant, share no direction: a positive angle, whatever the normals.
+  const std::vector<BezierTriangle> nets = nets_of("corner_only.bv");  // normals +z and -z
+  for (const auto& n : {nets, with_reversed(nets, 0), with_reversed(nets, 1)}) {
+    const Validation v = validate(n);
+    CHECK(v.verdict == Validity::Valid);
+    CHECK(v.problems.empty());
+  }
+}
+
+TEST_CASE("a flat square in two triangles validates in every orientation") {
+  // flat_square_same_way.bv is flat_square.bv with the second triangle reversed.
+  const std::vector<BezierTriangle> a = nets_of("flat_square.bv");
+  const std::vector<BezierTriangle> b = nets_of("flat_square_same_way.bv");
+  CHECK(b[1] == reverse(a[1]));
+  for (const auto& n : {a, b, with_reversed(a, 0), with_reversed(b, 0)}) {
+    const Validation v = validate(n);
+    CHECK(v.verdict == Validity::Valid);
+    CHECK(v.problems.empty());
+  }
+}
+
+TEST_CASE("a zero-angle fold is degenerate whichever way each patch runs the shared edge") {
+  const std::vector<BezierTriangle> a = nets_of("invalid/zero_angle.bv");
+  const std::vector<BezierTriangle> b = nets_of("invalid/zero_angle_same_way.bv");
+  CHECK(b[1] == reverse(a[1]));
+  for (const auto& n : {a, b, with_reversed(a, 0), with_reversed(b, 0)}) {
+    const Validation v = validate(n);
+    CHECK(v.verdict == Validity::Invalid);
+    CHECK(has_problem(v, InputCheck::Degeneracy, Validity::Invalid, {0, 1}));
+  }
+}
+
+TEST_CASE("a zero angle at a corner shared without an edge, in every orientation") {
+  // A bowl leaving the origin inside the flat triangle's sector, tangent to it there.
+  const std::vector<BezierTriangle> nets = nets_of("invalid/corner_zero_angle.bv");
+  for (const auto& n : {nets, with_reversed(nets, 0), with_reversed(nets, 1)}) {
+    const Validation v = validate(n);
+    CHECK(v.verdict == Validity::Invalid);
+    CHECK(has_problem(v, InputCheck::Degeneracy, Validity::Invalid, {0, 1}));
+  }
+}
+
+TEST_CASE("zero angles at a shared corner: one tangent plane and a common direction") {
+  const BezierTriangle p(1, {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)});  // sector 0..90 deg
+  const auto flat = [](const Vec3& a, const Vec3& b) {
+    return BezierTriangle(1, {Vec3(0, 0, 0), a, b});
+  };
+  // Overlapping sectors (45..135 deg), either orientation.
+  CHECK(zero_angle_at_corner(p, 0, flat(Vec3(1, 1, 0), Vec3(-1, 1, 0)), 0));
+  CHECK(zero_angle_at_corner(p, 0, flat(Vec3(-1, 1, 0), Vec3(1, 1, 0)), 0));
+  // One inside the other; sharing only a bounding ray (the +x axis).
+  CHECK(zero_angle_at_corner(p, 0, flat(Vec3(1, 1, 0), Vec3(1, 2, 0)), 0));
+  CHECK(zero_angle_at_corner(p, 0, flat(Vec3(1, 0, 0), Vec3(1, -1, 0)), 0));
+  // Disjoint sectors in the same plane (135..225 deg; the third quadrant): no zero angle.
+  CHECK_FALSE(zero_angle_at_corner(p, 0, flat(Vec3(-1, 1, 0), Vec3(-1, -1, 0)), 0));
+  CHECK_FALSE(zero_angle_at_corner(p, 0, flat(Vec3(0, -1, 0), Vec3(-1, 0, 0)), 0));
+  // Another tangent plane: no zero angle, even with a common edge direction.
+  CHECK_FALSE(zero_angle_at_corner(p, 0, flat(Vec3(1, 0, 0), Vec3(0, 0, 1)), 0));
+  // Corners other than 0: p's corner 1 at (1, 0, 0), its sector between -x and (-1, 1).
+  const BezierTriangle q(1, {Vec3(1, 0, 0), Vec3(0, rational(1, 2), 0), Vec3(2, 1, 0)});
+  CHECK(zero_angle_at_corner(p, 1, q, 0));  // (-1, 1/2) lies between -x and (-1, 1)
+  CHECK(zero_angle_at_corner(q, 0, p, 1));
+}
+
 TEST_CASE("two flat patches crossing: invalid, with an exact common point") {
   const Validation v = validate("invalid/crossing.bv");
   CHECK(v.verdict == Validity::Invalid);
@@ -300,21 +371,13 @@ TEST_CASE("every intersection witness is a common point of the two patches") {
   }));
 }
 
-TEST_CASE("opposite corner normals: the corner shortcut agrees with the whole normal net") {
-  CHECK(rc::check("p against reverse(p) and against a random q, all nine corner pairs", [] {
+TEST_CASE("the corner normal is the whole normal net's corner coefficient, up to n^2") {
+  CHECK(rc::check("all three corners of a random triangle and of its reverse", [] {
     const BezierTriangle p = *gen::bezier_triangle(1, 4);
-    for (const BezierTriangle& q :
-         {reverse(p), elevate_to(*gen::bezier_triangle(1, 4), p.degree())}) {
-      int opposite_pairs = 0;
-      for (int cp = 0; cp < 3; ++cp)
-        for (int cq = 0; cq < 3; ++cq) {
-          const Vec3 a = normal_net(p).corners()[static_cast<std::size_t>(cp)];
-          const Vec3 b = normal_net(q).corners()[static_cast<std::size_t>(cq)];
-          const bool reference = cross(a, b) == Vec3{} && dot(a, b) < 0;
-          RC_ASSERT(opposite_normals_at_corner(p, cp, q, cq) == reference);
-          opposite_pairs += reference ? 1 : 0;
-        }
-      RC_TAG(opposite_pairs > 0 ? "some opposite" : "none opposite");
-    }
+    for (const BezierTriangle& t : {p, reverse(p)})
+      for (int c = 0; c < 3; ++c) {
+        const Vec3 net = normal_net(t).corners()[static_cast<std::size_t>(c)];
+        RC_ASSERT(corner_normal(t, c) * Scalar(t.degree() * t.degree()) == net);
+      }
   }));
 }
