@@ -100,6 +100,7 @@ add_library(bzg_reference STATIC
   reference/validate/crossing_witness.cpp
   reference/validate/edge_crossing.cpp
   reference/validate/pair_check.cpp
+  reference/validate/self_check.cpp
   reference/validate/degeneracy.cpp
   reference/validate/validate.cpp)
 bzg_project_target(bzg_reference)

@@ -47,7 +47,7 @@ target_link_libraries(test_elements PRIVATE bzg_certify)
 
 # The input conditions of Sec. 3.2 (bzg validate).
 bzg_test_suite(test_validate validate/test_validate.cpp validate/test_common_point.cpp
-  validate/test_edge_crossing.cpp)
+  validate/test_edge_crossing.cpp validate/test_self_check.cpp)
 
 # The certifier's own suite links only the certifier (and bzg_io), like its users.
 add_executable(test_certify

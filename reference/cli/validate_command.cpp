@@ -66,6 +66,7 @@ ExitCode run_validate(const ValidateOptions& options, std::ostream& out, std::os
                                   {"verdict", to_string(v.verdict)},
                                   {"pairs_checked", v.pairs_checked},
                                   {"pairs_skipped", v.pairs_skipped},
+                                  {"patches_self_checked", v.patches_self_checked},
                                   {"problems", problems}}
                .dump(2)
         << '\n';
@@ -86,7 +87,8 @@ void write_validation_text(const PatchFile& file, const InputPatches& in, const 
       << v.problems.size() << " problems";
   if (undecided > 0 && undecided < v.problems.size())
     out << " (" << v.problems.size() - undecided << " proven, " << undecided << " inconclusive)";
-  out << ", " << v.pairs_checked << " pairs checked for intersections";
+  out << ", " << v.pairs_checked << " pairs checked for intersections, " << v.patches_self_checked
+      << " patches against themselves";
   if (v.pairs_skipped > 0)
     out << ", " << v.pairs_skipped << " pairs with an irregular patch not checked";
   out << '\n';

@@ -7,6 +7,7 @@
 #include "reference/validate/degeneracy.h"
 #include "reference/validate/pair_check.h"
 #include "reference/validate/parallel.h"
+#include "reference/validate/self_check.h"
 
 namespace bzg {
 
@@ -177,6 +178,44 @@ InputProblem intersection_problem(const PairCheck& c, const BezierTriangle& p,
   return prob;
 }
 
+// The problem report of a patch that is not proven injective: check_self's witness, both
+// parameter points and triangles in the patch's own domain.
+InputProblem self_intersection_problem(const PairCheck& c, const BezierTriangle& p, std::size_t i,
+                                       int depth) {
+  InputProblem prob{InputCheck::Intersection, c.verdict, {i}, "", {}};
+  ProblemWitness& w = prob.witness;
+  w.point = c.intersection;
+  w.exact = c.intersection && !c.bracketed;
+  if (c.crossing_params) w.parameters = {c.crossing_params->first, c.crossing_params->second};
+  if (c.verdict == Validity::Inconclusive) w.pieces = {c.unseparated->first, c.unseparated->second};
+  if (c.intersection && c.crossing_params) {
+    prob.location = "the patch passes through itself " +
+                    (c.bracketed ? "near " + point_text(*c.intersection) +
+                                       ": a common point is proven (Krawczyk test, exact) within "
+                                       "2^-24 of " +
+                                       approx_param_text(c.crossing_params->first) + " and " +
+                                       approx_param_text(c.crossing_params->second)
+                                 : "at " + point_text(*c.intersection) + " (exactly " +
+                                       exact_text(*c.intersection) + ", at " +
+                                       param_text(c.crossing_params->first) + " and " +
+                                       param_text(c.crossing_params->second) + ")");
+  } else if (c.intersection) {
+    prob.location = "the patch passes through itself at " + exact_text(*c.intersection) +
+                    ", in its parts over " + triangle_text(c.unseparated->first) + " and " +
+                    triangle_text(c.unseparated->second);
+  } else if (c.unseparated->first == c.unseparated->second) {
+    prob.location = "its part over " + triangle_text(c.unseparated->first) +
+                    " was not proven injective at depth " + std::to_string(depth);
+  } else {
+    const ParamPoint centre =
+        map_to(c.unseparated->first, ParamPoint{rational(1, 3), rational(1, 3)});
+    prob.location = "its parts over " + triangle_text(c.unseparated->first) + " and " +
+                    triangle_text(c.unseparated->second) + " could not be separated at depth " +
+                    std::to_string(depth) + ", near " + point_text(evaluate(p, centre));
+  }
+  return prob;
+}
+
 void check_degeneracy(const BezierTriangle& p, const BezierTriangle& q, std::size_t i,
                       std::size_t j, const SharedBoundary& s, int depth,
                       std::vector<InputProblem>& out) {
@@ -241,6 +280,19 @@ Validation validate_patches(const std::vector<BezierTriangle>& patches, const Pa
   });
   for (const auto& prob : regularity)
     if (prob) out.problems.push_back(*prob);
+  // Each regular patch against itself (self_check.h); an irregular one is already an error.
+  std::vector<std::optional<InputProblem>> self(patches.size());
+  parallel_for(patches.size(), options.threads, nullptr, [&](std::size_t i) {
+    if (regularity[i]) return;
+    const PairCheck c = check_self(patches[i], PairCheckOptions{options.max_depth, 20000});
+    if (c.verdict != Validity::Valid)
+      self[i] = self_intersection_problem(c, patches[i], i, options.max_depth);
+  });
+  for (const auto& prob : self)
+    if (prob) out.problems.push_back(*prob);
+  out.patches_self_checked = patches.size() - static_cast<std::size_t>(std::count_if(
+                                                  regularity.begin(), regularity.end(),
+                                                  [](const auto& r) { return r.has_value(); }));
   std::vector<Box> boxes;
   for (const BezierTriangle& t : patches) boxes.push_back(box_of(t));
   std::vector<std::pair<std::size_t, std::size_t>> pairs;

@@ -22,14 +22,15 @@ struct ProblemWitness {
   std::optional<Vec3> point;           // where, in space
   bool exact = false;                  // point is exact; else a proven zero is within 2^-24
                                        // (in parameters) of the parameters below
-  std::vector<ParamPoint> parameters;  // one per patch of the problem, in its domain
+  std::vector<ParamPoint> parameters;  // one per patch of the problem, in its domain (a
+                                       // self-intersection: two, both in the patch's domain)
   std::vector<ParamTriangle> pieces;   // Inconclusive: the unresolved sub-patch domains
 };
 
 struct InputProblem {
   InputCheck check = InputCheck::Irregularity;
   Validity verdict = Validity::Invalid;  // Invalid or Inconclusive
-  std::vector<std::size_t> patches;      // one (irregularity) or two
+  std::vector<std::size_t> patches;      // one (irregularity, self-intersection) or two
   std::string location;                  // where, in parameters and space
   ProblemWitness witness;
 };
@@ -43,8 +44,9 @@ struct ValidationOptions {
 struct Validation {
   Validity verdict = Validity::Valid;
   std::vector<InputProblem> problems;
-  std::size_t pairs_checked = 0;  // candidate pairs (overlapping boxes)
-  std::size_t pairs_skipped = 0;  // pairs with an irregular patch: not checked further
+  std::size_t pairs_checked = 0;         // candidate pairs (overlapping boxes)
+  std::size_t pairs_skipped = 0;         // pairs with an irregular patch: not checked further
+  std::size_t patches_self_checked = 0;  // regular patches checked against themselves
 };
 
 // Precondition: all patches have the same degree; mesh is their patch mesh (lenses allowed).
