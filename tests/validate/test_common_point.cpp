@@ -38,26 +38,40 @@ TEST_CASE("simplest rationals near a double") {
 }
 
 TEST_CASE("two patches touching tangentially at one interior point: invalid, the exact point") {
-  CHECK(
-      rc::check("q on one side of p, meeting it only at p(s0, t0)", [](const gen::TouchingPair& t) {
-        const PairCheck c = check(t.p, t.q);
-        RC_ASSERT(c.verdict == Validity::Invalid);
-        RC_ASSERT(c.intersection.has_value() && !c.bracketed);
-        RC_ASSERT(*c.intersection == evaluate(t.p, t.contact));
-        RC_ASSERT(c.crossing_params->first == t.contact);
-        RC_ASSERT(c.crossing_params->second == t.contact);
-      }));
+  CHECK(rc::check("q on one side of p, meeting it only at p(x0) = q(y0), either orientation",
+                  [](const gen::TouchingPair& t) {
+                    RC_ASSERT(evaluate(t.p, t.contact) == evaluate(t.q, t.contact_q));
+                    RC_TAG(t.hard ? "hard parameters" : "general parameters");
+                    // Reversed, q(u, v) becomes q(v, u): the same contact, swapped coordinates.
+                    const ParamPoint swapped{t.contact_q.v, t.contact_q.u};
+                    for (const auto& [q, y0] :
+                         {std::pair{t.q, t.contact_q}, std::pair{reverse(t.q), swapped}}) {
+                      const PairCheck c = check(t.p, q);
+                      if (t.hard && c.verdict == Validity::Inconclusive) {
+                        RC_TAG("hard: not found (inconclusive)");
+                        continue;
+                      }
+                      RC_ASSERT(c.verdict == Validity::Invalid);
+                      RC_ASSERT(c.intersection.has_value() && !c.bracketed);
+                      RC_ASSERT(*c.intersection == evaluate(t.p, t.contact));
+                      RC_ASSERT(c.crossing_params->first == t.contact);
+                      RC_ASSERT(c.crossing_params->second == y0);
+                    }
+                  }));
 }
 
-TEST_CASE("two patches a small gap apart never get a contact witness") {
-  CHECK(rc::check("q lifted by 1/64 more than the touching lift", [](const gen::TouchingPair& t) {
-    BezierTriangle q = t.q;
-    // q - p at a corner points along the lift (rotated z), where the lift is positive.
-    const Vec3 up = t.q.points()[0] - t.p.points()[0];
-    for_each_triangle_index(q.degree(), [&](int i, int j) { q.at(i, j) += rational(1, 64) * up; });
-    const PairCheck c = check(t.p, q);
-    RC_ASSERT(!(c.verdict == Validity::Invalid && !c.bracketed));
-  }));
+TEST_CASE("two patches a small gap apart are never invalid") {
+  CHECK(rc::check("q moved away from p by 1/64 along the side it lies on, either orientation",
+                  [](const gen::TouchingPair& t) {
+                    BezierTriangle q = t.q;
+                    for_each_triangle_index(
+                        q.degree(), [&](int i, int j) { q.at(i, j) += rational(1, 64) * t.up; });
+                    for (const BezierTriangle& n : {q, reverse(q)}) {
+                      const PairCheck c = check(t.p, n);
+                      RC_ASSERT(c.verdict != Validity::Invalid);
+                      RC_TAG(to_string(c.verdict));
+                    }
+                  }));
 }
 
 TEST_CASE("a corner resting on another patch: invalid, the corner") {

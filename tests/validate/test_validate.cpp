@@ -14,6 +14,7 @@
 #include "reference/validate/crossing_witness.h"
 #include "reference/validate/degeneracy.h"
 #include "reference/validate/normal_net.h"
+#include "reference/validate/pair_check.h"
 #include "reference/validate/validate.h"
 
 using namespace bzg;
@@ -229,6 +230,8 @@ TEST_CASE("curved patches crossing transversally are invalid") {
       RC_LOG() << to_string(pr.verdict) << ": " << pr.location << "\n";
     RC_ASSERT(v.verdict == Validity::Invalid);
     RC_ASSERT(has_problem(v, InputCheck::Intersection, Validity::Invalid, {0, 1}));
+    // The same geometry with q reversed: the same verdict.
+    RC_ASSERT(validate({p, reverse(q)}, 4).verdict == Validity::Invalid);
     // The crossing proof on its own, for the whole patches: a zero of p - q in a box of
     // half-width 2^-24, so the two parameter points map to nearby points.
     const auto w = prove_crossing(p, unit_param_triangle(), q, unit_param_triangle());
@@ -262,6 +265,34 @@ TEST_CASE("the teapot: collapsed lid and bottom, handle and spout against the bo
   for (std::size_t t = 40; t < 48; ++t) collapsed.insert(t);
   for (std::size_t t = 56; t < 64; ++t) collapsed.insert(t);
   CHECK(irregular == collapsed);
+  // The pair counts, independently of the sweep: every pair whose control-point boxes meet
+  // (closed), by brute force; those with a collapsed patch are skipped, the rest checked.
+  // (The CLI tests pin today's 484 and 184, the program's own output, to catch changes.)
+  const std::vector<BezierTriangle> nets = nets_of("teapot.bpt");
+  REQUIRE(nets.size() == 64);  // 32 bicubic records, two triangles each
+  std::size_t meeting = 0, with_collapsed = 0;
+  for (std::size_t i = 0; i < nets.size(); ++i)
+    for (std::size_t j = i + 1; j < nets.size(); ++j) {
+      bool meet = true;
+      for (int axis = 0; axis < 3; ++axis) {
+        const auto coord = [axis](const Vec3& x) {
+          return axis == 0 ? x.x : axis == 1 ? x.y : x.z;
+        };
+        Scalar lo_i = coord(nets[i].points()[0]), hi_i = lo_i, lo_j = coord(nets[j].points()[0]),
+               hi_j = lo_j;
+        for (const Vec3& x : nets[i].points())
+          lo_i = std::min(lo_i, coord(x)), hi_i = std::max(hi_i, coord(x));
+        for (const Vec3& x : nets[j].points())
+          lo_j = std::min(lo_j, coord(x)), hi_j = std::max(hi_j, coord(x));
+        meet = meet && lo_i <= hi_j && lo_j <= hi_i;
+      }
+      if (!meet) continue;
+      ++meeting;
+      if (collapsed.count(i) || collapsed.count(j)) ++with_collapsed;
+    }
+  CHECK(v.pairs_checked + v.pairs_skipped == meeting);
+  CHECK(v.pairs_skipped == with_collapsed);
+  CHECK(v.patches_self_checked == 64 - collapsed.size());
   CHECK(touching_body == std::set<std::size_t>{0, 1});  // both handle and spout
   // Most contacts are proven: crossings of the surfaces, and of the seams on the symmetry plane
   // y = 0 (body patch 19 and handle patch 30 meet only there).
@@ -295,9 +326,31 @@ TEST_CASE("disjoint pairs validate; the same pair moved into each other does not
     const int n = std::max(p.degree(), q0.degree());
     const BezierTriangle pn = elevate_to(p, n);
     RC_ASSERT(validate({pn, moved(Vec3(100, 0, 0))}, 4).verdict == Validity::Valid);
+    RC_ASSERT(validate({pn, reverse(moved(Vec3(100, 0, 0)))}, 4).verdict == Validity::Valid);
     const ParamPoint third{rational(1, 3), rational(1, 3)};
     const BezierTriangle touching = moved(evaluate(p, third) - evaluate(q0, third));
     RC_ASSERT(validate({pn, touching}, 4).verdict == Validity::Invalid);
+    RC_ASSERT(validate({pn, reverse(touching)}, 4).verdict == Validity::Invalid);
+  }));
+}
+
+TEST_CASE("curved pairs a small gap apart, boxes overlapping: never invalid") {
+  // Far-apart pairs never reach the pair check (the box sweep drops them). Here q lies on one
+  // side of p, 2^-k (k up to 20) away at the closest (boxes overlap for all but the largest
+  // gaps), and the pair check runs directly.
+  CHECK(rc::check("a touching pair moved 2^-k apart, either orientation", [] {
+    const gen::TouchingPair t = *gen::touching_pair();
+    const int k = *rc::gen::elementOf(std::vector<int>{1, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20});
+    BezierTriangle q = t.q;
+    const Scalar gap = Scalar(mpz_class(1)) / Scalar(mpz_class(1) << k);
+    for_each_triangle_index(q.degree(), [&](int i, int j) { q.at(i, j) += gap * t.up; });
+    // The pair check itself, as validate_patches runs it for overlapping boxes.
+    const PairCheckOptions options{4, 20000};
+    const PairCheck c = check_pair(t.p, q, SharedBoundary{}, options);
+    RC_ASSERT(c.verdict != Validity::Invalid);
+    RC_ASSERT(check_pair(t.p, reverse(q), SharedBoundary{}, options).verdict == c.verdict);
+    RC_TAG(k <= 6 ? "gap 2^-1..2^-6" : k <= 12 ? "gap 2^-7..2^-12" : "gap 2^-13..2^-20");
+    RC_TAG(c.verdict == Validity::Valid ? "decided: valid" : "inconclusive");
   }));
 }
 
@@ -349,6 +402,7 @@ TEST_CASE("every intersection witness is a common point of the two patches") {
     for_each_triangle_index(n, [&](int i, int j) { q.at(i, j) += move; });
     const Validation v = validate({p, q}, 4);
     RC_ASSERT(v.verdict == Validity::Invalid);
+    RC_ASSERT(validate({p, reverse(q)}, 4).verdict == Validity::Invalid);  // either orientation
     for (const InputProblem& pr : v.problems) {
       if (pr.check != InputCheck::Intersection || pr.verdict != Validity::Invalid) continue;
       RC_TAG(pr.witness.exact ? "exact" : "proven within 2^-24");
