@@ -45,6 +45,12 @@ bzg_cli_test(layer_no_output 2 "--output" curved-layer ${fx}/octahedron_quadrati
 bzg_cli_test(validate_octahedron 0 "octahedron_quadratic.bv: valid: 8 patches, 0 problems" validate --quiet ${fx}/octahedron_quadratic.bv)
 bzg_cli_test(validate_teapot_body 0 "valid: 16 patches, 0 problems" validate --quiet ${fx}/teapot_body.bpt)
 bzg_cli_test(validate_teapot 1 "irregular (invalid): patch 40 (record 20 at line 342): N = 0 at (u, v) = (0, 0), the point (0, 0, 3.15)" validate ${fx}/teapot.bpt)
+# The teapot's counts: 64 = 32 bicubic records x 2 triangles, and 16 of the 44 problems are the
+# triangles of the lid top and the bottom (records 20-23, 28-31), each collapsed to a point:
+# derived from the file. The 28 intersections, the 42/2 split and the 484 pairs are
+# the program's own output, pinned to catch changes; test_validate.cpp checks independently
+# that the irregular set is exactly those 16, that intersections only join the body to the
+# handle and spout, the pair counts against a brute-force box test, and 48 = 64 - 16 self-checks.
 bzg_cli_test(validate_teapot_summary 1 "teapot.bpt: invalid: 64 patches, 44 problems (42 proven, 2 inconclusive)" validate --quiet ${fx}/teapot.bpt)
 bzg_cli_test(validate_teapot_handle 1 "intersection (invalid): patch 19 (record 9 at line 155) and patch 30 (record 15 at line 257): their edges 0 and 0 lie in one plane and cross near (-1.92646, 0, 0.612012)" validate ${fx}/teapot.bpt)
 bzg_cli_test(validate_collapsed 1 "collapsed_edge.bv: irregular (invalid): patch 0" validate ${fx}/invalid/collapsed_edge.bv)
