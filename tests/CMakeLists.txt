@@ -82,3 +82,8 @@ bzg_project_target(bzg_bench_certify)
 target_link_libraries(bzg_bench_certify PRIVATE bzg_certify bzg_test_gmsh nlohmann_json::nlohmann_json)
 
 add_subdirectory(cli)
+
+# Random patch files from the generators, for ./run sanitize (not a test by itself).
+add_executable(bzg_random_inputs support/random_inputs.cpp)
+bzg_project_target(bzg_random_inputs)
+target_link_libraries(bzg_random_inputs PRIVATE bzg_reference bzg_generators)
