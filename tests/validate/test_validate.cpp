@@ -83,10 +83,14 @@ TEST_CASE("a zero-angle crease is degenerate") {
   CHECK(has_problem(v, InputCheck::Degeneracy, Validity::Invalid, {0, 1}));
 }
 
+namespace {
+
 std::vector<BezierTriangle> with_reversed(std::vector<BezierTriangle> nets, std::size_t k) {
   nets[k] = reverse(nets[k]);
   return nets;
 }
+
+}  // namespace
 
 TEST_CASE("two flat triangles sharing only a corner, in opposite quadrants: valid either way") {
   // Was a crash (a reference into the temporary corners()). The sectors at the origin, the
@@ -311,6 +315,9 @@ TEST_CASE("regular patch sets from the generators validate") {
     for (const SubPatch& s : split_1to4(whole_patch(0, t))) pieces.push_back(s.net);
     const Validation v = validate(pieces, 5);
     RC_ASSERT(v.verdict == Validity::Valid);
+    // One piece reversed (the same surface, opposite orientation there): still valid.
+    const std::size_t k = *rc::gen::inRange<std::size_t>(0, 4);
+    RC_ASSERT(validate(with_reversed(pieces, k), 5).verdict == Validity::Valid);
   }));
 }
 
@@ -366,6 +373,10 @@ TEST_CASE("the report does not depend on the number of threads") {
     const Validation one = validate_patches(nets, mesh, ValidationOptions{3, 1, nullptr});
     const Validation four = validate_patches(nets, mesh, ValidationOptions{3, 4, nullptr});
     RC_ASSERT(one.verdict == Validity::Invalid);  // the touching pair at least
+    nets[1] = reverse(nets[1]);  // the touching pair with q reversed: the same verdict
+    RC_ASSERT(validate_patches(nets, build_patch_mesh(nets, LensPolicy::AllowLenses),
+                               ValidationOptions{3, 1, nullptr})
+                  .verdict == one.verdict);
     RC_ASSERT(one.verdict == four.verdict);
     RC_ASSERT(one.pairs_checked == four.pairs_checked);
     RC_ASSERT(one.problems.size() == four.problems.size());
