@@ -6,7 +6,7 @@
 # every run exits 0, 1, 2 or 3 (the documented codes) and no sanitizer reports anything.
 # The sanitizers exit 86 (ASan, LeakSanitizer) and 87 (UBSan), so their exits cannot pass for
 # "a check failed" (1). Random inputs are validated at --max-depth 2 and the teapots at 3:
-# shallower subdivision, the same code, a Debug build with sanitizers is ~10x slower.
+# shallower subdivision, the same code paths (the sanitized build runs several times slower).
 set -u
 bzg=$1
 random_inputs=$2
