@@ -69,10 +69,12 @@ int longest_edge(const ParamTriangle& t) {
 }  // namespace
 
 bool injectivity_certificate(const BezierTriangle& t) {
-  const auto blue = blue_vectors(t), red = red_vectors(t);
+  const std::vector<Vec3> blue = blue_vectors(t).points(), red = red_vectors(t).points();
   std::vector<Vec3> products;
-  for (const Vec3& g0 : blue.points())
-    for (const Vec3& g1 : red.points()) products.push_back(cross(g0, g1));
+  for (std::size_t a = 0; a < blue.size(); ++a)
+    for (std::size_t b = a; b < blue.size(); ++b)
+      products.push_back(a == b ? cross(blue[a], red[a])
+                                : cross(blue[a], red[b]) + cross(blue[b], red[a]));
   return find_half_space_normal(products).has_value();
 }
 

@@ -12,11 +12,13 @@
 
 namespace bzg {
 
-// Certificate that t is injective: every cross product of a blue and a red vector,
-// Gamma0_i x Gamma1_j, lies in one open half-space m.(.) > 0. By the blossom,
-// t(x) - t(y) = du U + dv V with (du, dv) = x - y, U in n hull(Gamma0), V in n hull(Gamma1)
-// (the telescoping of shared_edge_certificate); m.(U x V) > 0 (bilinear, positive on all
-// vertex pairs) makes U, V independent, so t(x) = t(y) forces du = dv = 0.
+// Certificate that t is injective. By the blossom, t(x) - t(y) = du G0 + dv G1 with
+// (du, dv) = x - y, G0 = n sum_a l_a Gamma0_a and G1 = n sum_a l_a Gamma1_a for one set of
+// convex weights l (the telescoping of shared_edge_certificate, with the same blossom
+// arguments in both). So t(x) = t(y), x != y, needs G0 x G1 = 0, where
+// G0 x G1 = n^2 sum_{a <= b} l_a l_b S_ab, S_aa = Gamma0_a x Gamma1_a,
+// S_ab = Gamma0_a x Gamma1_b + Gamma0_b x Gamma1_a. Some m with m.S_ab > 0 for all a <= b
+// makes m.(G0 x G1) >= sum_a l_a^2 m.S_aa > 0: injective.
 bool injectivity_certificate(const BezierTriangle& t);
 
 // Precondition: p is regular (check_patch_regularity Valid); near a zero of N no certificate

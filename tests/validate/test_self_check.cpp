@@ -90,6 +90,7 @@ TEST_CASE("random self-crossing patches: invalid, with a witness checked back") 
     const gen::SweptCubic s = *gen::swept_cubic(true, perturbed);
     RC_TAG(perturbed ? "perturbed" : "crossing at u = t1, 1 - t1");
     for (const BezierTriangle& n : {s.net, reverse(s.net)}) {
+      RC_ASSERT(!injectivity_certificate(n));  // sound: the patch is not injective
       const Validation v = validate_one(n, 5);
       RC_ASSERT(v.verdict == Validity::Invalid);
       const InputProblem* p = self_problem(v);
