@@ -2,10 +2,10 @@
 // "No Intersection" (Sec. 3.2) for one patch against itself. The paper's patches are
 // injective (Set A, Sec. 6.1: "regular and injective"; Lemma 12 needs a non-intersecting
 // surface), and regularity alone is only local injectivity: a regular patch can pass through
-// itself. Pieces of a recursive 1:4 subdivision are either certified injective, or split, and
-// every pair of their four children is checked as a pair of patches (pair_check.h) sharing the
-// sub-edge or corner they have in common; two points of the patch are either in one certified
-// piece or, at some level, in two siblings whose pair check covers them.
+// itself. A piece is either certified injective or bisected at its longest parameter edge,
+// and its two halves are checked as a pair of patches (pair_check.h) sharing that sub-edge;
+// two points of the patch are either in one certified piece or, at some level, in the two
+// halves of one bisection, whose pair check covers them.
 #pragma once
 
 #include "reference/validate/pair_check.h"
@@ -22,10 +22,11 @@ namespace bzg {
 bool injectivity_certificate(const BezierTriangle& t);
 
 // Precondition: p is regular (check_patch_regularity Valid); near a zero of N no certificate
-// holds. The result is check_pair's, for the first sibling pair that is not Valid, with every
-// parameter point and triangle in p's own domain (first and second: the two parts of p), or
-// Inconclusive with unseparated = (piece, piece) for a piece not certified injective at the
-// depth limit. max_depth counts levels from the whole patch, for the siblings' pair checks too.
+// holds. The result is check_pair's for the first pair of halves that is not Valid (an
+// Invalid one ends the search), with every parameter point and triangle in p's own domain
+// (first and second: the two halves), or Inconclusive with unseparated = (piece, piece) for a
+// piece not certified injective after 2 max_depth bisections (two bisections halve the
+// diameter, like one 1:4 level). The halves' pair checks get the depth that is left.
 PairCheck check_self(const BezierTriangle& p, const PairCheckOptions& options);
 
 }  // namespace bzg
