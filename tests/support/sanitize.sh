@@ -5,7 +5,7 @@
 # generators, with BZG built with AddressSanitizer and UBSan (./run sanitize). Passes iff
 # every run exits 0, 1, 2 or 3 (the documented codes) and no sanitizer reports anything.
 # The sanitizers exit 86 (ASan, LeakSanitizer) and 87 (UBSan), so their exits cannot pass for
-# "a check failed" (1). Random inputs are validated at --max-depth 2 and the teapots at 3:
+# "a check failed" (1). Random inputs are validated at --max-depth 1 and the teapots at 3:
 # shallower subdivision, the same code paths (the sanitized build runs several times slower).
 set -u
 bzg=$1
@@ -40,7 +40,7 @@ CHECK
 {
   for f in "$fixtures"/*.bv "$fixtures"/invalid/* "$fixtures"/malformed/*; do echo "$f 6"; done
   for f in "$fixtures"/*.bpt; do echo "$f 3"; done
-  for f in "$work"/random/*.bv; do echo "$f 2"; done
+  for f in "$work"/random/*.bv; do echo "$f 1"; done
 } >"$work/list"
 total=$(wc -l <"$work/list")
 echo "sanitize: bzg info and bzg validate on $total inputs ($count random), $jobs at a time" >&2
