@@ -67,10 +67,11 @@ bzg_cli_test(validate_flat_square 0 "flat_square.bv: valid: 2 patches, 0 problem
 bzg_cli_test(validate_flat_square_same_way 0 "flat_square_same_way.bv: valid: 2 patches, 0 problems" validate --quiet ${fx}/flat_square_same_way.bv)
 bzg_cli_test(validate_zero_angle_same_way 1 "normals the same direction (zero angle) on their shared edge at t = 0 along patch 0's edge 1 (both run the edge the same way)" validate ${fx}/invalid/zero_angle_same_way.bv)
 bzg_cli_test(validate_corner_zero_angle 1 "zero angle at their shared corner (0, 0, 0)" validate ${fx}/invalid/corner_zero_angle.bv)
-# A patch against itself (issue 13). The witness by hand: z(t) = 12 t (1 - t) on the loop, so
-# P(1/4, 0) = (x(1/4), 0, z(1/4)) = (9/2, 0, 9/4) = P(3/4, 0) (see test_self_check.cpp).
+# A patch against itself (issue 13). By hand: z(t) = 12 t (1 - t) on the loop and y = 3v, so
+# P(1/4, v) = (9/2, 3v, 9/4) = P(3/4, v) for v <= 1/4 (see test_self_check.cpp); the witness
+# found is the end v = 1/4 of that segment, where (3/4, 1/4) is on the patch's edge 1.
 bzg_cli_test(validate_self_crossing 1 "self_crossing.bv: intersection (invalid): patch 0 (record 0 at line 2, group 1 'a cubic loop" validate ${fx}/invalid/self_crossing.bv)
-bzg_cli_test(validate_self_crossing_witness 1 "the patch passes through itself at (4.5, 0, 2.25) (exactly (9/2, 0, 9/4), at (u, v) = (1/4, 0) and (u, v) = (3/4, 0))" validate ${fx}/invalid/self_crossing.bv)
+bzg_cli_test(validate_self_crossing_witness 1 "the patch passes through itself at (4.5, 0.75, 2.25) (exactly (9/2, 3/4, 9/4), at (u, v) = (3/4, 1/4) and (u, v) = (1/4, 1/4))" validate ${fx}/invalid/self_crossing.bv)
 bzg_cli_test(validate_self_touching 1 "self_touching.bv: invalid: 1 patches, 1 problems" validate --quiet ${fx}/invalid/self_touching.bv)
 bzg_cli_test(validate_json 1 "\"check\": \"irregular\"" validate --json ${fx}/invalid/collapsed_edge.bv)
 bzg_cli_test(validate_json_witness 1 "\"exact\": true" validate --json ${fx}/invalid/touching_point.bv)
