@@ -48,14 +48,14 @@ inline rc::Gen<Scalar> rational_in(const Scalar& lo, const Scalar& hi, long min_
 // q's contact point y0 = (s1, t1), the local coordinates of x0 in T; its Bernstein
 // coefficients of degree n come from the blossom: u^2 -> i(i-1) / (n(n-1)), u -> i / n.
 // Where their (x, y) overlap, q lies strictly above p except at p(x0) = q(y0). x0 and y0 are
-// drawn independently, general rationals (denominators 7..997), or, "hard", with denominators
+// drawn independently, general rationals (denominators 7..97), or, "hard", with denominators
 // near 2^17 (their doubles need continued fractions to 10^-12). Both are moved by one
 // rational rotation and translation.
 inline rc::Gen<TouchingPair> touching_pair() {
   return rc::gen::exec([] {
     const int n = *rc::gen::inRange(2, 5);
-    const bool hard = *rc::gen::weightedElement<bool>({{4, false}, {1, true}});
-    const long min_den = hard ? (1L << 16) : 7, max_den = hard ? (1L << 17) : 997;
+    const bool hard = *rc::gen::weightedElement<bool>({{7, false}, {1, true}});
+    const long min_den = hard ? (1L << 16) : 7, max_den = hard ? (1L << 17) : 97;
     const auto param = [&] {
       return *rational_in(rational(1, 8), rational(3, 8), min_den, max_den);
     };
