@@ -5,8 +5,10 @@
 # generators, with BZG built with AddressSanitizer and UBSan (./run sanitize). Passes iff
 # every run exits 0, 1, 2 or 3 (the documented codes) and no sanitizer reports anything.
 # The sanitizers exit 86 (ASan, LeakSanitizer) and 87 (UBSan), so their exits cannot pass for
-# "a check failed" (1). Random inputs are validated at --max-depth 1 and the teapots at 3:
-# shallower subdivision, the same code paths (the sanitized build runs several times slower).
+# "a check failed" (1). Random inputs are small and run at --max-depth 1 (the same code
+# paths, quickly); fixtures at the default 6 (for the teapot shallower is slower: more pairs
+# stay unresolved and their witness searches cost more, over 14 minutes at depth 3). The
+# teapots go first, so that the rest runs beside them.
 set -u
 bzg=$1
 random_inputs=$2
@@ -38,8 +40,8 @@ done
 CHECK
 
 {
+  for f in "$fixtures"/*.bpt; do echo "$f 6"; done
   for f in "$fixtures"/*.bv "$fixtures"/invalid/* "$fixtures"/malformed/*; do echo "$f 6"; done
-  for f in "$fixtures"/*.bpt; do echo "$f 3"; done
   for f in "$work"/random/*.bv; do echo "$f 1"; done
 } >"$work/list"
 total=$(wc -l <"$work/list")
