@@ -48,7 +48,7 @@ target_link_libraries(test_elements PRIVATE bzg_certify bzg_test_gmsh)
 
 # The input conditions of Sec. 3.2 (bzg validate).
 bzg_test_suite(test_validate validate/test_validate.cpp validate/test_common_point.cpp validate/test_parallel.cpp
-  validate/test_edge_crossing.cpp)
+  validate/test_edge_crossing.cpp validate/test_self_check.cpp)
 
 # The certifier's own suite links only the certifier (and bzg_io), like its users.
 add_executable(test_certify
@@ -87,3 +87,8 @@ target_link_libraries(bzg_bench_certify PRIVATE bzg_certify bzg_test_gmsh nlohma
 
 add_subdirectory(cli)
 add_subdirectory(render)
+
+# Random patch files from the generators, for ./run sanitize (not a test by itself).
+add_executable(bzg_random_inputs support/random_inputs.cpp)
+bzg_project_target(bzg_random_inputs)
+target_link_libraries(bzg_random_inputs PRIVATE bzg_reference bzg_generators)

@@ -51,6 +51,12 @@ bzg_cli_test(layer_no_output 2 "--output" curved-layer ${fx}/octahedron_quadrati
 bzg_cli_test(validate_octahedron 0 "octahedron_quadratic.bv: valid: 8 patches, 0 problems" validate --quiet ${fx}/octahedron_quadratic.bv)
 bzg_cli_test(validate_teapot_body 0 "valid: 16 patches, 0 problems" validate --quiet ${fx}/teapot_body.bpt)
 bzg_cli_test(validate_teapot 1 "irregular (invalid): patch 40 (record 20 at line 342): N = 0 at (u, v) = (0, 0), the point (0, 0, 3.15)" validate ${fx}/teapot.bpt)
+# The teapot's counts: 64 = 32 bicubic records x 2 triangles, and 16 of the 44 problems are the
+# triangles of the lid top and the bottom (records 20-23, 28-31), each collapsed to a point:
+# derived from the file. The 28 intersections, the 42/2 split and the 484 pairs are
+# the program's own output, pinned to catch changes; test_validate.cpp checks independently
+# that the irregular set is exactly those 16, that intersections only join the body to the
+# handle and spout, the pair counts against a brute-force box test, and 48 = 64 - 16 self-checks.
 bzg_cli_test(validate_teapot_summary 1 "teapot.bpt: invalid: 64 patches, 44 problems (42 proven, 2 inconclusive)" validate --quiet ${fx}/teapot.bpt)
 bzg_cli_test(validate_teapot_handle 1 "intersection (invalid): patch 19 (record 9 at line 155) and patch 30 (record 15 at line 257): their edges 0 and 0 lie in one plane and cross near (-1.92646, 0, 0.612012)" validate ${fx}/teapot.bpt)
 bzg_cli_test(validate_collapsed 1 "collapsed_edge.bv: irregular (invalid): patch 0" validate ${fx}/invalid/collapsed_edge.bv)
@@ -61,6 +67,18 @@ bzg_cli_test(validate_inconclusive 3 "touching_irrational.bv: inconclusive: 2 pa
 # Two different edges between the same corners (a lens) are legal input for validate.
 bzg_cli_test(validate_lens 0 "mismatched_edge.bv: valid: 2 patches, 0 problems" validate --quiet ${fx}/invalid/mismatched_edge.bv)
 bzg_cli_test(validate_zero_angle 1 "degenerate (invalid)" validate ${fx}/invalid/zero_angle.bv)
+# Orientation is free (issue 13): the same geometry, either orientation, the same verdict.
+bzg_cli_test(validate_corner_only 0 "corner_only.bv: valid: 2 patches, 0 problems" validate --quiet ${fx}/corner_only.bv)
+bzg_cli_test(validate_flat_square 0 "flat_square.bv: valid: 2 patches, 0 problems" validate --quiet ${fx}/flat_square.bv)
+bzg_cli_test(validate_flat_square_same_way 0 "flat_square_same_way.bv: valid: 2 patches, 0 problems" validate --quiet ${fx}/flat_square_same_way.bv)
+bzg_cli_test(validate_zero_angle_same_way 1 "normals the same direction (zero angle) on their shared edge at t = 0 along patch 0's edge 1 (both run the edge the same way)" validate ${fx}/invalid/zero_angle_same_way.bv)
+bzg_cli_test(validate_corner_zero_angle 1 "zero angle at their shared corner (0, 0, 0)" validate ${fx}/invalid/corner_zero_angle.bv)
+# A patch against itself (issue 13). By hand: z(t) = 12 t (1 - t) on the loop and y = 3v, so
+# P(1/4, v) = (9/2, 3v, 9/4) = P(3/4, v) for v <= 1/4 (see test_self_check.cpp); the witness
+# found is the end v = 1/4 of that segment, where (3/4, 1/4) is on the patch's edge 1.
+bzg_cli_test(validate_self_crossing 1 "self_crossing.bv: intersection (invalid): patch 0 (record 0 at line 2, group 1 'a cubic loop" validate ${fx}/invalid/self_crossing.bv)
+bzg_cli_test(validate_self_crossing_witness 1 "the patch passes through itself at (4.5, 0.75, 2.25) (exactly (9/2, 3/4, 9/4), at (u, v) = (3/4, 1/4) and (u, v) = (1/4, 1/4))" validate ${fx}/invalid/self_crossing.bv)
+bzg_cli_test(validate_self_touching 1 "self_touching.bv: invalid: 1 patches, 1 problems" validate --quiet ${fx}/invalid/self_touching.bv)
 bzg_cli_test(validate_json 1 "\"check\": \"irregular\"" validate --json ${fx}/invalid/collapsed_edge.bv)
 bzg_cli_test(validate_json_witness 1 "\"exact\": true" validate --json ${fx}/invalid/touching_point.bv)
 bzg_cli_test(validate_unreadable 2 "nan.bv:3:" validate ${fx}/malformed/nan.bv)

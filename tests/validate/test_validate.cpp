@@ -14,6 +14,7 @@
 #include "reference/validate/crossing_witness.h"
 #include "reference/validate/degeneracy.h"
 #include "reference/validate/normal_net.h"
+#include "reference/validate/pair_check.h"
 #include "reference/validate/validate.h"
 
 using namespace bzg;
@@ -80,6 +81,81 @@ TEST_CASE("a zero-angle crease is degenerate") {
   const Validation v = validate("invalid/zero_angle.bv");
   CHECK(v.verdict == Validity::Invalid);
   CHECK(has_problem(v, InputCheck::Degeneracy, Validity::Invalid, {0, 1}));
+}
+
+namespace {
+
+std::vector<BezierTriangle> with_reversed(std::vector<BezierTriangle> nets, std::size_t k) {
+  nets[k] = reverse(nets[k]);
+  return nets;
+}
+
+}  // namespace
+
+TEST_CASE("two flat triangles sharing only a corner, in opposite quadrants: valid either way") {
+  // Was a crash (a reference into the temporary corners()). The sectors at the origin, the
+  // first and the third quadrant, share no direction: a positive angle, whatever the normals.
+  const std::vector<BezierTriangle> nets = nets_of("corner_only.bv");  // normals +z and -z
+  for (const auto& n : {nets, with_reversed(nets, 0), with_reversed(nets, 1)}) {
+    const Validation v = validate(n);
+    CHECK(v.verdict == Validity::Valid);
+    CHECK(v.problems.empty());
+  }
+}
+
+TEST_CASE("a flat square in two triangles validates in every orientation") {
+  // flat_square_same_way.bv is flat_square.bv with the second triangle reversed.
+  const std::vector<BezierTriangle> a = nets_of("flat_square.bv");
+  const std::vector<BezierTriangle> b = nets_of("flat_square_same_way.bv");
+  CHECK(b[1] == reverse(a[1]));
+  for (const auto& n : {a, b, with_reversed(a, 0), with_reversed(b, 0)}) {
+    const Validation v = validate(n);
+    CHECK(v.verdict == Validity::Valid);
+    CHECK(v.problems.empty());
+  }
+}
+
+TEST_CASE("a zero-angle fold is degenerate whichever way each patch runs the shared edge") {
+  const std::vector<BezierTriangle> a = nets_of("invalid/zero_angle.bv");
+  const std::vector<BezierTriangle> b = nets_of("invalid/zero_angle_same_way.bv");
+  CHECK(b[1] == reverse(a[1]));
+  for (const auto& n : {a, b, with_reversed(a, 0), with_reversed(b, 0)}) {
+    const Validation v = validate(n);
+    CHECK(v.verdict == Validity::Invalid);
+    CHECK(has_problem(v, InputCheck::Degeneracy, Validity::Invalid, {0, 1}));
+  }
+}
+
+TEST_CASE("a zero angle at a corner shared without an edge, in every orientation") {
+  // A bowl leaving the origin inside the flat triangle's sector, tangent to it there.
+  const std::vector<BezierTriangle> nets = nets_of("invalid/corner_zero_angle.bv");
+  for (const auto& n : {nets, with_reversed(nets, 0), with_reversed(nets, 1)}) {
+    const Validation v = validate(n);
+    CHECK(v.verdict == Validity::Invalid);
+    CHECK(has_problem(v, InputCheck::Degeneracy, Validity::Invalid, {0, 1}));
+  }
+}
+
+TEST_CASE("zero angles at a shared corner: one tangent plane and a common direction") {
+  const BezierTriangle p(1, {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)});  // sector 0..90 deg
+  const auto flat = [](const Vec3& a, const Vec3& b) {
+    return BezierTriangle(1, {Vec3(0, 0, 0), a, b});
+  };
+  // Overlapping sectors (45..135 deg), either orientation.
+  CHECK(zero_angle_at_corner(p, 0, flat(Vec3(1, 1, 0), Vec3(-1, 1, 0)), 0));
+  CHECK(zero_angle_at_corner(p, 0, flat(Vec3(-1, 1, 0), Vec3(1, 1, 0)), 0));
+  // One inside the other; sharing only a bounding ray (the +x axis).
+  CHECK(zero_angle_at_corner(p, 0, flat(Vec3(1, 1, 0), Vec3(1, 2, 0)), 0));
+  CHECK(zero_angle_at_corner(p, 0, flat(Vec3(1, 0, 0), Vec3(1, -1, 0)), 0));
+  // Disjoint sectors in the same plane (135..225 deg; the third quadrant): no zero angle.
+  CHECK_FALSE(zero_angle_at_corner(p, 0, flat(Vec3(-1, 1, 0), Vec3(-1, -1, 0)), 0));
+  CHECK_FALSE(zero_angle_at_corner(p, 0, flat(Vec3(0, -1, 0), Vec3(-1, 0, 0)), 0));
+  // Another tangent plane: no zero angle, even with a common edge direction.
+  CHECK_FALSE(zero_angle_at_corner(p, 0, flat(Vec3(1, 0, 0), Vec3(0, 0, 1)), 0));
+  // Corners other than 0: p's corner 1 at (1, 0, 0), its sector between -x and (-1, 1).
+  const BezierTriangle q(1, {Vec3(1, 0, 0), Vec3(0, rational(1, 2), 0), Vec3(2, 1, 0)});
+  CHECK(zero_angle_at_corner(p, 1, q, 0));  // (-1, 1/2) lies between -x and (-1, 1)
+  CHECK(zero_angle_at_corner(q, 0, p, 1));
 }
 
 TEST_CASE("two flat patches crossing: invalid, with an exact common point") {
@@ -158,6 +234,8 @@ TEST_CASE("curved patches crossing transversally are invalid") {
       RC_LOG() << to_string(pr.verdict) << ": " << pr.location << "\n";
     RC_ASSERT(v.verdict == Validity::Invalid);
     RC_ASSERT(has_problem(v, InputCheck::Intersection, Validity::Invalid, {0, 1}));
+    // The same geometry with q reversed: the same verdict.
+    RC_ASSERT(validate({p, reverse(q)}, 4).verdict == Validity::Invalid);
     // The crossing proof on its own, for the whole patches: a zero of p - q in a box of
     // half-width 2^-24, so the two parameter points map to nearby points.
     const auto w = prove_crossing(p, unit_param_triangle(), q, unit_param_triangle());
@@ -191,6 +269,34 @@ TEST_CASE("the teapot: collapsed lid and bottom, handle and spout against the bo
   for (std::size_t t = 40; t < 48; ++t) collapsed.insert(t);
   for (std::size_t t = 56; t < 64; ++t) collapsed.insert(t);
   CHECK(irregular == collapsed);
+  // The pair counts, independently of the sweep: every pair whose control-point boxes meet
+  // (closed), by brute force; those with a collapsed patch are skipped, the rest checked.
+  // (The CLI tests pin today's 484 and 184, the program's own output, to catch changes.)
+  const std::vector<BezierTriangle> nets = nets_of("teapot.bpt");
+  REQUIRE(nets.size() == 64);  // 32 bicubic records, two triangles each
+  std::size_t meeting = 0, with_collapsed = 0;
+  for (std::size_t i = 0; i < nets.size(); ++i)
+    for (std::size_t j = i + 1; j < nets.size(); ++j) {
+      bool meet = true;
+      for (int axis = 0; axis < 3; ++axis) {
+        const auto coord = [axis](const Vec3& x) {
+          return axis == 0 ? x.x : axis == 1 ? x.y : x.z;
+        };
+        Scalar lo_i = coord(nets[i].points()[0]), hi_i = lo_i, lo_j = coord(nets[j].points()[0]),
+               hi_j = lo_j;
+        for (const Vec3& x : nets[i].points())
+          lo_i = std::min(lo_i, coord(x)), hi_i = std::max(hi_i, coord(x));
+        for (const Vec3& x : nets[j].points())
+          lo_j = std::min(lo_j, coord(x)), hi_j = std::max(hi_j, coord(x));
+        meet = meet && lo_i <= hi_j && lo_j <= hi_i;
+      }
+      if (!meet) continue;
+      ++meeting;
+      if (collapsed.count(i) || collapsed.count(j)) ++with_collapsed;
+    }
+  CHECK(v.pairs_checked + v.pairs_skipped == meeting);
+  CHECK(v.pairs_skipped == with_collapsed);
+  CHECK(v.patches_self_checked == 64 - collapsed.size());
   CHECK(touching_body == std::set<std::size_t>{0, 1});  // both handle and spout
   // Most contacts are proven: crossings of the surfaces, and of the seams on the symmetry plane
   // y = 0 (body patch 19 and handle patch 30 meet only there).
@@ -209,6 +315,9 @@ TEST_CASE("regular patch sets from the generators validate") {
     for (const SubPatch& s : split_1to4(whole_patch(0, t))) pieces.push_back(s.net);
     const Validation v = validate(pieces, 5);
     RC_ASSERT(v.verdict == Validity::Valid);
+    // One piece reversed (the same surface, opposite orientation there): still valid.
+    const std::size_t k = *rc::gen::inRange<std::size_t>(0, 4);
+    RC_ASSERT(validate(with_reversed(pieces, k), 5).verdict == Validity::Valid);
   }));
 }
 
@@ -224,9 +333,31 @@ TEST_CASE("disjoint pairs validate; the same pair moved into each other does not
     const int n = std::max(p.degree(), q0.degree());
     const BezierTriangle pn = elevate_to(p, n);
     RC_ASSERT(validate({pn, moved(Vec3(100, 0, 0))}, 4).verdict == Validity::Valid);
+    RC_ASSERT(validate({pn, reverse(moved(Vec3(100, 0, 0)))}, 4).verdict == Validity::Valid);
     const ParamPoint third{rational(1, 3), rational(1, 3)};
     const BezierTriangle touching = moved(evaluate(p, third) - evaluate(q0, third));
     RC_ASSERT(validate({pn, touching}, 4).verdict == Validity::Invalid);
+    RC_ASSERT(validate({pn, reverse(touching)}, 4).verdict == Validity::Invalid);
+  }));
+}
+
+TEST_CASE("curved pairs a small gap apart, boxes overlapping: never invalid") {
+  // Far-apart pairs never reach the pair check (the box sweep drops them). Here q lies on one
+  // side of p, 2^-k (k up to 20) away at the closest (boxes overlap for all but the largest
+  // gaps), and the pair check runs directly.
+  CHECK(rc::check("a touching pair moved 2^-k apart, either orientation", [] {
+    const gen::TouchingPair t = *gen::touching_pair();
+    const int k = *rc::gen::elementOf(std::vector<int>{1, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20});
+    BezierTriangle q = t.q;
+    const Scalar gap = Scalar(mpz_class(1)) / Scalar(mpz_class(1) << k);
+    for_each_triangle_index(q.degree(), [&](int i, int j) { q.at(i, j) += gap * t.up; });
+    // The pair check itself, as validate_patches runs it for overlapping boxes.
+    const PairCheckOptions options{4, 20000};
+    const PairCheck c = check_pair(t.p, q, SharedBoundary{}, options);
+    RC_ASSERT(c.verdict != Validity::Invalid);
+    RC_ASSERT(check_pair(t.p, reverse(q), SharedBoundary{}, options).verdict == c.verdict);
+    RC_TAG(k <= 6 ? "gap 2^-1..2^-6" : k <= 12 ? "gap 2^-7..2^-12" : "gap 2^-13..2^-20");
+    RC_TAG(c.verdict == Validity::Valid ? "decided: valid" : "inconclusive");
   }));
 }
 
@@ -242,6 +373,10 @@ TEST_CASE("the report does not depend on the number of threads") {
     const Validation one = validate_patches(nets, mesh, ValidationOptions{3, 1, nullptr});
     const Validation four = validate_patches(nets, mesh, ValidationOptions{3, 4, nullptr});
     RC_ASSERT(one.verdict == Validity::Invalid);  // the touching pair at least
+    nets[1] = reverse(nets[1]);  // the touching pair with q reversed: the same verdict
+    RC_ASSERT(validate_patches(nets, build_patch_mesh(nets, LensPolicy::AllowLenses),
+                               ValidationOptions{3, 1, nullptr})
+                  .verdict == one.verdict);
     RC_ASSERT(one.verdict == four.verdict);
     RC_ASSERT(one.pairs_checked == four.pairs_checked);
     RC_ASSERT(one.problems.size() == four.problems.size());
@@ -278,6 +413,7 @@ TEST_CASE("every intersection witness is a common point of the two patches") {
     for_each_triangle_index(n, [&](int i, int j) { q.at(i, j) += move; });
     const Validation v = validate({p, q}, 4);
     RC_ASSERT(v.verdict == Validity::Invalid);
+    RC_ASSERT(validate({p, reverse(q)}, 4).verdict == Validity::Invalid);  // either orientation
     for (const InputProblem& pr : v.problems) {
       if (pr.check != InputCheck::Intersection || pr.verdict != Validity::Invalid) continue;
       RC_TAG(pr.witness.exact ? "exact" : "proven within 2^-24");
@@ -300,21 +436,13 @@ TEST_CASE("every intersection witness is a common point of the two patches") {
   }));
 }
 
-TEST_CASE("opposite corner normals: the corner shortcut agrees with the whole normal net") {
-  CHECK(rc::check("p against reverse(p) and against a random q, all nine corner pairs", [] {
+TEST_CASE("the corner normal is the whole normal net's corner coefficient, up to n^2") {
+  CHECK(rc::check("all three corners of a random triangle and of its reverse", [] {
     const BezierTriangle p = *gen::bezier_triangle(1, 4);
-    for (const BezierTriangle& q :
-         {reverse(p), elevate_to(*gen::bezier_triangle(1, 4), p.degree())}) {
-      int opposite_pairs = 0;
-      for (int cp = 0; cp < 3; ++cp)
-        for (int cq = 0; cq < 3; ++cq) {
-          const Vec3 a = normal_net(p).corners()[static_cast<std::size_t>(cp)];
-          const Vec3 b = normal_net(q).corners()[static_cast<std::size_t>(cq)];
-          const bool reference = cross(a, b) == Vec3{} && dot(a, b) < 0;
-          RC_ASSERT(opposite_normals_at_corner(p, cp, q, cq) == reference);
-          opposite_pairs += reference ? 1 : 0;
-        }
-      RC_TAG(opposite_pairs > 0 ? "some opposite" : "none opposite");
-    }
+    for (const BezierTriangle& t : {p, reverse(p)})
+      for (int c = 0; c < 3; ++c) {
+        const Vec3 net = normal_net(t).corners()[static_cast<std::size_t>(c)];
+        RC_ASSERT(corner_normal(t, c) * Scalar(t.degree() * t.degree()) == net);
+      }
   }));
 }
