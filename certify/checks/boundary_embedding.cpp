@@ -184,6 +184,8 @@ std::optional<Vec> positive_direction(const std::vector<Vec>& xs, bool thin_cone
       if (!finite_nonzero(r)) continue;
       for (const Vec& ray : {r, scale(r, -1)}) {
         bool ok = true;
+        // A rounding slack for picking candidate rays in doubles, not a decision: whatever
+        // direction comes out, every caller tests it exactly (all_signed, amax < bmin).
         for (const Vec& u : us) ok = ok && dot(ray, u) >= -1e-12;
         if (ok) sum = add(sum, ray);
       }

@@ -15,21 +15,6 @@ namespace bzg {
 
 namespace {
 
-struct BoundingBox {
-  Vec3 min, max;
-};
-
-BoundingBox control_point_box(const InputPatches& in) {
-  BoundingBox box{in.patches.front().net.points().front(), in.patches.front().net.points().front()};
-  for (const InputPatch& p : in.patches) {
-    for (const Vec3& q : p.net.points()) {
-      box.min = Vec3(std::min(box.min.x, q.x), std::min(box.min.y, q.y), std::min(box.min.z, q.z));
-      box.max = Vec3(std::max(box.max.x, q.x), std::max(box.max.y, q.y), std::max(box.max.z, q.z));
-    }
-  }
-  return box;
-}
-
 std::string kinds_of(const PatchFile& file) {
   std::set<int> kinds;
   for (const RawPatch& r : file.records) kinds.insert(static_cast<int>(r.kind));
@@ -116,7 +101,7 @@ ExitCode run_info(const InfoOptions& options, std::ostream& out, std::ostream& e
            "different curves between the same corners, pass --allow-lens)\n";
     return ExitCode::CheckFailed;
   }
-  const BoundingBox box = control_point_box(in);
+  const BoundingBox box = control_point_box(patch_nets(in));
   if (options.json)
     print_json(out, file, in, mesh, box);
   else

@@ -40,6 +40,8 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
 
 Scalar det(const Vec3& a, const Vec3& b, const Vec3& c) { return dot(cross(a, b), c); }
 
+Scalar norm_1(const Vec3& v) { return abs(v.x) + abs(v.y) + abs(v.z); }
+
 bool lex_less(const Vec3& a, const Vec3& b) {
   if (a.x != b.x) return a.x < b.x;
   if (a.y != b.y) return a.y < b.y;

@@ -34,6 +34,8 @@ Scalar dot(const Vec3& a, const Vec3& b);
 Vec3 cross(const Vec3& a, const Vec3& b);
 // det[a b c] = (a x b) . c: positive iff (a, b, c) is right-handed (Sec. 3.1.1, eq. 2).
 Scalar det(const Vec3& a, const Vec3& b, const Vec3& c);
+// |x| + |y| + |z|: the rational norm Sec. 4.7 normalises with.
+Scalar norm_1(const Vec3& v);
 
 // Lexicographic order on (x, y, z), for exact keyed containers (patch adjacency).
 bool lex_less(const Vec3& a, const Vec3& b);

@@ -8,8 +8,6 @@ namespace bzg {
 
 namespace {
 
-Scalar norm_1(const Vec3& v) { return abs(v.x) + abs(v.y) + abs(v.z); }
-
 // Coordinates in the plane frame (d, w) at an endpoint; only signs and cross products of them
 // are used, so d and w need not be unit or of equal length.
 struct PlaneFrame {
@@ -121,16 +119,11 @@ SectorCover boundary_edge_elements(const BezierTriangle& patch, int edge, const 
     require_exposed_facets_planar(aux->net);
     out.elements.push_back(EdgeElement{aux->net, ElementKind::BoundaryEdge, EdgeElementRole::Auxiliary, 0, 0});
   }
-  for (std::size_t i = 0; i < fan->sectors.size(); ++i) {
-    const Sector& sector = fan->sectors[i];
-    SectorCover c = cover_sector(wall(sector.first, sector.first_side), wall(sector.second, sector.second_side),
-                                 options);
-    if (!c.covered()) return {{}, "sector " + std::to_string(i) + ": " + c.uncoverable};
-    for (EdgeElement& el : c.elements) {
-      el.kind = ElementKind::BoundaryEdge;
-      el.sector = i;
-      out.elements.push_back(std::move(el));
-    }
+  SectorCover red = cover_fan(*fan, wall, options);
+  if (!red.covered()) return red;
+  for (EdgeElement& el : red.elements) {
+    el.kind = ElementKind::BoundaryEdge;
+    out.elements.push_back(std::move(el));
   }
   return out;
 }

@@ -7,6 +7,7 @@
 
 #include "reference/elements/edge_sectors.h"
 #include "reference/guard/guardability.h"
+#include "reference/patches/input_patches.h"
 
 namespace bzg {
 
@@ -28,30 +29,15 @@ SectorCover cover_inner_edge(const std::vector<BezierTriangle>& patches, const M
     const EdgeUse& u = e.uses[surface];
     return SectorWall{&faces[index.at({u.patch, side})], element_edge(side, u.local_edge)};
   };
-  SectorCover out;
-  for (std::size_t i = 0; i < fan->sectors.size(); ++i) {
-    const Sector& s = fan->sectors[i];
-    SectorCover c = cover_sector(wall(s.first, s.first_side), wall(s.second, s.second_side), options);
-    if (!c.covered()) return {{}, "sector " + std::to_string(i) + ": " + c.uncoverable};
-    for (EdgeElement& el : c.elements) {
-      el.sector = i;
-      out.elements.push_back(std::move(el));
-    }
-  }
-  return out;
+  return cover_fan(*fan, wall, options);
 }
 
 }  // namespace
 
 Scalar input_length_unit(const std::vector<BezierTriangle>& patches) {
   if (patches.empty()) return 1;
-  Vec3 lo = patches.front().points().front(), hi = lo;
-  for (const BezierTriangle& p : patches)
-    for (const Vec3& x : p.points()) {
-      lo = Vec3(std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z));
-      hi = Vec3(std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z));
-    }
-  const Scalar l = (hi.x - lo.x) + (hi.y - lo.y) + (hi.z - lo.z);
+  const BoundingBox box = control_point_box(patches);
+  const Scalar l = norm_1(box.max - box.min);
   return l > 0 ? l : Scalar(1);
 }
 

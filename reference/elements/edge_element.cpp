@@ -11,8 +11,6 @@ namespace bzg {
 
 namespace {
 
-Scalar norm_1(const Vec3& v) { return abs(v.x) + abs(v.y) + abs(v.z); }
-
 EdgeElement make(BezierTet net, EdgeElementRole role) {
   require_exposed_facets_planar(net);
   return EdgeElement{std::move(net), ElementKind::InnerEdge, role, 0, 0};
@@ -131,6 +129,21 @@ SectorCover cover_sector(const SectorWall& first, const SectorWall& second, cons
   SectorCover c = coupled_edge_elements(first, second, options);
   if (c.covered() && !disjoint(c)) return {{}, "the coupled edge elements overlap the face elements (Sec. 4.6)"};
   return c;
+}
+
+SectorCover cover_fan(const EdgeFan& fan, const std::function<SectorWall(std::size_t, Side)>& wall,
+                      const FaceElementOptions& options) {
+  SectorCover out;
+  for (std::size_t i = 0; i < fan.sectors.size(); ++i) {
+    const Sector& s = fan.sectors[i];
+    SectorCover c = cover_sector(wall(s.first, s.first_side), wall(s.second, s.second_side), options);
+    if (!c.covered()) return {{}, "sector " + std::to_string(i) + ": " + c.uncoverable};
+    for (EdgeElement& el : c.elements) {
+      el.sector = i;
+      out.elements.push_back(std::move(el));
+    }
+  }
+  return out;
 }
 
 }  // namespace bzg

@@ -11,10 +11,12 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "reference/elements/edge_sectors.h"
 #include "reference/elements/face_element.h"
 
 namespace bzg {
@@ -90,5 +92,12 @@ std::optional<std::array<std::size_t, 2>> first_overlap(const std::vector<const 
 // Precondition: both walls stand on e (their base edges' control points are e's, in either
 // direction).
 SectorCover cover_sector(const SectorWall& first, const SectorWall& second, const FaceElementOptions& options);
+
+// Algorithm 3 on every sector of an edge's fan, "for all sectors ... to attempt to create the
+// edge elements of e": wall(surface, side) is the element standing on that side of that
+// surface. The elements carry their sector index; the first uncoverable sector makes the
+// whole edge uncoverable, with the sector named in the reason.
+SectorCover cover_fan(const EdgeFan& fan, const std::function<SectorWall(std::size_t, Side)>& wall,
+                      const FaceElementOptions& options);
 
 }  // namespace bzg

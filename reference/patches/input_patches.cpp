@@ -54,6 +54,16 @@ InputPatches input_patches(const PatchFile& file) {
   return out;
 }
 
+BoundingBox control_point_box(const std::vector<BezierTriangle>& patches) {
+  BoundingBox box{patches.front().points().front(), patches.front().points().front()};
+  for (const BezierTriangle& p : patches)
+    for (const Vec3& q : p.points()) {
+      box.min = Vec3(std::min(box.min.x, q.x), std::min(box.min.y, q.y), std::min(box.min.z, q.z));
+      box.max = Vec3(std::max(box.max.x, q.x), std::max(box.max.y, q.y), std::max(box.max.z, q.z));
+    }
+  return box;
+}
+
 std::vector<BezierTriangle> patch_nets(const InputPatches& in) {
   std::vector<BezierTriangle> nets;
   for (const InputPatch& p : in.patches) nets.push_back(p.net);

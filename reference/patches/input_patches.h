@@ -29,6 +29,13 @@ struct InputPatches {
 
 InputPatches input_patches(const PatchFile& file);
 
+// The box of all control points (which contains the patches), exactly.
+struct BoundingBox {
+  Vec3 min, max;
+};
+// Precondition: at least one patch.
+BoundingBox control_point_box(const std::vector<BezierTriangle>& patches);
+
 // The Bezier triangles alone, in patch order.
 std::vector<BezierTriangle> patch_nets(const InputPatches& in);
 
