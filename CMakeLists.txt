@@ -98,6 +98,8 @@ add_library(bzg_reference STATIC
   reference/elements/boundary_edge.cpp
   reference/elements/planar_facet.cpp
   reference/elements/tet_disjoint.cpp
+  reference/elements/tet_contact.cpp
+  reference/elements/box_pairs.cpp
   reference/elements/curved_layer.cpp
   reference/elements/lagrange_nodes.cpp
   reference/validate/normal_net.cpp

@@ -46,6 +46,9 @@ bzg_test_suite(test_elements
   ${PROJECT_SOURCE_DIR}/reference/cli/curved_layer_command.cpp)
 target_link_libraries(test_elements PRIVATE bzg_certify bzg_test_gmsh)
 
+# The contact of straight tetrahedra and the box search of the disjointness pass (Sec. 4.6).
+bzg_test_suite(test_tet_contact elements/test_tet_contact.cpp)
+
 # The input conditions of Sec. 3.2 (bzg validate).
 bzg_test_suite(test_validate validate/test_validate.cpp validate/test_common_point.cpp validate/test_parallel.cpp
   validate/test_edge_crossing.cpp validate/test_self_check.cpp)
