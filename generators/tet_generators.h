@@ -105,6 +105,19 @@ inline rc::Gen<StraightTet> shuffled(const StraightTet& t) {
   });
 }
 
+// With no shared corner, the centre that b is mirrored through or scaled about: a's
+// centroid (b overlaps a), a point inside a facet or inside an edge of a (b touches a there,
+// with no corner in common, when mirrored), or a point outside a.
+inline rc::Gen<Vec3> no_corner_centre(const StraightTet& t) {
+  return rc::gen::exec([t] {
+    const int where = *rc::gen::inRange(0, 4);
+    if (where == 0) return rational(1, 4) * (t[0] + t[1] + t[2] + t[3]);
+    if (where == 1) return rational(1, 3) * (t[0] + t[1] + t[2]);
+    if (where == 2) return rational(1, 3) * (t[0] + t[1] + t[1]);
+    return Scalar(2) * t[0] - t[1];
+  });
+}
+
 // b shares `k` corners of a (b's first k), the rest made by `mode`.
 inline rc::Gen<TetPair> tet_pair() {
   return rc::gen::exec([] {
@@ -114,12 +127,13 @@ inline rc::Gen<TetPair> tet_pair() {
     const int k = *rc::gen::elementOf(std::vector<int>{0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 4});
     const StraightTet pa = *shuffled(a);
     StraightTet b;
-    Vec3 centre;  // a point of conv(shared corners), or a's centroid when none is shared
+    Vec3 centre;  // the centroid of the shared corners, or no_corner_centre
     for (std::size_t i = 0; i < static_cast<std::size_t>(k); ++i) {
       b[i] = pa[i];
       centre += pa[i];
     }
-    centre = k > 0 ? rational(1, k) * centre : rational(1, 4) * (a[0] + a[1] + a[2] + a[3]);
+    if (k > 0) centre = rational(1, k) * centre;
+    if (k == 0) centre = *no_corner_centre(pa);
     const std::string mode =
         *rc::gen::elementOf(std::vector<std::string>{"random", "mirror", "scaled"});
     const Scalar lambda = *rc::gen::elementOf(
@@ -138,6 +152,41 @@ inline rc::Gen<TetPair> tet_pair() {
   });
 }
 
+// b = 2p - a, the point mirror of a through p, where p is a corner of a (where = corner), the
+// midpoint of an edge (edge-midpoint), another point inside an edge (edge-point), or a point
+// inside a facet (facet-point); then both moved by one rigid motion and shuffled.
+struct MirrorPair {
+  TetPair pair;
+  std::string where;
+};
+
+inline std::ostream& operator<<(std::ostream& os, const MirrorPair& m) {
+  return os << m.pair << " mirrored through a " << m.where;
+}
+
+inline rc::Gen<MirrorPair> mirror_pair() {
+  return rc::gen::exec([] {
+    const int den = *rc::gen::elementOf(std::vector<int>{1, 2, 16});
+    const StraightTet a = *shuffled(*lattice_tet((den == 1 ? 2 : 1) * den, den));
+    const std::string where = *rc::gen::elementOf(
+        std::vector<std::string>{"corner", "edge-midpoint", "edge-point", "facet-point"});
+    // Barycentric weights of p on a[0], a[1], a[2]: positive where p is inside the face.
+    const long w1 = *rc::gen::inRange(1, 8), w2 = *rc::gen::inRange(1, 8);
+    Vec3 p = a[0];
+    if (where == "edge-midpoint") p = rational(1, 2) * (a[0] + a[1]);
+    if (where == "edge-point")
+      p = rational(1, 2 * w1 + 1) * (Scalar(w1) * a[0] + Scalar(w1 + 1) * a[1]);
+    if (where == "facet-point")
+      p = rational(1, 1 + w1 + w2) * (a[0] + Scalar(w1) * a[1] + Scalar(w2) * a[2]);
+    StraightTet b;
+    for (std::size_t i = 0; i < 4; ++i) b[i] = Scalar(2) * p - a[i];
+    const auto rot = *cayley_rotation();
+    const Vec3 shift = *small_vec3();
+    return MirrorPair{
+        TetPair{*shuffled(moved(a, rot, shift)), *shuffled(moved(b, rot, shift)), "mirror"}, where};
+  });
+}
+
 }  // namespace bzg::gen
 
 namespace rc {
@@ -145,6 +194,11 @@ namespace rc {
 template <>
 struct Arbitrary<bzg::gen::TetPair> {
   static Gen<bzg::gen::TetPair> arbitrary() { return bzg::gen::tet_pair(); }
+};
+
+template <>
+struct Arbitrary<bzg::gen::MirrorPair> {
+  static Gen<bzg::gen::MirrorPair> arbitrary() { return bzg::gen::mirror_pair(); }
 };
 
 }  // namespace rc

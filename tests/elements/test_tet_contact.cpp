@@ -164,7 +164,7 @@ TEST_CASE("tet_contact: the fast path agrees with the slow reference") {
   std::map<std::string, int> branches, verdicts;
   CHECK(rc::check("tet_contact == tet_contact_slow, both orders", [&](const gen::TetPair& p) {
     const ContactDecision d = tet_contact_decision(p.a, p.b);
-    ++branches[to_string(d.branch)];
+    ++branches[to_string(d.branch) + " " + to_string(d.contact)];
     ++verdicts["|S|=" + std::to_string(shared_corner_count(p.a, p.b)) + " " + to_string(d.contact) +
                " (" + p.mode + ")"];
     RC_ASSERT(d.contact == tet_contact_slow(p.a, p.b));
@@ -216,4 +216,31 @@ TEST_CASE("tet_contact: against the separating axes of interiors_disjoint") {
                   RC_ASSERT(!interiors_disjoint(p.a, scaled(p.b, rational(65, 64))));
                 }));
   print_counts("interiors_disjoint cases", counts);
+}
+
+TEST_CASE("tet_contact: a tetrahedron and its point mirror through a corner, edge or facet point") {
+  // b = 2p - a. Its cone at p is minus a's (K_b = -K_a), so the two meet near p only in p's
+  // face. Through a corner c: S = {c}; the plane through c parallel to the opposite facet
+  // has a's other corners strictly on one side and b's strictly on the other: A n B = {c},
+  // SharedFace. Through an edge's midpoint: b's corners 2m - a0 = a1 and 2m - a1 = a0, S is the
+  // edge, and seen along it b's wedge is minus a's, disjoint from it (the wedge has an angle
+  // below 180 degrees): SharedFace. Through another point inside an edge (weights w : w + 1)
+  // or a point inside a facet, no corner of b equals one of a (2p - ai = aj would make p a
+  // corner or an edge midpoint), a and b lie on opposite closed sides of a facet plane of a
+  // through p and meet in p: Overlap, with disjoint interiors.
+  std::map<std::string, int> counts;
+  CHECK(rc::check(
+      "corner, edge midpoint: SharedFace; edge or facet point: Overlap, touching",
+      [&](const gen::MirrorPair& m) {
+        const auto& [a, b, mode] = m.pair;
+        const ContactDecision d = tet_contact_decision(a, b);
+        ++counts[m.where + " " + to_string(d.branch)];
+        const bool shared = m.where == "corner" || m.where == "edge-midpoint";
+        RC_ASSERT(shared_corner_count(a, b) == (m.where == "corner" ? 1 : shared ? 2 : 0));
+        const TetContact expected = shared ? TetContact::SharedFace : TetContact::Overlap;
+        RC_ASSERT(d.contact == expected);
+        RC_ASSERT(tet_contact_slow(a, b) == expected);
+        RC_ASSERT(interiors_disjoint(a, b));
+      }));
+  print_counts("mirror pairs", counts);
 }
