@@ -88,6 +88,7 @@ target_link_libraries(bzg_core PUBLIC bzg_gmp)
 add_library(bzg_reference STATIC
   reference/patches/input_patches.cpp
   reference/patches/patch_mesh.cpp
+  reference/patches/refinement.cpp
   reference/guard/half_space.cpp
   reference/guard/guardability.cpp
   reference/guard/guard_region.cpp

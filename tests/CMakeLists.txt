@@ -33,7 +33,8 @@ bzg_test_suite(test_io
 
 bzg_test_suite(test_patches
   patches/test_input_patches.cpp
-  patches/test_patch_mesh.cpp)
+  patches/test_patch_mesh.cpp
+  patches/test_refinement.cpp)
 
 # Guardability and face elements; the certifier is the oracle.
 bzg_test_suite(test_elements
