@@ -123,8 +123,11 @@ bool RefinablePatchMesh::breaks_closure(std::size_t node) const {
   return false;
 }
 
-// Split a red leaf 1:4 and queue every leaf whose closure this may break: the children, the
-// neighbours across its edges, and the leaves whose edge has one of its edges as a half.
+// Split a red leaf 1:4 and queue every leaf whose closure this may break: the neighbours
+// across its edges (one more hanging edge), the leaves whose edge has one of its edges as a
+// half (a second hanging vertex on that edge), and the children. (Queueing the children looks
+// redundant: every later split queues the leaves it affects, and no test tells it apart; it
+// costs three map look-ups per child and keeps the closure's correctness local.)
 void RefinablePatchMesh::split(std::size_t node, std::vector<std::size_t>& work) {
   nodes_[node].split = true;
   nodes_[node].green_edge = -1;

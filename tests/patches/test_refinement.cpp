@@ -303,3 +303,128 @@ TEST_CASE("unchanged triangles keep their exact SubPatch; the subdivided ones ar
   for (const SubPatch& s : r.triangles()) CHECK_FALSE(key_of(s) == asked);
   CHECK_THROWS_AS(r.subdivide({r.triangles().size()}), std::out_of_range);
 }
+
+TEST_CASE("the teapot's lenses: two different curves between the same corners refine apart") {
+  const auto in = fixture_nets("teapot.bpt");
+  RefinablePatchMesh r(in);
+  const auto lenses = lens_edges(r.input_mesh());
+  REQUIRE_FALSE(lenses.empty());
+  // Split one patch on each side of the first lens: its two curves get different midpoints.
+  std::vector<std::size_t> ts;
+  for (std::size_t e : lenses.front()) ts.push_back(r.input_mesh().edges[e].uses.front().patch);
+  r.subdivide(ts);
+  Observed seen;
+  CHECK(check_all(r, in, seen) == "");
+  // Both curves' midpoints (de Casteljau at t = 1/2 of the edge's own control points) are
+  // vertices now, and they differ: the two arcs were not merged.
+  std::vector<Vec3> mids;
+  for (std::size_t e : lenses.front()) {
+    std::vector<Vec3> b = r.input_mesh().edges[e].control_points;
+    for (std::size_t n = b.size(); n > 1; --n)
+      for (std::size_t i = 0; i + 1 < n; ++i) b[i] = rational(1, 2) * (b[i] + b[i + 1]);
+    mids.push_back(b.front());
+    CHECK(std::count(r.mesh().vertices.begin(), r.mesh().vertices.end(), b.front()) == 1);
+  }
+  CHECK_FALSE(mids[0] == mids[1]);
+  CHECK(lens_edges(r.mesh()).size() < lenses.size());
+}
+
+namespace {
+
+void print(const std::string& what, const std::map<std::string, std::size_t>& count) {
+  std::cout << what << ':';
+  for (const auto& [k, v] : count) std::cout << ' ' << k << ' ' << v << ';';
+  std::cout << '\n';
+}
+
+std::vector<BezierTriangle> draw_input(std::map<std::string, std::size_t>& count) {
+  static const auto octahedron = fixture_nets("octahedron_quadratic.bv");
+  static const auto three = fixture_nets("three_on_an_edge.bv");
+  switch (*rc::gen::resize(100, rc::gen::inRange(0, 4))) {
+    case 0:
+      ++count["octahedron"];
+      return octahedron;
+    case 1:
+      ++count["three on an edge"];
+      return three;
+    case 2: {
+      const int k = *rc::gen::resize(100, rc::gen::inRange(2, 5));
+      ++count["fan k=" + std::to_string(k)];
+      return (*gen::edge_fan_case(k, 2)).patches;
+    }
+    default:
+      ++count["curved sheet"];
+      return (*gen::curved_sheet()).patches;
+  }
+}
+
+// The triangles a round of picks names (generators/refinement_generators.h).
+std::vector<std::size_t> resolve(const RefinablePatchMesh& r,
+                                 const std::vector<gen::RefinementPick>& picks) {
+  std::vector<std::size_t> all, green, finest;
+  int top = 0;
+  for (std::size_t t = 0; t < r.triangles().size(); ++t) top = std::max(top, r.level(t));
+  for (std::size_t t = 0; t < r.triangles().size(); ++t) {
+    all.push_back(t);
+    if (r.colour(t) == TriangleColour::Green) green.push_back(t);
+    if (r.level(t) == top) finest.push_back(t);
+  }
+  std::vector<std::size_t> ts;
+  for (const gen::RefinementPick& p : picks) {
+    const std::vector<std::size_t>* from = &all;
+    if (p.from == gen::PickFrom::Green && !green.empty()) from = &green;
+    if (p.from == gen::PickFrom::Finest) from = &finest;
+    ts.push_back((*from)[p.index % from->size()]);
+  }
+  return ts;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "red-green: after any sequence of subdivide() calls the mesh conforms, angles stay >= "
+    "atan(1/3)") {
+  std::map<std::string, std::size_t> count;
+  Observed seen;
+  RefinementCounts total;
+  CHECK(rc::check("conforming, exact nets, tiled domains, bounded angles", [&] {
+    const std::vector<BezierTriangle> in = draw_input(count);
+    const gen::RefinementScript script = *gen::refinement_script(8, 4);
+    RefinablePatchMesh r(in);
+    RC_ASSERT(check_all(r, in, seen) == std::string());
+    for (const auto& picks : script) {
+      if (r.triangles().size() > 250) break;
+      const std::vector<std::size_t> ts = resolve(r, picks);
+      std::map<TriangleKey, BezierTriangle> before;
+      for (const SubPatch& s : r.triangles()) before.emplace(key_of(s), s.net);
+      std::set<TriangleKey> asked;
+      for (std::size_t t : ts) asked.insert(key_of(r.triangles()[t]));
+      r.subdivide(ts);
+      RC_ASSERT(check_all(r, in, seen) == std::string());
+      for (const SubPatch& s : r.triangles()) {
+        RC_ASSERT(asked.count(key_of(s)) == 0u);
+        auto it = before.find(key_of(s));
+        if (it != before.end()) RC_ASSERT(it->second == s.net);
+      }
+      ++count["rounds"];
+    }
+    total.asked_red += r.counts().asked_red;
+    total.green_parent += r.counts().green_parent;
+    total.closure_red += r.counts().closure_red;
+    total.green_pairs += r.counts().green_pairs;
+  }));
+  count["red split asked"] = total.asked_red;
+  count["green -> parent split"] = total.green_parent;
+  count["closure red"] = total.closure_red;
+  count["green pairs made"] = total.green_pairs;
+  print("red-green branches", count);
+  const double min_angle = std::acos(std::sqrt(seen.max_cos2.get_d())) * 180 / M_PI;
+  std::cout << "red-green: smallest parameter-space angle " << min_angle << " degrees (cos^2 "
+            << seen.max_cos2 << "; bound atan(1/3) = 18.43, cos^2 9/10) over " << seen.triangles
+            << " triangles, " << seen.green << " green\n";
+  CHECK(seen.max_cos2 * 10 <= 9);
+  CHECK(total.asked_red > 0);
+  CHECK(total.green_parent > 0);
+  CHECK(total.closure_red > 0);
+  CHECK(total.green_pairs > 0);
+}
