@@ -22,7 +22,11 @@
 //   - an edge inside a patch p is named (p, its two domain corners, sorted).
 // Exact 3-D points would name the same vertices for valid input, but cost a curve evaluation
 // per point and rest on the input being free of self-contact; the topological name needs
-// neither, and it is what the test checks against: mesh() is build_patch_mesh of the nets.
+// neither. mesh() itself is build_patch_mesh of the current nets (exact 3-D points), and the
+// tests check that the two agree (every edge has the uses its input edge or patch implies).
+//
+// Cost. A split is O(log n) map operations plus its four blossomed nets; subdivide() then
+// rebuilds triangles() and mesh() once, O(n log n) for n triangles (no all-pairs step).
 //
 // Angles. Every red triangle's domain is c0 + 2^-L (+-I) applied to the unit triangle, so it is
 // similar to it (45, 45, 90 degrees); a green half has angles in {90, 45, atan 2, atan 1/2,
