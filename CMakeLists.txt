@@ -102,6 +102,7 @@ add_library(bzg_reference STATIC
   reference/elements/tet_contact.cpp
   reference/elements/box_pairs.cpp
   reference/elements/curved_layer.cpp
+  reference/elements/layer_loop.cpp
   reference/elements/lagrange_nodes.cpp
   reference/validate/normal_net.cpp
   reference/validate/separation.cpp
@@ -131,15 +132,21 @@ bzg_project_target(bzg_render)
 target_link_libraries(bzg_render PUBLIC bzg_io PRIVATE ${GMSH_LIBRARY} CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 
-add_executable(bzg
-  reference/cli/bzg_main.cpp
+# The bzg subcommands, as a library so that tests can run them in-process.
+add_library(bzg_commands STATIC
   reference/cli/info_command.cpp
   reference/cli/curved_layer_command.cpp
   reference/cli/validate_command.cpp
-  reference/cli/mesh_command.cpp)
+  reference/cli/mesh_command.cpp
+  reference/cli/validation_gate.cpp
+  reference/cli/layer_output.cpp)
+bzg_project_target(bzg_commands)
+target_link_libraries(bzg_commands PUBLIC bzg_reference PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(bzg reference/cli/bzg_main.cpp)
 bzg_project_target(bzg)
 target_compile_definitions(bzg PRIVATE BZG_VERSION="${PROJECT_VERSION}")
-target_link_libraries(bzg PRIVATE bzg_reference bzg_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(bzg PRIVATE bzg_commands bzg_render CLI11::CLI11)
 
 add_executable(bzg_bench_core tests/bench/bench_core.cpp)
 bzg_project_target(bzg_bench_core)

@@ -44,12 +44,28 @@ int main(int argc, char** argv) {
   bzg::CurvedLayerOptions layer;
   CLI::App* layer_cmd = app.add_subcommand(
       "curved-layer",
-      "Face elements (both sides) of every strongly guardable patch, as PREFIX.msh");
+      "Algorithm 1's loop: the whole curved layer (face and edge elements), as PREFIX.bzg and PREFIX.msh");
   layer_cmd->add_option("INPUT", layer.input, "patch file (.bv, .bpt)")->required();
-  layer_cmd->add_option("-o,--output", layer.prefix, "output prefix: writes PREFIX.msh")
+  layer_cmd->add_option("-o,--output", layer.prefix, "output prefix: writes PREFIX.bzg and PREFIX.msh")
       ->required();
   layer_cmd->add_option("--mu", layer.mu, "tip height factor of Algorithm 2 (exact, e.g. 1/10)")
       ->capture_default_str();
+  layer_cmd->add_option("--max-triangles", layer.max_triangles, "stop (exit 3) when the patch mesh grows beyond N")
+      ->check(CLI::PositiveNumber);
+  layer_cmd->add_option("--time-limit", layer.time_limit, "stop (exit 3) after S seconds")
+      ->check(CLI::PositiveNumber);
+  layer_cmd->add_flag("--no-subdivision", layer.no_subdivision,
+                      "build what stands on the input as it is, and list what is missing");
+  layer_cmd->add_flag("--skip-validation", layer.skip_validation,
+                      "do not check Sec. 3.2 first (on invalid input the loop runs until a limit)");
+  layer_cmd->add_option("--max-depth", layer.max_depth, "validation subdivision levels")
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
+  layer.threads = default_threads();
+  layer_cmd->add_option("--threads", layer.threads, "validation worker threads")
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
+  layer_cmd->add_flag("-q,--quiet", layer.quiet, "no progress on stderr");
 
   bzg::ValidateOptions validate;
   CLI::App* validate_cmd = app.add_subcommand(

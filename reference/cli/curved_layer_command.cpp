@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/cli/curved_layer_command.h"
 
-#include <filesystem>
+#include <iomanip>
 #include <map>
 #include <ostream>
 #include <stdexcept>
 
 #include "certify/io/exact_number.h"
-#include "certify/io/msh_writer.h"
 #include "reference/cli/cli_input.h"
-#include "reference/elements/curved_layer.h"
-#include "reference/elements/lagrange_nodes.h"
+#include "reference/cli/layer_output.h"
+#include "reference/cli/validation_gate.h"
+#include "reference/elements/layer_loop.h"
 #include "reference/guard/guardability.h"
 #include "reference/patches/input_patches.h"
 
@@ -25,49 +25,70 @@ std::string rotations_text(const std::array<bool, 3>& r) {
   return s.empty() ? "none" : s;
 }
 
-// The layer's elements with one physical group per kind, named as `bzg render` reads them
-// (README, "Pictures"): face elements by side, inner-edge, boundary-edge (red) and the
-// auxiliary elements of Algorithm 4 (purple in Fig. 9).
-struct LayerMsh {
-  std::vector<MshNodes> elements;
-  std::vector<MshGroup> groups;
-};
-
-LayerMsh layer_msh(const CurvedLayer& layer, int degree) {
-  const auto lattice = gmsh_tetrahedron_lattice(degree);
-  LayerMsh out;
-  out.groups = {{"Face +n", {}}, {"Face -n", {}}, {"InnerEdge", {}}, {"BoundaryEdge", {}},
-                {"BoundaryEdge auxiliary", {}}};
-  const auto add = [&](const BezierTet& net, std::size_t group) {
-    out.groups[group].elements.push_back(out.elements.size());
-    out.elements.push_back(rounded(lagrange_nodes(net, lattice)));
-  };
-  for (const FaceElement& f : layer.face_elements) add(f.net, f.side == Side::Positive ? 0 : 1);
-  for (const EdgeElement& e : layer.edge_elements)
-    add(e.net, e.kind == ElementKind::InnerEdge ? 2 : e.role == EdgeElementRole::Auxiliary ? 4 : 3);
-  std::erase_if(out.groups, [](const MshGroup& g) { return g.elements.empty(); });
-  return out;
+void print_progress(const LoopProgress& p, std::ostream& err) {
+  err << "bzg curved-layer: round " << p.round << ", " << p.triangles << " triangles, queue " << p.queue << ", "
+      << p.elements << " elements, " << p.overlapping_pairs << " overlapping pairs, " << std::fixed
+      << std::setprecision(1) << p.seconds << " s" << std::defaultfloat << std::endl;
 }
 
-void print_counts(const CurvedLayer& layer, const PatchMesh& mesh, std::ostream& out) {
-  std::map<std::string, std::size_t> roles;
+// The paper's Table 1 columns for the layer, and the loop's own counts.
+void print_table(const LayerResult& r, std::ostream& out) {
   std::size_t inner = 0, boundary = 0;
-  for (const EdgeElement& e : layer.edge_elements) {
+  std::map<std::string, std::size_t> roles;
+  for (const EdgeElement& e : r.layer.edge_elements) {
     ++roles[to_string(e.role)];
     (e.kind == ElementKind::InnerEdge ? inner : boundary) += 1;
   }
-  const EdgeCounts counts = count_edges(mesh);
-  out << "edges                  " << mesh.edges.size() << " (" << counts.boundary << " boundary, "
-      << counts.manifold << " manifold, " << counts.non_manifold << " non-manifold)\n"
-      << "edge elements          " << inner + boundary << ": " << inner << " inner-edge, " << boundary
-      << " boundary-edge (";
+  const LoopStats& s = r.stats;
+  const EdgeCounts edges = count_edges(r.mesh);
+  out << "triangles in           " << s.triangles_in << '\n'
+      << "triangles out          " << s.triangles_out << '\n'
+      << "face elements          " << r.layer.face_elements.size() << " (both sides)\n"
+      << "inner edge elements    " << inner << '\n'
+      << "boundary edge elements " << boundary << '\n'
+      << "edge elements by role  ";
   bool first = true;
   for (const auto& [role, n] : roles) {
     out << (first ? "" : ", ") << role << " " << n;
     first = false;
   }
-  out << ")\n"
-      << "uncovered edges        " << layer.uncovered.size() << '\n';
+  out << (roles.empty() ? "none" : "") << '\n'
+      << "edges                  " << r.mesh.edges.size() << " (" << edges.boundary << " boundary, " << edges.manifold
+      << " manifold, " << edges.non_manifold << " non-manifold)\n"
+      << "subdivisions           ";
+  for (std::size_t c = 0; c < kSubdivisionCauses; ++c)
+    out << (c ? ", " : "") << to_string(static_cast<SubdivisionCause>(c)) << " " << s.subdivisions[c];
+  out << " (1:4 splits with closure " << s.red_splits << ")\n"
+      << "loop                   " << s.rounds << " rounds, " << s.edges_popped << " edges popped, "
+      << s.disjointness_passes << " disjointness passes\n"
+      << "seconds                guard " << s.seconds_guard << ", edges " << s.seconds_edges << ", subdiv "
+      << s.seconds_subdiv << ", itest " << s.seconds_itest << '\n';
+}
+
+void print_missing(const LayerResult& r, const PatchFile& file, const InputPatches& in, std::ostream& out) {
+  out << "not strongly guardable " << r.layer.not_strongly_guardable.size() << '\n';
+  for (std::size_t t : r.layer.not_strongly_guardable) {
+    const SubPatch& sub = r.triangles[t];
+    out << "  triangle " << t << " of " << describe_patch(file, in, sub.parent) << ": orthogonally guardable in rotations "
+        << rotations_text(orthogonally_guardable_rotations(sub.net)) << '\n';
+  }
+  out << "uncovered edges        " << r.layer.uncovered.size() << '\n';
+  for (const UncoveredEdge& u : r.layer.uncovered) {
+    const EdgeUse& use = r.mesh.edges[u.edge].uses.front();
+    out << "  edge " << u.edge << " (local edge " << use.local_edge << " of triangle " << use.patch << " of "
+        << describe_patch(file, in, r.triangles[use.patch].parent) << "): " << u.reason << '\n';
+  }
+  out << "overlapping pairs      " << r.overlaps.size() << " (Sec. 4.6, linear versions, exact)\n";
+  for (const ElementOverlap& o : r.overlaps) out << "  elements " << o.first + 1 << " and " << o.second + 1 << '\n';
+}
+
+ExitCode limit_reached(const LayerResult& r, const CurvedLayerOptions& options, std::ostream& err) {
+  err << "bzg curved-layer: " << options.input << ": "
+      << (r.outcome == LoopOutcome::TimeLimit ? "--time-limit " + std::to_string(*options.time_limit) + " s"
+                                              : "--max-triangles " + std::to_string(*options.max_triangles))
+      << " reached in round " << r.last.round << " (" << r.last.triangles << " triangles, queue " << r.last.queue
+      << ", " << r.last.elements << " elements); nothing written\n";
+  return ExitCode::LimitReached;
 }
 
 }  // namespace
@@ -78,49 +99,55 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
     err << "bzg curved-layer: --mu must be a positive number, got '" << options.mu << "'\n";
     return ExitCode::Usage;
   }
+  if (options.time_limit && !(*options.time_limit > 0)) {
+    err << "bzg curved-layer: --time-limit must be a positive number of seconds\n";
+    return ExitCode::Usage;
+  }
+  remove_layer_files(options.prefix);  // an old result must not pass for this run's
   const auto input = read_input(options.input, "curved-layer", err);
   if (!input) return ExitCode::Usage;
   const PatchFile& file = *input;
   const InputPatches in = input_patches(file);
   const std::vector<BezierTriangle> nets = patch_nets(in);
-  PatchMesh mesh;
   try {
-    mesh = build_patch_mesh(nets, LensPolicy::AllowLenses);
+    (void)build_patch_mesh(nets, LensPolicy::AllowLenses);
   } catch (const AdjacencyError& e) {
     err << "bzg curved-layer: " << options.input << ": " << e.what() << '\n';
     return ExitCode::CheckFailed;
   }
-  const CurvedLayer layer = build_curved_layer(nets, mesh, FaceElementOptions{mu.value, input_length_unit(nets)});
-  const std::string path = options.prefix + ".msh";
-  const LayerMsh msh = layer_msh(layer, in.degree);
-  std::error_code ignored;
-  std::filesystem::remove(path, ignored);  // an old PREFIX.msh must not pass for this run's result
-  if (!msh.elements.empty()) {
+  if (!options.skip_validation)
+    if (const auto stop = validation_gate(
+            file, in, {"curved-layer", options.max_depth, options.threads, options.quiet}, out, err))
+      return *stop;
+  LoopLimits limits;
+  limits.max_triangles = options.max_triangles;
+  if (options.time_limit) limits.time_limit = std::chrono::duration<double>(*options.time_limit);
+  limits.subdivide = !options.no_subdivision;
+  ProgressCallback progress;
+  if (!options.quiet) progress = [&err](const LoopProgress& p) { print_progress(p, err); };
+  const LayerResult r = curved_layer_loop(nets, FaceElementOptions{mu.value, input_length_unit(nets)}, limits, progress);
+  if (r.outcome == LoopOutcome::TriangleLimit || r.outcome == LoopOutcome::TimeLimit)
+    return limit_reached(r, options, err);
+  const bool empty = r.layer.face_elements.empty() && r.layer.edge_elements.empty();
+  if (!empty) {
     try {
-      write_msh_tetrahedra(path, in.degree, msh.elements, msh.groups);
+      write_layer_files(options.prefix, r.layer, in.degree);
     } catch (const std::runtime_error& e) {
       err << "bzg curved-layer: " << e.what() << '\n';
       return ExitCode::Usage;
     }
   }
   out << "patches                " << in.patches.size() << " of degree " << in.degree << '\n'
-      << "strongly guardable     " << in.patches.size() - layer.not_strongly_guardable.size() << '\n'
-      << "face elements          " << layer.face_elements.size() << " (both sides)\n";
-  print_counts(layer, mesh, out);
-  out << "overlaps between fans  not-checked (Algorithm 1's disjointness pass, Sec. 4.6)\n"
-      << "input                  not validated here (bzg validate checks Sec. 3.2)\n"
-      << "written                " << (msh.elements.empty() ? "nothing" : path + " (nodes rounded to doubles; bzg-certify it)")
-      << '\n'
-      << "not strongly guardable " << layer.not_strongly_guardable.size() << '\n';
-  for (std::size_t p : layer.not_strongly_guardable)
-    out << "  " << describe_patch(file, in, p) << ": orthogonally guardable in rotations "
-        << rotations_text(orthogonally_guardable_rotations(nets[p])) << '\n';
-  if (!layer.uncovered.empty()) out << "uncovered edges:\n";
-  for (const UncoveredEdge& u : layer.uncovered) {
-    const EdgeUse& use = mesh.edges[u.edge].uses.front();
-    out << "  edge " << u.edge << " (local edge " << use.local_edge << " of "
-        << describe_patch(file, in, use.patch) << "): " << u.reason << '\n';
-  }
+      << "input                  "
+      << (options.skip_validation ? "not validated (--skip-validation)" : "valid (Sec. 3.2, bzg validate)") << '\n'
+      << "layer                  " << to_string(r.outcome)
+      << (options.no_subdivision ? " (--no-subdivision: the input as it stands)" : " (Algorithm 1's loop)") << '\n';
+  print_table(r, out);
+  print_missing(r, file, in, out);
+  out << "written                "
+      << (empty ? std::string("nothing")
+                : options.prefix + ".bzg (exact) and " + options.prefix + ".msh (nodes rounded to doubles); bzg-certify them")
+      << '\n';
   return ExitCode::Success;
 }
 

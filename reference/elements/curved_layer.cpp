@@ -13,26 +13,61 @@ namespace bzg {
 
 namespace {
 
-// Face elements by (patch, side).
-using FaceIndex = std::map<std::pair<std::size_t, Side>, std::size_t>;
-
 // Algorithm 3 on every sector of an inner edge; the elements, or why not.
-SectorCover cover_inner_edge(const std::vector<BezierTriangle>& patches, const MeshEdge& e,
-                             const std::vector<FaceElement>& faces, const FaceIndex& index,
+SectorCover cover_inner_edge(const std::vector<BezierTriangle>& nets, const MeshEdge& e, const FaceLookup& faces,
                              const FaceElementOptions& options) {
   std::vector<EdgeSurface> surfaces;
-  for (const EdgeUse& u : e.uses) surfaces.push_back(EdgeSurface{patches[u.patch], u.local_edge, u.reversed});
+  for (const EdgeUse& u : e.uses) surfaces.push_back(EdgeSurface{nets[u.patch], u.local_edge, u.reversed});
   std::string why;
   const auto fan = edge_fan(e.control_points, surfaces, &why);
   if (!fan) return {{}, why};
   const auto wall = [&](std::size_t surface, Side side) {
     const EdgeUse& u = e.uses[surface];
-    return SectorWall{&faces[index.at({u.patch, side})], element_edge(side, u.local_edge)};
+    return SectorWall{&faces(u.patch, side), element_edge(side, u.local_edge)};
   };
   return cover_fan(*fan, wall, options);
 }
 
+// Algorithm 4 on a boundary edge, with the endpoint constraints of the triangles around it.
+SectorCover cover_boundary_edge(const std::vector<BezierTriangle>& nets, const PatchMesh& mesh, const MeshEdge& e,
+                                const FaceLookup& faces, const FaceElementOptions& options) {
+  const EdgeUse& u = e.uses.front();
+  const auto& corners = mesh.patch_vertices[u.patch];
+  const std::size_t a = corners[static_cast<std::size_t>(u.local_edge)];
+  const std::size_t b = corners[static_cast<std::size_t>((u.local_edge + 1) % 3)];
+  const std::array<EndpointConstraints, 2> ends{endpoint_constraints(nets, mesh, u.patch, u.local_edge, a),
+                                                endpoint_constraints(nets, mesh, u.patch, u.local_edge, b)};
+  return boundary_edge_elements(nets[u.patch], u.local_edge, faces(u.patch, Side::Positive),
+                                faces(u.patch, Side::Negative), ends, options);
+}
+
 }  // namespace
+
+std::optional<FacePair> face_pair(std::size_t patch, const ParamTriangle& domain, const BezierTriangle& net,
+                                  const FaceElementOptions& options) {
+  auto pos = patch_face_element(patch, domain, net, Side::Positive, options);
+  if (!pos) return std::nullopt;
+  auto neg = patch_face_element(patch, domain, net, Side::Negative, options);
+  if (!neg) return std::nullopt;
+  return FacePair{std::move(*pos), std::move(*neg)};
+}
+
+SectorCover cover_edge(const std::vector<BezierTriangle>& nets, const PatchMesh& mesh, std::size_t edge,
+                       const FaceLookup& faces, const FaceElementOptions& options) {
+  const MeshEdge& e = mesh.edges[edge];
+  SectorCover c = e.kind() == EdgeKind::Boundary ? cover_boundary_edge(nets, mesh, e, faces, options)
+                                                 : cover_inner_edge(nets, e, faces, options);
+  if (!c.covered()) return c;
+  // Sec. 4.6 within the whole fan R_e: Algorithm 3 checked each sector against its own walls;
+  // elements of different sectors and the other face elements must not overlap either.
+  std::vector<const BezierTet*> fan;
+  for (const EdgeUse& u : e.uses)
+    for (Side side : {Side::Positive, Side::Negative}) fan.push_back(&faces(u.patch, side).net);
+  for (const EdgeElement& el : c.elements) fan.push_back(&el.net);
+  if (first_overlap(fan)) return {{}, "elements of different sectors of the fan overlap (Sec. 4.6)"};
+  for (EdgeElement& el : c.elements) el.edge = edge;
+  return c;
+}
 
 Scalar input_length_unit(const std::vector<BezierTriangle>& patches) {
   if (patches.empty()) return 1;
@@ -66,64 +101,37 @@ EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patc
 CurvedLayer build_curved_layer(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
                                const FaceElementOptions& options, const std::vector<std::size_t>& edges) {
   CurvedLayer layer;
-  FaceIndex index;
+  std::vector<std::optional<std::size_t>> first_face(patches.size());  // Positive; Negative follows
   for (std::size_t p = 0; p < patches.size(); ++p) {
-    auto pos = patch_face_element(p, unit_param_triangle(), patches[p], Side::Positive, options);
-    auto neg = patch_face_element(p, unit_param_triangle(), patches[p], Side::Negative, options);
-    if (!pos || !neg) {
+    auto pair = face_pair(p, unit_param_triangle(), patches[p], options);
+    if (!pair) {
       layer.not_strongly_guardable.push_back(p);
       continue;
     }
-    index[{p, Side::Positive}] = layer.face_elements.size();
-    layer.face_elements.push_back(std::move(*pos));
-    index[{p, Side::Negative}] = layer.face_elements.size();
-    layer.face_elements.push_back(std::move(*neg));
+    first_face[p] = layer.face_elements.size();
+    layer.face_elements.push_back(std::move(pair->positive));
+    layer.face_elements.push_back(std::move(pair->negative));
   }
+  const FaceLookup faces = [&](std::size_t p, Side s) -> const FaceElement& {
+    return layer.face_elements[*first_face[p] + (s == Side::Positive ? 0 : 1)];
+  };
   std::vector<std::size_t> todo = edges;
   if (todo.empty())
     for (std::size_t ei = 0; ei < mesh.edges.size(); ++ei) todo.push_back(ei);
   for (std::size_t ei : todo) {
-    const MeshEdge& e = mesh.edges[ei];
     std::optional<std::size_t> missing;
-    for (const EdgeUse& u : e.uses)
-      if (!index.count({u.patch, Side::Positive})) missing = u.patch;
+    for (const EdgeUse& u : mesh.edges[ei].uses)
+      if (!first_face[u.patch]) missing = u.patch;
     if (missing) {
       layer.uncovered.push_back({ei, "patch " + std::to_string(*missing) + " is not strongly guardable"});
       continue;
     }
-    SectorCover c;
-    if (e.kind() == EdgeKind::Boundary) {
-      const EdgeUse& u = e.uses.front();
-      const auto& corners = mesh.patch_vertices[u.patch];
-      const std::size_t a = corners[static_cast<std::size_t>(u.local_edge)];
-      const std::size_t b = corners[static_cast<std::size_t>((u.local_edge + 1) % 3)];
-      const std::array<EndpointConstraints, 2> ends{
-          endpoint_constraints(patches, mesh, u.patch, u.local_edge, a),
-          endpoint_constraints(patches, mesh, u.patch, u.local_edge, b)};
-      c = boundary_edge_elements(patches[u.patch], u.local_edge, layer.face_elements[index.at({u.patch, Side::Positive})],
-                                 layer.face_elements[index.at({u.patch, Side::Negative})], ends, options);
-    } else {
-      c = cover_inner_edge(patches, e, layer.face_elements, index, options);
-    }
-    if (c.covered()) {
-      // Sec. 4.6 within the whole fan R_e: Algorithm 3 checked each sector against its own
-      // walls; elements of different sectors and the other face elements must not overlap
-      // either.
-      std::vector<const BezierTet*> fan;
-      for (const EdgeUse& u : e.uses)
-        for (Side side : {Side::Positive, Side::Negative})
-          fan.push_back(&layer.face_elements[index.at({u.patch, side})].net);
-      for (const EdgeElement& el : c.elements) fan.push_back(&el.net);
-      if (first_overlap(fan)) c = {{}, "elements of different sectors of the fan overlap (Sec. 4.6)"};
-    }
+    SectorCover c = cover_edge(patches, mesh, ei, faces, options);
     if (!c.covered()) {
       layer.uncovered.push_back({ei, c.uncoverable});
       continue;
     }
-    for (EdgeElement& el : c.elements) {
-      el.edge = ei;
-      layer.edge_elements.push_back(std::move(el));
-    }
+    for (EdgeElement& el : c.elements) layer.edge_elements.push_back(std::move(el));
   }
   return layer;
 }

@@ -10,6 +10,8 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,27 @@ EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patc
 // The L of FaceElementOptions for an input: the 1-norm of its bounding-box diagonal (1 if that
 // is 0), so that the layer does not depend on the unit of length.
 Scalar input_length_unit(const std::vector<BezierTriangle>& patches);
+
+// Algorithm 1's "for both sides construct a face element" for one triangle (input patch
+// `patch`, parameter triangle `domain`, exact net): both strong face elements, or nothing when
+// the triangle is not strongly guardable.
+struct FacePair {
+  FaceElement positive, negative;
+  const FaceElement& on(Side s) const { return s == Side::Positive ? positive : negative; }
+};
+std::optional<FacePair> face_pair(std::size_t patch, const ParamTriangle& domain, const BezierTriangle& net,
+                                  const FaceElementOptions& options);
+
+// The face element on side s of triangle t (an index into the nets of the patch mesh).
+using FaceLookup = std::function<const FaceElement&(std::size_t, Side)>;
+
+// Algorithm 1's "if e is not coverable ... construct edge elements for e" for edge `edge` of
+// mesh = build_patch_mesh(nets, ...): Algorithm 3 on every sector of an inner edge, Algorithm 4
+// on a boundary edge, kept only if the linear versions of the whole fan R_e (the incident
+// triangles' face elements on both sides and the new elements) are pairwise interior-disjoint.
+// Precondition: faces(t, s) exists for every triangle t incident to the edge.
+SectorCover cover_edge(const std::vector<BezierTriangle>& nets, const PatchMesh& mesh, std::size_t edge,
+                       const FaceLookup& faces, const FaceElementOptions& options);
 
 // Precondition: mesh = build_patch_mesh(patches, ...). Edge elements for the edges listed in
 // `edges` only, or for all edges when it is empty.

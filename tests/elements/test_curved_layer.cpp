@@ -35,7 +35,13 @@ Written run(const std::string& fixture) {
   const std::string prefix =
       (std::filesystem::temp_directory_path() / ("bzg_test_layer_" + fixture)).string();
   std::ostringstream out, err;
-  REQUIRE(run_curved_layer(CurvedLayerOptions{input, prefix, "1"}, out, err) == ExitCode::Success);
+  CurvedLayerOptions command;
+  command.input = input;
+  command.prefix = prefix;
+  command.no_subdivision = true;  // the layer of the input as it stands, as build_curved_layer makes it
+  command.skip_validation = true;
+  command.quiet = true;
+  REQUIRE(run_curved_layer(command, out, err) == ExitCode::Success);
   CHECK(err.str().empty());
   const InputPatches in = input_patches(read_patch_file(input));
   const std::vector<BezierTriangle> nets = patch_nets(in);
