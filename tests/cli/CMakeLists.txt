@@ -32,20 +32,38 @@ bzg_cli_test(directory 2 "malformed: is a directory" info ${fx}/malformed)
 bzg_cli_test(mismatched_edge 1 "patch 0 (record 0 at line 1) and patch 1 (record 1 at line 8) share the corners of an edge but not its inner control points" info ${fx}/invalid/mismatched_edge.bv)
 bzg_cli_test(teapot_lens_rejected 1 "patch 24 (record 12 at line 206) and patch 26 (record 13 at line 223)" info ${fx}/teapot.bpt)
 
-# curved-layer: face elements of strongly guardable patches.
+# curved-layer: Algorithm 1's loop behind the validation gate.
 set(out_prefix ${CMAKE_CURRENT_BINARY_DIR}/layer)
-bzg_cli_test(layer_octahedron 0 "uncovered edges        12" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_octahedron)
-bzg_cli_test(layer_two_quadratic 0 "uncovered edges        0" curved-layer ${fx}/two_quadratic.bv -o ${out_prefix}_two_quadratic)
-# A stale PREFIX.msh from an earlier run is removed when nothing is written (a patch that is not
-# strongly guardable alone): nothing that looks like this run's result stays behind.
+bzg_cli_test(layer_octahedron 0 "layer                  complete (Algorithm 1's loop)" curved-layer --quiet ${fx}/octahedron_quadratic.bv -o ${out_prefix}_octahedron)
+bzg_cli_test(layer_octahedron_as_is 0 "uncovered edges        12" curved-layer --quiet --no-subdivision ${fx}/octahedron_quadratic.bv -o ${out_prefix}_octahedron_as_is)
+bzg_cli_test(layer_two_quadratic 0 "uncovered edges        0" curved-layer --quiet ${fx}/two_quadratic.bv -o ${out_prefix}_two_quadratic)
+bzg_cli_test(layer_table 0 "triangles in           8" curved-layer --quiet ${fx}/octahedron_quadratic.bv -o ${out_prefix}_table)
+# A stale PREFIX.msh / PREFIX.bzg from an earlier run is removed when this run writes nothing
+# (invalid input, a limit): nothing that looks like this run's result stays behind.
 add_test(NAME cli:layer_stale_output
-         COMMAND sh -c "cp \"$1\" \"$2.msh\" && \"$3\" curved-layer \"$4\" -o \"$2\" && test ! -e \"$2.msh\""
+         COMMAND sh -c "cp \"$1\" \"$2.msh\" && cp \"$1\" \"$2.bzg\"; \"$3\" curved-layer --quiet \"$4\" -o \"$2\"; test $? -eq 1 && test ! -e \"$2.msh\" && test ! -e \"$2.bzg\""
                  sh ${fx}/meshes/cube_duplicate.bzg ${out_prefix}_stale $<TARGET_FILE:bzg> ${fx}/invalid/self_fold.bv)
-bzg_cli_test(layer_teapot 0 "not strongly guardable 48" curved-layer ${fx}/teapot.bpt -o ${out_prefix}_teapot)
-bzg_cli_test(layer_mu 0 "strongly guardable     8" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_mu --mu 1/10)
+# Invalid input (Sec. 3.2) is refused before the loop. The teapot is invalid too (validate_teapot);
+# as it stands, 48 of its patches are not strongly guardable.
+add_test(NAME cli:layer_invalid
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_stderr_line.sh 1 "crossing.bv violates the input conditions of Sec. 3.2"
+                 $<TARGET_FILE:bzg> curved-layer --quiet ${fx}/invalid/crossing.bv -o ${out_prefix}_invalid)
+bzg_cli_test(layer_teapot 0 "not strongly guardable 48" curved-layer --quiet --no-subdivision --skip-validation ${fx}/teapot.bpt -o ${out_prefix}_teapot)
+bzg_cli_test(layer_mu 0 "layer                  complete" curved-layer --quiet ${fx}/octahedron_quadratic.bv -o ${out_prefix}_mu --mu 1/10)
 bzg_cli_test(layer_bad_mu 2 "--mu must be a positive number" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_bad --mu -1)
 bzg_cli_test(layer_missing 2 "no_such.bv: cannot open" curved-layer ${fx}/no_such.bv -o ${out_prefix}_missing)
 bzg_cli_test(layer_no_output 2 "--output" curved-layer ${fx}/octahedron_quadratic.bv)
+bzg_cli_test(layer_bad_limit 2 "--max-triangles" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_bad_limit --max-triangles -3)
+# Limits: exit 3, one line saying which limit and how far the loop got, nothing written.
+bzg_cli_test(layer_triangle_limit 3 "--max-triangles 10 reached in round 1 (" curved-layer --quiet ${fx}/octahedron_quadratic.bv -o ${out_prefix}_limit --max-triangles 10)
+add_test(NAME cli:layer_limit_writes_nothing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_nothing_written.sh 3 $<TARGET_FILE:bzg> curved-layer --quiet ${fx}/octahedron_quadratic.bv --max-triangles 10 -o ${out_prefix}_limit_nothing)
+add_test(NAME cli:layer_invalid_writes_nothing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_nothing_written.sh 1 $<TARGET_FILE:bzg> curved-layer --quiet ${fx}/invalid/crossing.bv -o ${out_prefix}_invalid_nothing)
+bzg_cli_test(layer_time_limit 3 "--time-limit" curved-layer --quiet --skip-validation ${fx}/octahedron_quadratic.bv -o ${out_prefix}_time --time-limit 0.000001)
+# Progress goes to stderr unless --quiet.
+add_test(NAME cli:layer_progress
+         COMMAND sh -c "$<TARGET_FILE:bzg> curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_progress 2>&1 >/dev/null | grep -q 'bzg curved-layer: validating 8 patches'")
 
 # validate: the input conditions of Sec. 3.2.
 bzg_cli_test(validate_octahedron 0 "octahedron_quadratic.bv: valid: 8 patches, 0 problems" validate --quiet ${fx}/octahedron_quadratic.bv)
@@ -204,15 +222,30 @@ bzg_certify_test(hexahedron 2 "3-D elements other than tetrahedra (1 Hexahedron 
 bzg_certify_test(tetrahedra_only 0 "not checked: 1 Hexahedron 8): every tetrahedron is regular" ${bad}/tet_and_inverted_hex.msh --tetrahedra-only)
 bzg_certify_test(patches_with_msh 2 "--patches needs the exact format .bzg" ${gm}/torus_order3_optimized.msh --patches ${fx}/octahedron_quadratic.bv)
 
-# A layer of face elements: every element regular, but an open boundary: exit 1.
+# The octahedron's layer: every element regular, facets conform, no overlapping pair, and
+# every patch exactly tiled by the facets tagged with it; the layer of a closed surface is two
+# shells that touch at the patch corners (the free boundary passes through them), so the
+# injectivity certificate is rightly withheld: exit 1.
 add_test(NAME cli:certify_layer_open
          COMMAND ${expect} 1 "injectivity    not certified: the boundary is not a closed surface"
                  $<TARGET_FILE:bzg-certify> --quiet ${out_prefix}_octahedron.msh)
 set_tests_properties(cli:certify_layer_open PROPERTIES DEPENDS cli:layer_octahedron)
+add_test(NAME cli:certify_layer_octahedron_patches
+         COMMAND ${expect} 1 "0 irregular, 0 inconclusive, 0 facet errors, 0 overlapping pairs;"
+                 $<TARGET_FILE:bzg-certify> --quiet ${out_prefix}_octahedron.bzg --patches ${fx}/octahedron_quadratic.bv)
+set_tests_properties(cli:certify_layer_octahedron_patches PROPERTIES DEPENDS cli:layer_octahedron)
+add_test(NAME cli:certify_layer_octahedron_conformance
+         COMMAND ${expect} 1 "conformance    ok"
+                 $<TARGET_FILE:bzg-certify> --quiet ${out_prefix}_octahedron.bzg --patches ${fx}/octahedron_quadratic.bv)
+set_tests_properties(cli:certify_layer_octahedron_conformance PROPERTIES DEPENDS cli:layer_octahedron)
 # The whole layer of two patches (face and edge elements): closed planar free boundary, so the
 # full certificate holds.
 add_test(NAME cli:certify_layer_two_quadratic
          COMMAND ${expect} 0 "CERTIFIED: every element is regular, facets conform, no overlaps (exact)"
                  $<TARGET_FILE:bzg-certify> --quiet ${out_prefix}_two_quadratic.msh)
 set_tests_properties(cli:certify_layer_two_quadratic PROPERTIES DEPENDS cli:layer_two_quadratic)
+add_test(NAME cli:certify_layer_two_quadratic_exact
+         COMMAND ${expect} 0 "CERTIFIED: every element is regular, facets conform, no overlaps (exact)"
+                 $<TARGET_FILE:bzg-certify> --quiet ${out_prefix}_two_quadratic.bzg --patches ${fx}/two_quadratic.bv)
+set_tests_properties(cli:certify_layer_two_quadratic_exact PROPERTIES DEPENDS cli:layer_two_quadratic)
 include(${CMAKE_CURRENT_SOURCE_DIR}/independence.cmake)
