@@ -329,6 +329,36 @@ TEST_CASE("the teapot's lenses: two different curves between the same corners re
   CHECK(lens_edges(r.mesh()).size() < lenses.size());
 }
 
+TEST_CASE("the teapot: four rounds around a lens (greens included) stay conforming and exact") {
+  const auto in = fixture_nets("teapot.bpt");
+  RefinablePatchMesh r(in);
+  const auto lenses = lens_edges(r.input_mesh());
+  REQUIRE_FALSE(lenses.empty());
+  std::set<std::size_t> near;  // the patches on the first lens's two arcs
+  for (std::size_t e : lenses.front())
+    for (const EdgeUse& u : r.input_mesh().edges[e].uses) near.insert(u.patch);
+  Observed seen;
+  for (int round = 0; round < 4; ++round) {
+    // Every finest triangle of those patches, red or green: the closure reaches the tube.
+    int top = 0;
+    for (std::size_t t = 0; t < r.triangles().size(); ++t)
+      if (near.count(r.triangles()[t].parent)) top = std::max(top, r.level(t));
+    std::vector<std::size_t> ts;  // every other one of them
+    for (std::size_t t = 0, k = 0; t < r.triangles().size(); ++t)
+      if (near.count(r.triangles()[t].parent) && r.level(t) == top && k++ % 2 == 0) ts.push_back(t);
+    REQUIRE_FALSE(ts.empty());
+    r.subdivide(ts);
+    CAPTURE(round);
+    CHECK(check_all(r, in, seen) == "");
+  }
+  std::cout << "teapot around a lens: " << r.triangles().size() << " triangles, asked "
+            << r.counts().asked_red << ", green -> parent " << r.counts().green_parent
+            << ", closure " << r.counts().closure_red << ", green pairs " << r.counts().green_pairs
+            << '\n';
+  CHECK(r.counts().closure_red > 0);
+  CHECK(seen.green > 0);
+}
+
 namespace {
 
 void print(const std::string& what, const std::map<std::string, std::size_t>& count) {
