@@ -329,7 +329,7 @@ TEST_CASE("the teapot's lenses: two different curves between the same corners re
   CHECK(lens_edges(r.mesh()).size() < lenses.size());
 }
 
-TEST_CASE("the teapot: four rounds around a lens (greens included) stay conforming and exact") {
+TEST_CASE("the teapot: four rounds around a lens stay conforming and exact; the closure reaches the tube") {
   const auto in = fixture_nets("teapot.bpt");
   RefinablePatchMesh r(in);
   const auto lenses = lens_edges(r.input_mesh());
