@@ -4,10 +4,11 @@
 // coarse lattice (den 1, coordinates in [-2, 2]) makes coplanar and collinear corners, corners
 // on edges and facets of the other tetrahedron, and equal coordinates frequent on purpose; the
 // fine one (den 16) makes slivers. The second tetrahedron shares 0-4 corners with the first,
-// and its other corners are random, point-mirrored through the shared part, or scaled copies
-// of the first's, so every branch of the fast path runs. The pair is then moved by one exact
-// rational rotation (Cayley transform) and translation, and the corners of each are shuffled.
-// Every tetrahedron is non-degenerate by construction (make_nondegenerate), never discarded.
+// and its other corners are random, point-mirrored through the shared part, scaled copies
+// of the first's, or in the plane of a facet of the first through the shared corners, so every
+// branch of the fast path runs. The pair is then moved by one exact rational rotation (Cayley
+// transform) and translation, and the corners of each are shuffled. Every tetrahedron is
+// non-degenerate by construction (make_nondegenerate), never discarded.
 #pragma once
 
 #include <rapidcheck.h>
@@ -105,6 +106,17 @@ inline rc::Gen<StraightTet> shuffled(const StraightTet& t) {
   });
 }
 
+// A point pa0 + l (pa1 - pa0) + m (pa2 - pa0), |l|, |m| <= 2 integers, in the plane of the
+// facet (pa0, pa1, pa2), which holds the corners b shares with pa; off it, m' (pa3 - pa0)
+// added with m' in {-1, 1} (mostly the other side).
+inline Vec3 in_facet_plane(const StraightTet& pa, bool off) {
+  const auto c = [] { return Scalar(*rc::gen::inRange(-2, 3)); };
+  const Scalar l = c(), m = c();
+  Vec3 p = pa[0] + l * (pa[1] - pa[0]) + m * (pa[2] - pa[0]);
+  if (off) p += Scalar(*rc::gen::elementOf(std::vector<int>{-1, -1, 1})) * (pa[3] - pa[0]);
+  return p;
+}
+
 // With no shared corner, the centre that b is mirrored through or scaled about: a's
 // centroid (b overlaps a), a point inside a facet or inside an edge of a (b touches a there,
 // with no corner in common, when mirrored), or a point outside a.
@@ -135,13 +147,14 @@ inline rc::Gen<TetPair> tet_pair() {
     if (k > 0) centre = rational(1, k) * centre;
     if (k == 0) centre = *no_corner_centre(pa);
     const std::string mode =
-        *rc::gen::elementOf(std::vector<std::string>{"random", "mirror", "scaled"});
+        *rc::gen::elementOf(std::vector<std::string>{"random", "mirror", "scaled", "coplanar"});
     const Scalar lambda = *rc::gen::elementOf(
         std::vector<Scalar>{rational(1, 2), Scalar(2), rational(-1, 2), Scalar(-2)});
     for (std::size_t i = static_cast<std::size_t>(k); i < 4; ++i) {
       if (mode == "random") b[i] = *lattice_point(range, den);
       if (mode == "mirror") b[i] = Scalar(2) * centre - pa[i];
       if (mode == "scaled") b[i] = centre + lambda * (pa[i] - centre);
+      if (mode == "coplanar") b[i] = in_facet_plane(pa, i == 3);
       if (k == 0 && *rc::gen::inRange(0, 2) == 0) b[i] += Vec3(rational(range, den), 0, 0);
     }
     make_nondegenerate(b, static_cast<std::size_t>(k), rational(1, den));

@@ -89,36 +89,50 @@ std::vector<Vec3> vertex_candidates(const StraightTet& a, const StraightTet& b) 
 
 // ---- the fast path ------------------------------------------------------------------------
 
-// The plane through s with normal n puts a on one closed side and b on the other, and one of
-// them touches it only in s (or in its shared corners, which lie on the plane); with
-// edge_pair, also when each touches it along one edge from s, in two different directions.
-bool separates_at(const Vec3& n, const Vec3& s, const SharedCorners& sc, bool edge_pair) {
-  if (n == Vec3{}) return false;
+// How a plane through the shared corners proves A n B = conv(S), if it does.
+enum class Separation { None, OneTouchesOnlyS, PlaneConesApart };
+
+// w lies in the cone spanned by gens (one vector, or two independent ones), all in the plane
+// with normal n: w = alpha g0 + beta g1 with alpha, beta >= 0, by Cramer's rule in the
+// basis (g0, g1, n).
+bool in_plane_cone(const Vec3& w, const std::vector<Vec3>& gens, const Vec3& n) {
+  if (gens.size() == 1) return cross(w, gens[0]) == Vec3{} && dot(w, gens[0]) > 0;
+  const int d = sgn(det(gens[0], gens[1], n));
+  return sgn(det(w, gens[1], n)) * d >= 0 && sgn(det(gens[0], w, n)) * d >= 0;
+}
+
+// The plane through s with normal n has a on one closed side and b on the other, so that
+// A n B lies in the faces Fa, Fb that a and b touch it in: the hulls of s and za, zb, the
+// non-shared corners on the plane. Then A n B is conv(S) if za or zb is empty (the other's
+// face is conv(S)); with `touching`, for the shared vertex S = {s}, also when the plane cones
+// cone(za - s), cone(zb - s) meet only in 0, which holds iff no generator of one lies in the
+// other cone (an extreme ray of their intersection is a boundary ray of one of them).
+Separation separates_at(const Vec3& n, const Vec3& s, const SharedCorners& sc, bool touching) {
+  if (n == Vec3{}) return Separation::None;
   std::vector<int> sa, sb;
   for (const Vec3& p : sc.a_only) sa.push_back(sgn(dot(n, p - s)));
   for (const Vec3& p : sc.b_only) sb.push_back(sgn(dot(n, p - s)));
   for (const int side : {1, -1}) {
     bool ok = true;
-    int za = 0, zb = 0;
-    for (const int x : sa) {
-      ok = ok && x * side >= 0;
-      za += x == 0;
+    std::vector<Vec3> za, zb;
+    for (std::size_t i = 0; i < sa.size(); ++i) {
+      ok = ok && sa[i] * side >= 0;
+      if (sa[i] == 0) za.push_back(sc.a_only[i] - s);
     }
-    for (const int x : sb) {
-      ok = ok && x * side <= 0;
-      zb += x == 0;
+    for (std::size_t i = 0; i < sb.size(); ++i) {
+      ok = ok && sb[i] * side <= 0;
+      if (sb[i] == 0) zb.push_back(sc.b_only[i] - s);
     }
     if (!ok) continue;
-    if (za == 0 || zb == 0) return true;
-    if (!edge_pair || za != 1 || zb != 1) return false;
-    Vec3 pa, pb;
-    for (std::size_t i = 0; i < sa.size(); ++i)
-      if (sa[i] == 0) pa = sc.a_only[i] - s;
-    for (std::size_t i = 0; i < sb.size(); ++i)
-      if (sb[i] == 0) pb = sc.b_only[i] - s;
-    return !(cross(pa, pb) == Vec3{} && dot(pa, pb) > 0);
+    if (za.empty() || zb.empty()) return Separation::OneTouchesOnlyS;
+    if (!touching) return Separation::None;
+    for (const Vec3& w : za)
+      if (in_plane_cone(w, zb, n)) return Separation::None;
+    for (const Vec3& w : zb)
+      if (in_plane_cone(w, za, n)) return Separation::None;
+    return Separation::PlaneConesApart;
   }
-  return false;
+  return Separation::None;
 }
 
 ContactDecision shared_facet(const SharedCorners& sc) {
@@ -138,29 +152,27 @@ ContactDecision shared_edge(const SharedCorners& sc) {
   ws.push_back(sc.a_only[0] - sc.a_only[1]);
   ws.push_back(sc.b_only[0] - sc.b_only[1]);
   for (const Vec3& w : ws)
-    if (separates_at(cross(e, w), s, sc, false))
+    if (separates_at(cross(e, w), s, sc, false) != Separation::None)
       return {TetContact::SharedFace, ContactBranch::EdgeSeparated};
   return {TetContact::Overlap, ContactBranch::EdgeWedgesMeet};
 }
 
-// Planes through the shared vertex s: the facet planes at s, the planes parallel to the
-// facets opposite s, and the planes through an edge at s of each.
-ContactDecision shared_vertex(const StraightTet& a, const StraightTet& b, const SharedCorners& sc) {
+// Planes through the shared vertex s spanned by two edges at s, of either tetrahedron: every
+// facet of the cone K_a - K_b is one of them, so if A n B = {s} one of them passes.
+ContactDecision shared_vertex(const SharedCorners& sc) {
   const Vec3& s = sc.shared[0];
-  std::vector<Vec3> u, v, normals;
-  for (const Vec3& p : sc.a_only) u.push_back(p - s);
-  for (const Vec3& p : sc.b_only) v.push_back(p - s);
-  for (const auto* w : {&u, &v}) {
-    for (std::size_t i = 0; i < 3; ++i) normals.push_back(cross((*w)[i], (*w)[(i + 1) % 3]));
-    // Parallel to the facet opposite s: the tet touches this plane only in s.
-    normals.push_back(cross((*w)[1] - (*w)[0], (*w)[2] - (*w)[0]));
-  }
-  for (const Vec3& x : u)
-    for (const Vec3& y : v) normals.push_back(cross(x, y));
-  for (const Vec3& n : normals)
-    if (separates_at(n, s, sc, true))
-      return {TetContact::SharedFace, ContactBranch::VertexSeparated};
-  return {tet_contact_slow(a, b), ContactBranch::VertexSlow};
+  std::vector<Vec3> edges;
+  for (const Vec3& p : sc.a_only) edges.push_back(p - s);
+  for (const Vec3& p : sc.b_only) edges.push_back(p - s);
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    for (std::size_t j = i + 1; j < edges.size(); ++j) {
+      const Separation how = separates_at(cross(edges[i], edges[j]), s, sc, true);
+      if (how == Separation::OneTouchesOnlyS)
+        return {TetContact::SharedFace, ContactBranch::VertexSeparated};
+      if (how == Separation::PlaneConesApart)
+        return {TetContact::SharedFace, ContactBranch::VertexPlaneCones};
+    }
+  return {TetContact::Overlap, ContactBranch::VertexConesMeet};
 }
 
 // The projections onto m are strictly apart.
@@ -222,8 +234,10 @@ std::string to_string(ContactBranch b) {
       return "edge-wedges-meet";
     case ContactBranch::VertexSeparated:
       return "vertex-separated";
-    case ContactBranch::VertexSlow:
-      return "vertex-slow";
+    case ContactBranch::VertexPlaneCones:
+      return "vertex-plane-cones";
+    case ContactBranch::VertexConesMeet:
+      return "vertex-cones-meet";
     case ContactBranch::BoxesApart:
       return "boxes-apart";
     case ContactBranch::AxisApart:
@@ -266,7 +280,7 @@ ContactDecision tet_contact_decision(const StraightTet& a, const StraightTet& b)
     case 2:
       return shared_edge(sc);
     case 1:
-      return shared_vertex(a, b, sc);
+      return shared_vertex(sc);
     default:
       return no_shared_corner(a, b);
   }

@@ -90,6 +90,18 @@ TEST_CASE("tet_contact: a shared vertex") {
   check_contact(kUnit, {v(0, 0, 0), v(-1, 0, 0), v(0, -1, 0), v(1, 1, -1)}, TetContact::SharedFace);
 }
 
+TEST_CASE("tet_contact: a shared vertex, facets in one plane overlapping there") {
+  // B = (0,0,0), (1,2,0), (2,1,0), (0,0,-1) lies in z <= 0; its facet in z = 0 spans the rays
+  // (1,2) and (2,1), inside kUnit's quadrant x, y >= 0 there: the two facets share the small
+  // triangle near the origin between those rays, a 2-D intersection. B's volume:
+  // det((1,2,0), (2,1,0), (0,0,-1)) = -(1 - 4) = 3.
+  check_contact(kUnit, {v(0, 0, 0), v(1, 2, 0), v(2, 1, 0), v(0, 0, -1)}, TetContact::Overlap);
+  // B's edge (0,0,0)-(1,1,0) runs inside kUnit's facet in z = 0, B's facet (0,0,0), (-1,0,0),
+  // (1,1,0) lies in z = 0 too, and B lies in z <= 0: A n B holds the segment to (1/2,1/2,0).
+  // B's volume: det((-1,0,0), (1,1,0), (0,0,-1)) = -((-1)(1) - 0) = 1.
+  check_contact(kUnit, {v(0, 0, 0), v(-1, 0, 0), v(1, 1, 0), v(0, 0, -1)}, TetContact::Overlap);
+}
+
 TEST_CASE("tet_contact: a vertex of one on a facet or an edge of the other") {
   // kUnit + (1/3,1/3,1/3): corner sums 1, 2, 2, 2, so it lies in x + y + z >= 1 and touches
   // that plane only in (1/3,1/3,1/3), inside kUnit's facet x + y + z = 1: one point, no shared
@@ -160,32 +172,63 @@ void print_counts(const std::string& title, const std::map<std::string, int>& co
 
 }  // namespace
 
+// Rare branches (coplanar contacts at a shared vertex, touching without shared corners) need
+// more than 100 draws, so each case checks a batch of pairs.
+constexpr std::size_t kBatch = 10;
+
+std::vector<gen::TetPair> pair_batch() {
+  return *rc::gen::container<std::vector<gen::TetPair>>(kBatch, gen::tet_pair());
+}
+
 TEST_CASE("tet_contact: the fast path agrees with the slow reference") {
   std::map<std::string, int> branches, verdicts;
-  CHECK(rc::check("tet_contact == tet_contact_slow, both orders", [&](const gen::TetPair& p) {
-    const ContactDecision d = tet_contact_decision(p.a, p.b);
-    ++branches[to_string(d.branch) + " " + to_string(d.contact)];
-    ++verdicts["|S|=" + std::to_string(shared_corner_count(p.a, p.b)) + " " + to_string(d.contact) +
-               " (" + p.mode + ")"];
-    RC_ASSERT(d.contact == tet_contact_slow(p.a, p.b));
-    RC_ASSERT(tet_contact(p.b, p.a) == d.contact);
-    RC_ASSERT(tet_contact_slow(p.b, p.a) == d.contact);
+  CHECK(rc::check("tet_contact == tet_contact_slow, both orders", [&] {
+    for (const gen::TetPair& p : pair_batch()) {
+      const ContactDecision d = tet_contact_decision(p.a, p.b);
+      ++branches[to_string(d.branch) + " " + to_string(d.contact)];
+      ++verdicts["|S|=" + std::to_string(shared_corner_count(p.a, p.b)) + " " +
+                 to_string(d.contact) + " (" + p.mode + ")"];
+      RC_ASSERT(d.contact == tet_contact_slow(p.a, p.b));
+      RC_ASSERT(tet_contact(p.b, p.a) == d.contact);
+      RC_ASSERT(tet_contact_slow(p.b, p.a) == d.contact);
+    }
   }));
   print_counts("tet_contact branches", branches);
   print_counts("tet_contact verdicts", verdicts);
 }
 
 TEST_CASE("tet_contact: invariant under corner order, rotation and translation") {
-  CHECK(rc::check("same verdict after shuffling and an exact rigid motion",
-                  [](const gen::TetPair& p) {
-                    const auto rot = *gen::cayley_rotation();
-                    const Vec3 shift = *gen::small_vec3();
-                    const StraightTet a = *gen::shuffled(gen::moved(p.a, rot, shift));
-                    const StraightTet b = *gen::shuffled(gen::moved(p.b, rot, shift));
-                    const TetContact c = tet_contact(p.a, p.b);
-                    RC_ASSERT(tet_contact(a, b) == c);
-                    RC_ASSERT(tet_contact_slow(a, b) == c);
-                  }));
+  CHECK(rc::check("same verdict after shuffling and an exact rigid motion", [] {
+    for (const gen::TetPair& p : pair_batch()) {
+      const auto rot = *gen::cayley_rotation();
+      const Vec3 shift = *gen::small_vec3();
+      const StraightTet a = *gen::shuffled(gen::moved(p.a, rot, shift));
+      const StraightTet b = *gen::shuffled(gen::moved(p.b, rot, shift));
+      const TetContact c = tet_contact(p.a, p.b);
+      RC_ASSERT(tet_contact(a, b) == c);
+      RC_ASSERT(tet_contact_slow(a, b) == c);
+    }
+  }));
+}
+
+// The verdict against interiors_disjoint (separating axes, tet_disjoint.h); counts the case.
+void check_against_interiors(const gen::TetPair& p, std::map<std::string, int>& counts) {
+  const TetContact c = tet_contact(p.a, p.b);
+  const bool disjoint = interiors_disjoint(p.a, p.b);
+  if (c != TetContact::Overlap) {
+    RC_ASSERT(disjoint);
+    ++counts[to_string(c)];
+  } else if (!disjoint) {
+    ++counts["overlap, interiors meet"];
+  } else if (shared_corner_count(p.a, p.b) != 0) {
+    ++counts["overlap, shared corners, interiors disjoint"];
+  } else {
+    // Closed sets that touch: b enlarged about its centroid (an interior point) holds the
+    // touching point in its interior, so the interiors of a and the enlarged b meet, for any
+    // factor > 1.
+    ++counts["overlap, touching"];
+    RC_ASSERT(!interiors_disjoint(p.a, scaled(p.b, rational(65, 64))));
+  }
 }
 
 TEST_CASE("tet_contact: against the separating axes of interiors_disjoint") {
@@ -193,27 +236,8 @@ TEST_CASE("tet_contact: against the separating axes of interiors_disjoint") {
   CHECK(
       rc::check("Apart, SharedFace: interiors disjoint; Overlap, no shared corner, interiors "
                 "disjoint: touching",
-                [&](const gen::TetPair& p) {
-                  const TetContact c = tet_contact(p.a, p.b);
-                  const bool disjoint = interiors_disjoint(p.a, p.b);
-                  if (c != TetContact::Overlap) {
-                    RC_ASSERT(disjoint);
-                    ++counts[to_string(c)];
-                    return;
-                  }
-                  if (!disjoint) {
-                    ++counts["overlap, interiors meet"];
-                    return;
-                  }
-                  if (shared_corner_count(p.a, p.b) != 0) {
-                    ++counts["overlap, shared corners, interiors disjoint"];
-                    return;
-                  }
-                  // Closed sets that touch: b enlarged about its centroid (an interior
-                  // point) holds the touching point in its interior, so the interiors of
-                  // a and the enlarged b meet, for any factor > 1.
-                  ++counts["overlap, touching"];
-                  RC_ASSERT(!interiors_disjoint(p.a, scaled(p.b, rational(65, 64))));
+                [&] {
+                  for (const gen::TetPair& p : pair_batch()) check_against_interiors(p, counts);
                 }));
   print_counts("interiors_disjoint cases", counts);
 }
