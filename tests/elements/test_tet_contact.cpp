@@ -268,3 +268,62 @@ TEST_CASE("tet_contact: a tetrahedron and its point mirror through a corner, edg
       }));
   print_counts("mirror pairs", counts);
 }
+
+TEST_CASE("touching_box_pairs: the same pairs as all pairs, on boxes with many equal coordinates") {
+  std::map<std::string, int> counts;
+  CHECK(rc::check("sweep == brute force", [&] {
+    // Integer coordinates 0..4 (dense: touching faces, edges and corners are common) or 0..20.
+    const auto n = *rc::gen::inRange<std::size_t>(0, 40);
+    const int top = *rc::gen::elementOf(std::vector<int>{4, 20});
+    std::vector<BoundingBox> boxes;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto c = [&] { return *rc::gen::inRange(0, top + 1); };
+      const auto lo_hi = [&] {
+        const int p = c(), q = c();
+        return std::pair{Scalar(std::min(p, q)), Scalar(std::max(p, q))};
+      };
+      const auto [x0, x1] = lo_hi();
+      const auto [y0, y1] = lo_hi();
+      const auto [z0, z1] = lo_hi();
+      boxes.push_back({Vec3(x0, y0, z0), Vec3(x1, y1, z1)});
+    }
+    std::vector<std::array<std::size_t, 2>> brute;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const BoundingBox &a = boxes[i], &b = boxes[j];
+        if (a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y &&
+            a.min.z <= b.max.z && b.min.z <= a.max.z)
+          brute.push_back({i, j});
+      }
+    counts["pairs"] += static_cast<int>(brute.size());
+    counts["all pairs"] += static_cast<int>(n < 2 ? 0 : n * (n - 1) / 2);
+    RC_ASSERT(touching_box_pairs(boxes) == brute);
+  }));
+  print_counts("box pairs", counts);
+}
+
+TEST_CASE("overlapping_pairs: the Overlap pairs of all pairs by the slow reference") {
+  std::map<std::string, int> counts;
+  CHECK(rc::check("overlapping_pairs == brute force with tet_contact_slow", [&] {
+    // A few generated pairs and their partners' partners: shared corners across pairs too.
+    std::vector<StraightTet> tets;
+    for (const gen::TetPair& p : *rc::gen::container<std::vector<gen::TetPair>>(
+             *rc::gen::inRange<std::size_t>(1, 5), gen::tet_pair())) {
+      tets.push_back(p.a);
+      tets.push_back(p.b);
+    }
+    std::vector<std::array<std::size_t, 2>> brute;
+    for (std::size_t i = 0; i < tets.size(); ++i)
+      for (std::size_t j = i + 1; j < tets.size(); ++j)
+        if (tet_contact_slow(tets[i], tets[j]) == TetContact::Overlap) brute.push_back({i, j});
+    std::vector<std::array<std::size_t, 2>> found;
+    for (const ContactPair& c : overlapping_pairs(tets)) {
+      RC_ASSERT(c.contact == TetContact::Overlap);
+      found.push_back({c.first, c.second});
+    }
+    counts["overlapping"] += static_cast<int>(found.size());
+    counts["all pairs"] += static_cast<int>(tets.size() * (tets.size() - 1) / 2);
+    RC_ASSERT(found == brute);
+  }));
+  print_counts("overlapping pairs", counts);
+}
