@@ -90,6 +90,18 @@ TEST_CASE("tet_contact: a shared vertex") {
   check_contact(kUnit, {v(0, 0, 0), v(-1, 0, 0), v(0, -1, 0), v(1, 1, -1)}, TetContact::SharedFace);
 }
 
+TEST_CASE("tet_contact: a shared vertex, facets in one plane overlapping there") {
+  // B = (0,0,0), (1,2,0), (2,1,0), (0,0,-1) lies in z <= 0; its facet in z = 0 spans the rays
+  // (1,2) and (2,1), inside kUnit's quadrant x, y >= 0 there: the two facets share the small
+  // triangle near the origin between those rays, a 2-D intersection. B's volume:
+  // det((1,2,0), (2,1,0), (0,0,-1)) = -(1 - 4) = 3.
+  check_contact(kUnit, {v(0, 0, 0), v(1, 2, 0), v(2, 1, 0), v(0, 0, -1)}, TetContact::Overlap);
+  // B's edge (0,0,0)-(1,1,0) runs inside kUnit's facet in z = 0, B's facet (0,0,0), (-1,0,0),
+  // (1,1,0) lies in z = 0 too, and B lies in z <= 0: A n B holds the segment to (1/2,1/2,0).
+  // B's volume: det((-1,0,0), (1,1,0), (0,0,-1)) = -((-1)(1) - 0) = 1.
+  check_contact(kUnit, {v(0, 0, 0), v(-1, 0, 0), v(1, 1, 0), v(0, 0, -1)}, TetContact::Overlap);
+}
+
 TEST_CASE("tet_contact: a vertex of one on a facet or an edge of the other") {
   // kUnit + (1/3,1/3,1/3): corner sums 1, 2, 2, 2, so it lies in x + y + z >= 1 and touches
   // that plane only in (1/3,1/3,1/3), inside kUnit's facet x + y + z = 1: one point, no shared
@@ -160,32 +172,63 @@ void print_counts(const std::string& title, const std::map<std::string, int>& co
 
 }  // namespace
 
+// Rare branches (coplanar contacts at a shared vertex, touching without shared corners) need
+// more than 100 draws, so each case checks a batch of pairs.
+constexpr std::size_t kBatch = 10;
+
+std::vector<gen::TetPair> pair_batch() {
+  return *rc::gen::container<std::vector<gen::TetPair>>(kBatch, gen::tet_pair());
+}
+
 TEST_CASE("tet_contact: the fast path agrees with the slow reference") {
   std::map<std::string, int> branches, verdicts;
-  CHECK(rc::check("tet_contact == tet_contact_slow, both orders", [&](const gen::TetPair& p) {
-    const ContactDecision d = tet_contact_decision(p.a, p.b);
-    ++branches[to_string(d.branch) + " " + to_string(d.contact)];
-    ++verdicts["|S|=" + std::to_string(shared_corner_count(p.a, p.b)) + " " + to_string(d.contact) +
-               " (" + p.mode + ")"];
-    RC_ASSERT(d.contact == tet_contact_slow(p.a, p.b));
-    RC_ASSERT(tet_contact(p.b, p.a) == d.contact);
-    RC_ASSERT(tet_contact_slow(p.b, p.a) == d.contact);
+  CHECK(rc::check("tet_contact == tet_contact_slow, both orders", [&] {
+    for (const gen::TetPair& p : pair_batch()) {
+      const ContactDecision d = tet_contact_decision(p.a, p.b);
+      ++branches[to_string(d.branch) + " " + to_string(d.contact)];
+      ++verdicts["|S|=" + std::to_string(shared_corner_count(p.a, p.b)) + " " +
+                 to_string(d.contact) + " (" + p.mode + ")"];
+      RC_ASSERT(d.contact == tet_contact_slow(p.a, p.b));
+      RC_ASSERT(tet_contact(p.b, p.a) == d.contact);
+      RC_ASSERT(tet_contact_slow(p.b, p.a) == d.contact);
+    }
   }));
   print_counts("tet_contact branches", branches);
   print_counts("tet_contact verdicts", verdicts);
 }
 
 TEST_CASE("tet_contact: invariant under corner order, rotation and translation") {
-  CHECK(rc::check("same verdict after shuffling and an exact rigid motion",
-                  [](const gen::TetPair& p) {
-                    const auto rot = *gen::cayley_rotation();
-                    const Vec3 shift = *gen::small_vec3();
-                    const StraightTet a = *gen::shuffled(gen::moved(p.a, rot, shift));
-                    const StraightTet b = *gen::shuffled(gen::moved(p.b, rot, shift));
-                    const TetContact c = tet_contact(p.a, p.b);
-                    RC_ASSERT(tet_contact(a, b) == c);
-                    RC_ASSERT(tet_contact_slow(a, b) == c);
-                  }));
+  CHECK(rc::check("same verdict after shuffling and an exact rigid motion", [] {
+    for (const gen::TetPair& p : pair_batch()) {
+      const auto rot = *gen::cayley_rotation();
+      const Vec3 shift = *gen::small_vec3();
+      const StraightTet a = *gen::shuffled(gen::moved(p.a, rot, shift));
+      const StraightTet b = *gen::shuffled(gen::moved(p.b, rot, shift));
+      const TetContact c = tet_contact(p.a, p.b);
+      RC_ASSERT(tet_contact(a, b) == c);
+      RC_ASSERT(tet_contact_slow(a, b) == c);
+    }
+  }));
+}
+
+// The verdict against interiors_disjoint (separating axes, tet_disjoint.h); counts the case.
+void check_against_interiors(const gen::TetPair& p, std::map<std::string, int>& counts) {
+  const TetContact c = tet_contact(p.a, p.b);
+  const bool disjoint = interiors_disjoint(p.a, p.b);
+  if (c != TetContact::Overlap) {
+    RC_ASSERT(disjoint);
+    ++counts[to_string(c)];
+  } else if (!disjoint) {
+    ++counts["overlap, interiors meet"];
+  } else if (shared_corner_count(p.a, p.b) != 0) {
+    ++counts["overlap, shared corners, interiors disjoint"];
+  } else {
+    // Closed sets that touch: b enlarged about its centroid (an interior point) holds the
+    // touching point in its interior, so the interiors of a and the enlarged b meet, for any
+    // factor > 1.
+    ++counts["overlap, touching"];
+    RC_ASSERT(!interiors_disjoint(p.a, scaled(p.b, rational(65, 64))));
+  }
 }
 
 TEST_CASE("tet_contact: against the separating axes of interiors_disjoint") {
@@ -193,27 +236,8 @@ TEST_CASE("tet_contact: against the separating axes of interiors_disjoint") {
   CHECK(
       rc::check("Apart, SharedFace: interiors disjoint; Overlap, no shared corner, interiors "
                 "disjoint: touching",
-                [&](const gen::TetPair& p) {
-                  const TetContact c = tet_contact(p.a, p.b);
-                  const bool disjoint = interiors_disjoint(p.a, p.b);
-                  if (c != TetContact::Overlap) {
-                    RC_ASSERT(disjoint);
-                    ++counts[to_string(c)];
-                    return;
-                  }
-                  if (!disjoint) {
-                    ++counts["overlap, interiors meet"];
-                    return;
-                  }
-                  if (shared_corner_count(p.a, p.b) != 0) {
-                    ++counts["overlap, shared corners, interiors disjoint"];
-                    return;
-                  }
-                  // Closed sets that touch: b enlarged about its centroid (an interior
-                  // point) holds the touching point in its interior, so the interiors of
-                  // a and the enlarged b meet, for any factor > 1.
-                  ++counts["overlap, touching"];
-                  RC_ASSERT(!interiors_disjoint(p.a, scaled(p.b, rational(65, 64))));
+                [&] {
+                  for (const gen::TetPair& p : pair_batch()) check_against_interiors(p, counts);
                 }));
   print_counts("interiors_disjoint cases", counts);
 }
@@ -243,4 +267,63 @@ TEST_CASE("tet_contact: a tetrahedron and its point mirror through a corner, edg
         RC_ASSERT(interiors_disjoint(a, b));
       }));
   print_counts("mirror pairs", counts);
+}
+
+TEST_CASE("touching_box_pairs: the same pairs as all pairs, on boxes with many equal coordinates") {
+  std::map<std::string, int> counts;
+  CHECK(rc::check("sweep == brute force", [&] {
+    // Integer coordinates 0..4 (dense: touching faces, edges and corners are common) or 0..20.
+    const auto n = *rc::gen::inRange<std::size_t>(0, 40);
+    const int top = *rc::gen::elementOf(std::vector<int>{4, 20});
+    std::vector<BoundingBox> boxes;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto c = [&] { return *rc::gen::inRange(0, top + 1); };
+      const auto lo_hi = [&] {
+        const int p = c(), q = c();
+        return std::pair{Scalar(std::min(p, q)), Scalar(std::max(p, q))};
+      };
+      const auto [x0, x1] = lo_hi();
+      const auto [y0, y1] = lo_hi();
+      const auto [z0, z1] = lo_hi();
+      boxes.push_back({Vec3(x0, y0, z0), Vec3(x1, y1, z1)});
+    }
+    std::vector<std::array<std::size_t, 2>> brute;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const BoundingBox &a = boxes[i], &b = boxes[j];
+        if (a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y &&
+            a.min.z <= b.max.z && b.min.z <= a.max.z)
+          brute.push_back({i, j});
+      }
+    counts["pairs"] += static_cast<int>(brute.size());
+    counts["all pairs"] += static_cast<int>(n < 2 ? 0 : n * (n - 1) / 2);
+    RC_ASSERT(touching_box_pairs(boxes) == brute);
+  }));
+  print_counts("box pairs", counts);
+}
+
+TEST_CASE("overlapping_pairs: the Overlap pairs of all pairs by the slow reference") {
+  std::map<std::string, int> counts;
+  CHECK(rc::check("overlapping_pairs == brute force with tet_contact_slow", [&] {
+    // A few generated pairs and their partners' partners: shared corners across pairs too.
+    std::vector<StraightTet> tets;
+    for (const gen::TetPair& p : *rc::gen::container<std::vector<gen::TetPair>>(
+             *rc::gen::inRange<std::size_t>(1, 5), gen::tet_pair())) {
+      tets.push_back(p.a);
+      tets.push_back(p.b);
+    }
+    std::vector<std::array<std::size_t, 2>> brute;
+    for (std::size_t i = 0; i < tets.size(); ++i)
+      for (std::size_t j = i + 1; j < tets.size(); ++j)
+        if (tet_contact_slow(tets[i], tets[j]) == TetContact::Overlap) brute.push_back({i, j});
+    std::vector<std::array<std::size_t, 2>> found;
+    for (const ContactPair& c : overlapping_pairs(tets)) {
+      RC_ASSERT(c.contact == TetContact::Overlap);
+      found.push_back({c.first, c.second});
+    }
+    counts["overlapping"] += static_cast<int>(found.size());
+    counts["all pairs"] += static_cast<int>(tets.size() * (tets.size() - 1) / 2);
+    RC_ASSERT(found == brute);
+  }));
+  print_counts("overlapping pairs", counts);
 }
