@@ -104,6 +104,10 @@ add_library(bzg_reference STATIC
   reference/elements/curved_layer.cpp
   reference/elements/layer_loop.cpp
   reference/elements/lagrange_nodes.cpp
+  reference/straight/free_boundary.cpp
+  reference/straight/tetgen_domain.cpp
+  reference/straight/straight_elements.cpp
+  reference/straight/volume_mesh.cpp
   reference/validate/normal_net.cpp
   reference/validate/separation.cpp
   reference/validate/flat_triangles.cpp
@@ -116,7 +120,9 @@ add_library(bzg_reference STATIC
   reference/validate/degeneracy.cpp
   reference/validate/validate.cpp)
 bzg_project_target(bzg_reference)
-target_link_libraries(bzg_reference PUBLIC bzg_core bzg_io Threads::Threads)
+find_library(TETGEN_LIBRARY tet REQUIRED)  # Debian libtet1.5-dev
+target_link_libraries(bzg_reference PUBLIC bzg_core bzg_io Threads::Threads PRIVATE ${TETGEN_LIBRARY})
+set_source_files_properties(reference/straight/tetgen_domain.cpp PROPERTIES COMPILE_DEFINITIONS TETLIBRARY)
 
 # bzg_render: pictures of meshes with Gmsh's own renderer (display only, doubles; render/).
 add_library(bzg_render STATIC
@@ -139,9 +145,12 @@ add_library(bzg_commands STATIC
   reference/cli/validate_command.cpp
   reference/cli/mesh_command.cpp
   reference/cli/validation_gate.cpp
-  reference/cli/layer_output.cpp)
+  reference/cli/layer_output.cpp
+  reference/cli/mesh_output.cpp
+  reference/cli/mesh_certificate.cpp)
 bzg_project_target(bzg_commands)
-target_link_libraries(bzg_commands PUBLIC bzg_reference PRIVATE nlohmann_json::nlohmann_json)
+# bzg runs the independent certifier on what it made; the certifier never links reference/.
+target_link_libraries(bzg_commands PUBLIC bzg_reference PRIVATE bzg_certify nlohmann_json::nlohmann_json)
 
 add_executable(bzg reference/cli/bzg_main.cpp)
 bzg_project_target(bzg)

@@ -4,6 +4,7 @@
 #include <gmsh.h>
 
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "certify/io/msh_file.h"
@@ -43,6 +44,14 @@ void write_msh_tetrahedra(const std::string& path, int order, const std::vector<
 
 void write_msh_tetrahedra(const std::string& path, int order, const std::vector<MshNodes>& elements,
                           const std::vector<MshGroup>& groups) {
+  write_msh_tetrahedra(path, order, elements, groups, {});
+}
+
+void write_msh_tetrahedra(const std::string& path, int order, const std::vector<MshNodes>& elements,
+                          const std::vector<MshGroup>& groups, const std::vector<MshPhysical>& physicals) {
+  for (const MshPhysical& p : physicals)
+    for (std::size_t g : p.entities)
+      if (g >= groups.size()) throw std::invalid_argument("write_msh_tetrahedra: a physical group names no entity");
   std::vector<int> seen(elements.size(), 0);
   for (const MshGroup& g : groups)
     for (std::size_t e : g.elements)
@@ -54,6 +63,7 @@ void write_msh_tetrahedra(const std::string& path, int order, const std::vector<
   try {
     gmsh::model::add("bzg");
     std::size_t next_node = 1;
+    std::map<std::array<double, 3>, std::size_t> node_at;  // shared nodes, by coordinates
     for (std::size_t g = 0; g < groups.size(); ++g) {
       const int entity = static_cast<int>(g) + 1;
       gmsh::model::addDiscreteEntity(kVolume, entity);
@@ -62,9 +72,12 @@ void write_msh_tetrahedra(const std::string& path, int order, const std::vector<
       for (std::size_t e : groups[g].elements) {
         element_tags.push_back(e + 1);
         for (const auto& x : elements[e]) {
-          node_tags.push_back(next_node++);
-          element_nodes.push_back(node_tags.back());
-          coords.insert(coords.end(), x.begin(), x.end());
+          const auto [at, fresh] = node_at.emplace(x, next_node);
+          if (fresh) {
+            node_tags.push_back(next_node++);
+            coords.insert(coords.end(), x.begin(), x.end());
+          }
+          element_nodes.push_back(at->second);
         }
       }
       gmsh::model::mesh::addNodes(kVolume, entity, node_tags, coords);
@@ -74,6 +87,13 @@ void write_msh_tetrahedra(const std::string& path, int order, const std::vector<
         gmsh::model::addPhysicalGroup(kVolume, {entity}, entity);
         gmsh::model::setPhysicalName(kVolume, entity, groups[g].name);
       }
+    }
+    int physical_tag = static_cast<int>(groups.size());
+    for (const MshPhysical& p : physicals) {
+      std::vector<int> entities;
+      for (std::size_t g : p.entities) entities.push_back(static_cast<int>(g) + 1);
+      gmsh::model::addPhysicalGroup(kVolume, entities, ++physical_tag);
+      gmsh::model::setPhysicalName(kVolume, physical_tag, p.name);
     }
     gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
     gmsh::option::setNumber("Mesh.SaveAll", 1);  // elements of unnamed groups too

@@ -34,4 +34,14 @@ struct MshGroup {
 void write_msh_tetrahedra(const std::string& path, int order, const std::vector<MshNodes>& elements,
                           const std::vector<MshGroup>& groups);
 
+// A physical group over several of those entities (indices into `groups`), so that one element
+// can be selected by kind and by input patch. Nodes with equal coordinates are written once and
+// shared by the elements that have them.
+struct MshPhysical {
+  std::string name;
+  std::vector<std::size_t> entities;
+};
+void write_msh_tetrahedra(const std::string& path, int order, const std::vector<MshNodes>& elements,
+                          const std::vector<MshGroup>& groups, const std::vector<MshPhysical>& physicals);
+
 }  // namespace bzg

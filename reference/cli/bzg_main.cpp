@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The `bzg` command: info, validate, mesh (so far its validation gate), curved-layer, render.
+// The `bzg` command: info, validate, mesh, curved-layer, render.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -85,11 +85,21 @@ int main(int argc, char** argv) {
   validate_cmd->add_flag("-q,--quiet", validate.quiet, "no progress on stderr");
 
   bzg::MeshOptions mesh;
-  CLI::App* mesh_cmd = app.add_subcommand("mesh",
-                                          "Algorithm 1: validate the input (Sec. 3.2), then mesh; "
-                                          "the mesher itself is not in this version");
+  CLI::App* mesh_cmd = app.add_subcommand(
+      "mesh", "Algorithm 1: validate (Sec. 3.2), the curved layer, TetGen and Algorithm 5 in a bounding box; certified");
   mesh_cmd->add_option("INPUT", mesh.input, "patch file (.bv, .bpt)")->required();
-  mesh_cmd->add_option("-o,--output", mesh.prefix, "output prefix")->required();
+  mesh_cmd->add_option("-o,--output", mesh.prefix, "output prefix: PREFIX.bzg, PREFIX.msh, PREFIX.report.json")
+      ->required();
+  mesh_cmd->add_option("--mu", mesh.mu, "tip height factor of Algorithm 2 (exact, e.g. 1/10)")->capture_default_str();
+  mesh_cmd->add_option("--bbox-margin", mesh.bbox_margin, "box margin, a fraction of the input's diagonal")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  mesh_cmd->add_option("--tetgen-switches", mesh.tetgen_switches, "TetGen's switches")->capture_default_str();
+  mesh_cmd->add_option("--max-triangles", mesh.max_triangles, "stop (exit 3) when the patch mesh grows beyond N")
+      ->check(CLI::PositiveNumber);
+  mesh_cmd->add_option("--time-limit", mesh.time_limit, "stop (exit 3) after S seconds of the loop")
+      ->check(CLI::PositiveNumber);
+  mesh_cmd->add_flag("!--no-certify", mesh.certify, "do not certify (the report says not-checked)");
   mesh_cmd->add_flag(
       "--skip-validation", mesh.skip_validation,
       "do not check Sec. 3.2 first (experts: on invalid input the algorithm runs until a limit)");
@@ -97,7 +107,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 16))
       ->capture_default_str();
   mesh.threads = default_threads();
-  mesh_cmd->add_option("--threads", mesh.threads, "validation worker threads")
+  mesh_cmd->add_option("--threads", mesh.threads, "validation and certification worker threads")
       ->check(CLI::Range(1u, 256u))
       ->capture_default_str();
   mesh_cmd->add_flag("-q,--quiet", mesh.quiet, "no progress on stderr");

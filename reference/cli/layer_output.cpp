@@ -47,13 +47,12 @@ LayerMsh layer_msh(const CurvedLayer& layer, int degree) {
   return out;
 }
 
-// PREFIX.tmp-PID.msh: the extension stays last, since Gmsh picks the format by it.
-std::string temporary(const std::string& path) {
+}  // namespace
+
+std::string temporary_path(const std::string& path) {
   const std::filesystem::path p(path);
   return (p.parent_path() / (p.stem().string() + ".tmp-" + std::to_string(::getpid()) + p.extension().string())).string();
 }
-
-}  // namespace
 
 const char* exact_kind(ElementKind k) {
   switch (k) {
@@ -88,7 +87,7 @@ void remove_layer_files(const std::string& prefix) {
 void write_layer_files(const std::string& prefix, const CurvedLayer& layer, int degree) {
   remove_layer_files(prefix);
   const auto paths = layer_file_paths(prefix);
-  const std::string bzg_tmp = temporary(paths[0]), msh_tmp = temporary(paths[1]);
+  const std::string bzg_tmp = temporary_path(paths[0]), msh_tmp = temporary_path(paths[1]);
   try {
     write_exact_mesh(bzg_tmp, exact_layer(layer, degree));
     const LayerMsh msh = layer_msh(layer, degree);

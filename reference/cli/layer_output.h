@@ -28,6 +28,10 @@ const char* exact_kind(ElementKind k);
 // both; throws std::runtime_error and leaves neither behind on failure.
 void write_layer_files(const std::string& prefix, const CurvedLayer& layer, int degree);
 
+// PREFIX.tmp-PID.ext for PREFIX.ext: where a file is written before it is renamed (the
+// extension stays last, since Gmsh picks the format by it).
+std::string temporary_path(const std::string& path);
+
 // The paths write_layer_files writes.
 std::vector<std::string> layer_file_paths(const std::string& prefix);
 void remove_layer_files(const std::string& prefix);

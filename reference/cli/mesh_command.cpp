@@ -1,26 +1,210 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/cli/mesh_command.h"
 
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "certify/io/exact_number.h"
 #include "reference/cli/cli_input.h"
+#include "reference/cli/layer_output.h"
+#include "reference/cli/mesh_certificate.h"
+#include "reference/cli/mesh_output.h"
 #include "reference/cli/validation_gate.h"
 
 namespace bzg {
 
+namespace {
+
+using json = nlohmann::ordered_json;
+
+struct Counts {
+  std::size_t inner = 0, boundary = 0;
+};
+
+Counts edge_counts(const CurvedLayer& layer) {
+  Counts c;
+  for (const EdgeElement& e : layer.edge_elements) (e.kind == ElementKind::InnerEdge ? c.inner : c.boundary) += 1;
+  return c;
+}
+
+json table1(const VolumeMesh& m, double certify_seconds, double total) {
+  const LoopStats& s = m.layer.stats;
+  const Counts c = edge_counts(m.layer.layer);
+  return json{{"triangles_in", s.triangles_in},
+              {"triangles_out", s.triangles_out},
+              {"face_elements", m.layer.layer.face_elements.size()},
+              {"inner_edge_elements", c.inner},
+              {"boundary_edge_elements", c.boundary},
+              {"straight_elements", m.straight.nets.size()},
+              {"subdivisions",
+               {{"not_strongly_guardable", s.subdivisions[0]}, {"uncoverable", s.subdivisions[1]}, {"overlap", s.subdivisions[2]}}},
+              {"straight",
+               {{"tetgen_tetrahedra", m.domain.tets.size()},
+                {"steiner_points", m.domain.steiner_points},
+                {"facet_splits_2_6", m.straight.facet_splits},
+                {"element_splits_1_4", m.straight.element_splits},
+                {"restricted", m.straight.restricted},
+                {"lemma7_sufficient_condition_fails", m.straight.lemma7_unproven}}},
+              {"seconds",
+               {{"guard", s.seconds_guard},
+                {"edges", s.seconds_edges},
+                {"subdiv", s.seconds_subdiv},
+                {"itest", s.seconds_itest},
+                {"tetgen", m.seconds_tetgen + m.seconds_straight},
+                {"certify", certify_seconds},
+                {"total", total}}}};
+}
+
+json certificate_json(const MeshCertificate& c, const RoundedCertificate& r, bool certified_run) {
+  if (!certified_run) return json{{"certified", "not-checked (--no-certify)"}};
+  return json{{"certified", c.certified()},
+              {"elements", c.elements},
+              {"regular", c.regular},
+              {"irregular", c.irregular},
+              {"inconclusive", c.inconclusive},
+              {"facet_failures", c.facet_failures},
+              {"overlapping_pairs", c.overlapping_pairs},
+              {"injectivity", c.injectivity},
+              {"conformance", c.conformance},
+              {"problems", c.problems},
+              {"rounded_msh", {{"elements", r.elements}, {"regular", r.regular}, {"not_regular_tags", r.not_regular}}}};
+}
+
+void print_row(const json& t, std::ostream& out) {
+  out << "triangles in / out     " << t["triangles_in"] << " / " << t["triangles_out"] << '\n'
+      << "elements               " << t["face_elements"] << " face, " << t["inner_edge_elements"] << " inner edge, "
+      << t["boundary_edge_elements"] << " boundary edge, " << t["straight_elements"] << " straight\n"
+      << "subdivisions           " << t["subdivisions"].dump() << '\n'
+      << "straight part          " << t["straight"].dump() << '\n'
+      << "seconds                " << t["seconds"].dump() << '\n';
+}
+
+}  // namespace
+
 ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& err) {
+  const auto start = std::chrono::steady_clock::now();
+  const ParsedNumber mu = parse_exact_number(options.mu);
+  if (!mu.ok || mu.value <= 0) {
+    err << "bzg mesh: --mu must be a positive number, got '" << options.mu << "'\n";
+    return ExitCode::Usage;
+  }
+  if (!(options.bbox_margin > 0)) {
+    err << "bzg mesh: --bbox-margin must be positive\n";
+    return ExitCode::Usage;
+  }
+  const MeshPaths paths = mesh_paths(options.prefix);
+  remove_files(paths.all());  // an old result must not pass for this run's
   const auto input = read_input(options.input, "mesh", err);
   if (!input) return ExitCode::Usage;
   const PatchFile& file = *input;
   const InputPatches in = input_patches(file);
+  const std::vector<BezierTriangle> nets = patch_nets(in);
+  try {
+    (void)build_patch_mesh(nets, LensPolicy::AllowLenses);
+  } catch (const AdjacencyError& e) {
+    err << "bzg mesh: " << options.input << ": " << e.what() << '\n';
+    return ExitCode::CheckFailed;
+  }
   if (!options.skip_validation)
     if (const auto stop = validation_gate(file, in, {"mesh", options.max_depth, options.threads, options.quiet}, out, err))
       return *stop;
-  err << "bzg mesh: " << file.path
-      << (options.skip_validation ? ": validation skipped" : ": input valid")
-      << "; the volume mesher (Algorithm 1, Sec. 3.3) is not in this version, nothing written to "
-      << options.prefix << " (bzg curved-layer writes the face elements)\n";
-  return ExitCode::Usage;
+  VolumeMeshOptions vo;
+  vo.face = FaceElementOptions{mu.value, input_length_unit(nets)};
+  vo.limits.max_triangles = options.max_triangles;
+  if (options.time_limit) vo.limits.time_limit = std::chrono::duration<double>(*options.time_limit);
+  vo.bbox_margin = options.bbox_margin;
+  vo.tetgen_switches = options.tetgen_switches;
+  ProgressCallback progress;
+  if (!options.quiet)
+    progress = [&err](const LoopProgress& p) {
+      err << "bzg mesh: curved layer, round " << p.round << ", " << p.triangles << " triangles, queue " << p.queue << ", "
+          << p.elements << " elements, " << std::fixed << std::setprecision(1) << p.seconds << " s" << std::defaultfloat
+          << std::endl;
+    };
+  const VolumeMesh m = mesh_volume(nets, vo, progress);
+  if (m.layer.outcome == LoopOutcome::TriangleLimit || m.layer.outcome == LoopOutcome::TimeLimit) {
+    err << "bzg mesh: " << options.input << ": "
+        << (m.layer.outcome == LoopOutcome::TimeLimit ? "--time-limit reached" : "--max-triangles reached")
+        << " in the curved layer's round " << m.layer.last.round << " (" << m.layer.last.triangles
+        << " triangles, queue " << m.layer.last.queue << "); nothing written\n";
+    return ExitCode::LimitReached;
+  }
+  if (!m.problems.empty()) {
+    constexpr std::size_t kShown = 10;
+    for (std::size_t i = 0; i < m.problems.size() && i < kShown; ++i) out << "problem: " << m.problems[i] << '\n';
+    if (m.problems.size() > kShown) out << "problem: ... and " << m.problems.size() - kShown << " more\n";
+    err << "bzg mesh: " << options.input << ": " << m.problems.size()
+        << " problems in the straight part (above); nothing written\n";
+    return ExitCode::CheckFailed;
+  }
+  if (!options.quiet) err << "bzg mesh: " << m.straight.nets.size() << " straight elements; writing and certifying" << std::endl;
+  const ExactMesh exact = exact_volume_mesh(m, in.degree);
+  const std::string bzg_tmp = temporary_path(paths.bzg), msh_tmp = temporary_path(paths.msh),
+                    report_tmp = temporary_path(paths.report);
+  const std::vector<std::string> temporaries{bzg_tmp, msh_tmp, report_tmp};
+  MeshCertificate certificate;
+  RoundedCertificate rounded;
+  double certify_seconds = 0;
+  try {
+    write_exact_mesh(bzg_tmp, exact);
+    write_volume_msh(msh_tmp, m, in.degree);
+    if (options.certify) {
+      const auto t0 = std::chrono::steady_clock::now();
+      certificate = certify_exact_mesh(exact, file, options.threads);
+      rounded = certify_rounded_msh(msh_tmp, options.threads);
+      certify_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  } catch (const std::exception& e) {
+    remove_files(temporaries);
+    err << "bzg mesh: " << e.what() << '\n';
+    return ExitCode::Usage;
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const json row = table1(m, certify_seconds, total);
+  out << "input                  " << in.patches.size() << " patches of degree " << in.degree << ", "
+      << (options.skip_validation ? "not validated (--skip-validation)" : "valid (Sec. 3.2)") << '\n';
+  print_row(row, out);
+  if (options.certify) {
+    out << "certificate            "
+        << (certificate.certified() ? "CERTIFIED: every element regular, facets conform, no overlaps, injective, conforming to the input (exact)"
+                                    : "NOT CERTIFIED: " + std::to_string(certificate.elements - certificate.regular) +
+                                          " elements not regular, " + std::to_string(certificate.facet_failures) +
+                                          " facet failures, " + std::to_string(certificate.overlapping_pairs) +
+                                          " overlapping pairs, injectivity " + certificate.injectivity + ", conformance " +
+                                          certificate.conformance)
+        << '\n'
+        << "rounded .msh           " << rounded.regular << " of " << rounded.elements
+        << " elements regular after rounding to doubles (Sec. 7.1)\n";
+    for (const std::string& p : certificate.problems) out << "  " << p << '\n';
+  } else {
+    out << "certificate            not-checked (--no-certify)\n";
+  }
+  if (options.certify && !certificate.certified()) {
+    remove_files(temporaries);
+    err << "bzg mesh: " << options.input << ": the mesh is not certified (above); nothing written\n";
+    return ExitCode::CheckFailed;
+  }
+  try {
+    std::ofstream report(report_tmp);
+    report << std::setw(2) << json{{"input", options.input}, {"table1", row}, {"certifier", certificate_json(certificate, rounded, options.certify)}} << '\n';
+    if (!report) throw std::runtime_error("cannot write " + paths.report);
+    report.close();
+    std::filesystem::rename(bzg_tmp, paths.bzg);
+    std::filesystem::rename(msh_tmp, paths.msh);
+    std::filesystem::rename(report_tmp, paths.report);
+  } catch (const std::exception& e) {
+    remove_files(temporaries);
+    remove_files(paths.all());
+    err << "bzg mesh: " << e.what() << '\n';
+    return ExitCode::Usage;
+  }
+  out << "written                " << paths.bzg << " (exact), " << paths.msh << " (gmsh " << paths.msh << "), "
+      << paths.report << '\n';
+  return ExitCode::Success;
 }
 
 }  // namespace bzg

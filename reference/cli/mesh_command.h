@@ -1,16 +1,18 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `bzg mesh INPUT -o PREFIX [--skip-validation] [--max-depth D] [--threads K] [--quiet]`: Algorithm
-// 1 (Sec. 3.3) starts by checking the input conditions of Sec. 3.2, since on an invalid input
-// (crossing patches, a collapsed edge) subdivision never resolves the overlap and the
-// algorithm would run until a limit. Invalid input: the problems on stdout (as `bzg
-// validate` prints them), one line on stderr, exit 1, nothing written; inconclusive: exit 3.
-// --skip-validation is for experts who know their input satisfies Sec. 3.2.
-//
-// The volume mesher itself (edge elements, straight elements, TetGen, output) is not in this
-// version: after the validation gate the command says so and exits 2, writing nothing.
+// `bzg mesh INPUT -o PREFIX [--mu M] [--bbox-margin R] [--tetgen-switches S] [--max-triangles N]
+// [--time-limit S] [--no-certify] [--skip-validation] [--max-depth D] [--threads K] [--quiet]`:
+// Algorithm 1 end to end (Sec. 3.3; reference/straight/volume_mesh.h) on a bounding box around
+// the input, behind the validation gate (Sec. 3.2). The exact mesh is certified by the
+// independent certifier (as a library) unless --no-certify, and so is the regularity of the
+// double-rounded copy in PREFIX.msh (Sec. 7.1), which is reported, not hidden.
+// Writes PREFIX.bzg, PREFIX.msh and PREFIX.report.json (mesh_output.h), only when the mesh is
+// complete and (unless --no-certify) fully certified. Exit 0 then; 1 invalid input, a failed
+// stage check or no certificate; 2 usage or unreadable input; 3 a limit reached or validation
+// inconclusive. Nothing named PREFIX.* is left behind otherwise.
 #pragma once
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 #include "certify/io/exit_code.h"
@@ -20,6 +22,12 @@ namespace bzg {
 struct MeshOptions {
   std::string input;
   std::string prefix;
+  std::string mu = "1";
+  double bbox_margin = 0.1;
+  std::string tetgen_switches = "pYMQ";
+  std::optional<std::size_t> max_triangles;
+  std::optional<double> time_limit;
+  bool certify = true;
   bool skip_validation = false;
   int max_depth = 6;  // validation subdivision levels
   unsigned threads = 1;

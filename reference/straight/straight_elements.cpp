@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "reference/straight/straight_elements.h"
+
+#include <map>
+#include <optional>
+
+namespace bzg {
+
+namespace {
+
+constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+Vec3 affine_point(const StraightTet& c, const std::array<int, 4>& w, int n) {
+  Vec3 p;
+  for (std::size_t a = 0; a < 4; ++a) p = p + Scalar(w[a]) * c[a];
+  return Scalar(1, n) * p;
+}
+
+// Does the free boundary prescribe, between corners a and b, a point off the affine lattice?
+bool restricted_edge(const StraightTet& c, int a, int b, const FreeBoundary& free) {
+  const int n = free.degree;
+  for (int t = 1; t < n; ++t) {
+    std::array<int, 4> w{};
+    w[static_cast<std::size_t>(a)] = n - t;
+    w[static_cast<std::size_t>(b)] = t;
+    auto it = free.prescribed.find(lattice_key(c, w));
+    if (it != free.prescribed.end() && !(it->second == affine_point(c, w, n))) return true;
+  }
+  return false;
+}
+
+// Facet m (opposite corner m) is a free facet with a point off the affine lattice.
+bool restricted_facet(const StraightTet& c, int m, const FreeBoundary& free) {
+  if (!free.keys.count(facet_key(outward_facet(c, m)))) return false;
+  const int n = free.degree;
+  bool off = false;
+  for_each_tet_index(n, [&](int i, int j, int k) {
+    const std::array<int, 4> w{n - i - j - k, i, j, k};
+    if (w[static_cast<std::size_t>(m)] != 0 || off) return;
+    auto it = free.prescribed.find(lattice_key(c, w));
+    if (it != free.prescribed.end() && !(it->second == affine_point(c, w, n))) off = true;
+  });
+  return off;
+}
+
+struct Restrictions {
+  std::array<bool, 6> edges{};
+  std::array<bool, 4> facets{};
+};
+
+Restrictions restrictions(const StraightTet& c, const FreeBoundary& free) {
+  Restrictions r;
+  for (std::size_t e = 0; e < 6; ++e) r.edges[e] = restricted_edge(c, kEdges[e][0], kEdges[e][1], free);
+  for (int m = 0; m < 4; ++m) r.facets[static_cast<std::size_t>(m)] = restricted_facet(c, m, free);
+  return r;
+}
+
+bool edge_in_facet(std::size_t e, int m) { return kEdges[e][0] != m && kEdges[e][1] != m; }
+
+int restricted_edges_of_facet(const Restrictions& r, int m) {
+  int count = 0;
+  for (std::size_t e = 0; e < 6; ++e) count += r.edges[e] && edge_in_facet(e, m);
+  return count;
+}
+
+// Lemma 7's admissible case: all restrictions on one facet (that facet restricted or not).
+bool admissible(const Restrictions& r) {
+  int facets = 0;
+  for (bool f : r.facets) facets += f;
+  if (facets > 1) return false;
+  for (int m = 0; m < 4; ++m) {
+    if (facets == 1 && !r.facets[static_cast<std::size_t>(m)]) continue;
+    bool all = true;
+    for (std::size_t e = 0; e < 6; ++e) all = all && (!r.edges[e] || edge_in_facet(e, m));
+    if (all) return true;
+  }
+  return false;
+}
+
+// The first facet of t that lies between straight elements (not free) with two or more
+// restricted edges: Algorithm 5's 2:6 split.
+std::optional<int> facet_to_split(const StraightTet& t, const FreeBoundary& free) {
+  const Restrictions r = restrictions(t, free);
+  for (int m = 0; m < 4; ++m)
+    if (!free.keys.count(facet_key(outward_facet(t, m))) && restricted_edges_of_facet(r, m) >= 2) return m;
+  return std::nullopt;
+}
+
+// The pieces of t with point p put in place of each corner in `corners`: same orientation.
+std::vector<StraightTet> cone_split(const StraightTet& t, const Vec3& p, const std::vector<int>& corners) {
+  std::vector<StraightTet> out;
+  for (int c : corners) {
+    StraightTet piece = t;
+    piece[static_cast<std::size_t>(c)] = p;
+    out.push_back(piece);
+  }
+  return out;
+}
+
+std::vector<int> others(int m) {
+  std::vector<int> out;
+  for (int c = 0; c < 4; ++c)
+    if (c != m) out.push_back(c);
+  return out;
+}
+
+BezierTet control_net(const StraightTet& c, const FreeBoundary& free) {
+  const int n = free.degree;
+  auto h = BezierTet::filled(n, Vec3{});
+  for_each_tet_index(n, [&](int i, int j, int k) {
+    const std::array<int, 4> w{n - i - j - k, i, j, k};
+    auto it = free.prescribed.find(lattice_key(c, w));
+    h.at(i, j, k) = it != free.prescribed.end() ? it->second : affine_point(c, w, n);
+  });
+  return h;
+}
+
+}  // namespace
+
+bool triple_determinants_positive(const BezierTet& h) {
+  const auto blue = blue_vectors(h).points(), red = red_vectors(h).points(), green = green_vectors(h).points();
+  for (const Vec3& b : blue)
+    for (const Vec3& r : red) {
+      const Vec3 n = cross(b, r);
+      for (const Vec3& g : green)
+        if (dot(n, g) <= 0) return false;
+    }
+  return true;
+}
+
+StraightElements straight_elements(std::vector<StraightTet> tets, const FreeBoundary& free) {
+  StraightElements out;
+  // 2:6 splits, until no facet between straight elements has two restricted edges. Both
+  // elements on such a facet are split at the same exact centroid, so they stay conforming.
+  for (bool again = true; again;) {
+    again = false;
+    std::vector<StraightTet> next;
+    for (const StraightTet& t : tets) {
+      const auto m = facet_to_split(t, free);
+      if (!m) {
+        next.push_back(t);
+        continue;
+      }
+      const auto f = others(*m);
+      const Vec3 centroid = Scalar(1, 3) * (t[static_cast<std::size_t>(f[0])] + t[static_cast<std::size_t>(f[1])] +
+                                            t[static_cast<std::size_t>(f[2])]);
+      for (const StraightTet& piece : cone_split(t, centroid, f)) next.push_back(piece);
+      ++out.facet_splits;
+      again = true;
+    }
+    tets = std::move(next);
+  }
+  // 1:4 splits where the restrictions are not on one facet.
+  std::vector<StraightTet> pieces;
+  for (const StraightTet& t : tets) {
+    if (admissible(restrictions(t, free))) {
+      pieces.push_back(t);
+      continue;
+    }
+    const Vec3 centroid = Scalar(1, 4) * (t[0] + t[1] + t[2] + t[3]);
+    for (const StraightTet& piece : cone_split(t, centroid, {0, 1, 2, 3})) pieces.push_back(piece);
+    ++out.element_splits;
+  }
+  for (const StraightTet& t : pieces) {
+    const Restrictions r = restrictions(t, free);
+    if (!admissible(r)) out.problems.push_back("a piece of a 1:4 split is still restricted on more than one facet");
+    BezierTet h = control_net(t, free);
+    bool any = false;
+    for (bool e : r.edges) any = any || e;
+    for (bool f : r.facets) any = any || f;
+    out.restricted += any;
+    if (any && !triple_determinants_positive(h)) ++out.lemma7_unproven;
+    out.nets.push_back(std::move(h));
+  }
+  return out;
+}
+
+}  // namespace bzg
