@@ -41,6 +41,7 @@ add_library(bzg_io STATIC
   certify/io/patch_file.cpp
   certify/io/msh_file.cpp
   certify/io/msh_writer.cpp
+  certify/io/vtu_writer.cpp
   certify/io/exact_mesh.cpp)
 bzg_project_target(bzg_io)
 target_link_libraries(bzg_io PUBLIC bzg_gmp PRIVATE ${GMSH_LIBRARY})
