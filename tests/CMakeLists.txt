@@ -97,3 +97,17 @@ add_subdirectory(render)
 add_executable(bzg_random_inputs support/random_inputs.cpp)
 bzg_project_target(bzg_random_inputs)
 target_link_libraries(bzg_random_inputs PRIVATE bzg_reference bzg_generators)
+
+# The .vtu writer read back by VTK itself (Debian python3-vtk9, which ./run test installs):
+# make_vtu_samples writes the files and the expected points, check_vtu.py compares. Labelled
+# slow; it fails, naming the package, where VTK's Python module is missing.
+add_executable(make_vtu_samples io/make_vtu_samples.cpp)
+bzg_project_target(make_vtu_samples)
+target_link_libraries(make_vtu_samples PRIVATE bzg_core bzg_io nlohmann_json::nlohmann_json)
+set(BZG_VTK_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with VTK's module (Debian python3-vtk9)")
+set(vtu_dir ${CMAKE_CURRENT_BINARY_DIR}/vtu)
+add_test(NAME io:vtu_samples COMMAND sh -c "mkdir -p \"$1\" && \"$0\" \"$1\"" $<TARGET_FILE:make_vtu_samples> ${vtu_dir})
+add_test(NAME io:vtu_read_by_vtk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/check_vtu.sh ${BZG_VTK_PYTHON}
+         ${CMAKE_CURRENT_SOURCE_DIR}/io/check_vtu.py ${vtu_dir})
+set_tests_properties(io:vtu_samples PROPERTIES FIXTURES_SETUP vtu_samples LABELS slow)
+set_tests_properties(io:vtu_read_by_vtk PROPERTIES FIXTURES_REQUIRED vtu_samples LABELS slow)
