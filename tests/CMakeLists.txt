@@ -29,7 +29,8 @@ bzg_test_suite(test_core
 
 bzg_test_suite(test_io
   io/test_exact_number.cpp
-  io/test_patch_file.cpp)
+  io/test_patch_file.cpp
+  io/test_vtu_writer.cpp)
 
 bzg_test_suite(test_patches
   patches/test_input_patches.cpp
