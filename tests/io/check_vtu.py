@@ -147,7 +147,8 @@ def check_lattices(d):
         theirs = vtk_lattice(bezier_tetra(n), n)
         if [tuple(x) for x in ours] != theirs:
             fail(f"degree {n}: vtk_tetrahedron_lattice {ours} differs from VTK's {theirs}")
-    print(f"vtk_tetrahedron_lattice: degrees {min(map(int, lattices))}..{max(map(int, lattices))} compared with VTK's")
+    degrees = sorted(map(int, lattices))
+    print(f"vtk_tetrahedron_lattice: degrees {degrees[0]}..{degrees[-1]} compared with VTK's")
 
 
 def main():
