@@ -2,7 +2,8 @@
 """check_vtu.py DIR: reads the .vtu files of make_vtu_samples with VTK's own reader
 (vtkXMLUnstructuredGridReader, Debian python3-vtk9) and checks them against DIR/*.json:
 
-- cell count, point count (equal control points shared), cell type 78
+- cell count, point count (equal control points shared, so cells sharing a facet are VTK's
+  neighbours), cell type 78
   (VTK_BEZIER_TETRAHEDRON), the degree VTK derives, cell data kind and patch (Int32, kind the
   active scalars), the field data kind_names, and no error or warning from VTK;
 - point order: the point at VTK's local index p is, bit for bit, bzg's control point p_ijk
@@ -20,7 +21,7 @@ import os
 import sys
 
 try:
-    from vtkmodules.vtkCommonCore import (VTK_INT, reference, vtkOutputWindow,
+    from vtkmodules.vtkCommonCore import (VTK_INT, reference, vtkIdList, vtkOutputWindow,
                                           vtkStringOutputWindow, vtkVersion)
     from vtkmodules.vtkCommonDataModel import vtkBezierTetra
     from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
@@ -115,6 +116,27 @@ def check_cell(name, n, c, cell, expected, worst):
     return worst
 
 
+def check_neighbours(name, n, grid, cells):
+    """Shared points make cells VTK's neighbours: across each cell's base facet (corners p_000,
+    p_n00, p_0n0, VTK's points 0, 1, 2) VTK finds the cells that hold those three corners."""
+    def points_at(cell, lattice):
+        return {tuple(p["xyz"]) for p in cell["points"] if tuple(p["ijk"]) in lattice}
+
+    base_corners = ((0, 0, 0), (n, 0, 0), (0, n, 0))
+    corners = [points_at(c, base_corners + ((0, 0, n),)) for c in cells]
+    for c, cell in enumerate(cells):
+        base = points_at(cell, base_corners)
+        expected = [o for o in range(len(cells)) if o != c and base <= corners[o]]
+        ids = vtkIdList()
+        for p in range(3):
+            ids.InsertNextId(grid.GetCell(c).GetPointId(p))
+        found = vtkIdList()
+        grid.GetCellNeighbors(c, ids, found)
+        got = sorted(found.GetId(i) for i in range(found.GetNumberOfIds()))
+        if got != expected:
+            fail(f"{name}: cell {c}'s neighbours across its base are {got}, expected {expected}")
+
+
 def check_degree(d, n):
     name = f"vtu_degree{n}.vtu"
     with open(os.path.join(d, f"vtu_degree{n}.json")) as f:
@@ -128,6 +150,7 @@ def check_degree(d, n):
     if grid.GetNumberOfPoints() != len(distinct):
         fail(f"{name}: {grid.GetNumberOfPoints()} points, expected {len(distinct)} distinct ones")
     check_arrays(name, grid, expected)
+    check_neighbours(name, n, grid, cells)
     worst = 0.0
     for c, e in enumerate(cells):
         if grid.GetCellType(c) != BEZIER_TETRAHEDRON:
