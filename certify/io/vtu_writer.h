@@ -46,8 +46,8 @@ std::vector<std::array<int, 3>> vtk_tetrahedron_lattice(int degree);
 // control points with equal coordinates written once and shared (so VTK finds the cells across
 // a shared facet as neighbours, and the file is smaller), Int32 cell data "kind" (the active
 // scalars) and "patch", and the kind names as the string field data "kind_names" (code c is
-// kind_names[c]) and in an XML comment. VTK derives a tetrahedron's degree from its point count, so no HigherOrderDegrees
-// array is written (tests/io/check_vtu.py checks VTK reads the degree back).
+// kind_names[c]) and in an XML comment. VTK derives a tetrahedron's degree from its point count, so
+// no HigherOrderDegrees array is written (tests/io/check_vtu.py checks VTK reads the degree back).
 // Throws std::invalid_argument (and writes nothing) if degree < 1, a cell has the wrong number
 // of control points or a non-finite coordinate, a kind is not an index into kind_names, a patch
 // is below -1 or beyond Int32, or a kind name is empty or holds characters other than
