@@ -52,6 +52,10 @@ target_link_libraries(test_elements PRIVATE bzg_commands bzg_certify bzg_test_gm
 # The contact of straight tetrahedra and the box search of the disjointness pass (Sec. 4.6).
 bzg_test_suite(test_tet_contact elements/test_tet_contact.cpp)
 
+# The straight part and the whole volume mesh (Algorithm 5, TetGen); the certifier is the oracle.
+bzg_test_suite(test_straight straight/test_straight.cpp)
+target_link_libraries(test_straight PRIVATE bzg_commands bzg_certify)
+
 # The input conditions of Sec. 3.2 (bzg validate).
 bzg_test_suite(test_validate validate/test_validate.cpp validate/test_common_point.cpp validate/test_parallel.cpp
   validate/test_edge_crossing.cpp validate/test_self_check.cpp)

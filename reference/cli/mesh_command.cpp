@@ -48,7 +48,7 @@ json table1(const VolumeMesh& m, double certify_seconds, double total) {
                 {"facet_splits_2_6", m.straight.facet_splits},
                 {"element_splits_1_4", m.straight.element_splits},
                 {"restricted", m.straight.restricted},
-                {"lemma7_sufficient_condition_fails", m.straight.lemma7_unproven}}},
+                {"lemma7_base_not_guardable", m.straight.lemma7_unproven}}},
               {"seconds",
                {{"guard", s.seconds_guard},
                 {"edges", s.seconds_edges},
@@ -144,14 +144,15 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
   if (!options.quiet) err << "bzg mesh: " << m.straight.nets.size() << " straight elements; writing and certifying" << std::endl;
   const ExactMesh exact = exact_volume_mesh(m, in.degree);
   const std::string bzg_tmp = temporary_path(paths.bzg), msh_tmp = temporary_path(paths.msh),
-                    report_tmp = temporary_path(paths.report);
-  const std::vector<std::string> temporaries{bzg_tmp, msh_tmp, report_tmp};
+                    vtu_tmp = temporary_path(paths.vtu), report_tmp = temporary_path(paths.report);
+  const std::vector<std::string> temporaries{bzg_tmp, msh_tmp, vtu_tmp, report_tmp};
   MeshCertificate certificate;
   RoundedCertificate rounded;
   double certify_seconds = 0;
   try {
     write_exact_mesh(bzg_tmp, exact);
     write_volume_msh(msh_tmp, m, in.degree);
+    write_volume_vtu(vtu_tmp, m, in.degree);
     if (options.certify) {
       const auto t0 = std::chrono::steady_clock::now();
       certificate = certify_exact_mesh(exact, file, options.threads);
@@ -195,6 +196,7 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
     report.close();
     std::filesystem::rename(bzg_tmp, paths.bzg);
     std::filesystem::rename(msh_tmp, paths.msh);
+    std::filesystem::rename(vtu_tmp, paths.vtu);
     std::filesystem::rename(report_tmp, paths.report);
   } catch (const std::exception& e) {
     remove_files(temporaries);
@@ -202,8 +204,8 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
     err << "bzg mesh: " << e.what() << '\n';
     return ExitCode::Usage;
   }
-  out << "written                " << paths.bzg << " (exact), " << paths.msh << " (gmsh " << paths.msh << "), "
-      << paths.report << '\n';
+  out << "written                " << paths.bzg << " (exact), " << paths.msh << " (open with: gmsh " << paths.msh
+      << "), " << paths.vtu << " (open with: paraview " << paths.vtu << "), " << paths.report << '\n';
   return ExitCode::Success;
 }
 

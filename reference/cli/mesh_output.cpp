@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/cli/mesh_output.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
 #include "certify/io/msh_writer.h"
+#include "certify/io/vtu_writer.h"
 #include "reference/cli/layer_output.h"
 #include "reference/elements/lagrange_nodes.h"
 
@@ -59,7 +61,30 @@ void write_volume_msh(const std::string& path, const VolumeMesh& m, int degree) 
   write_msh_tetrahedra(path, degree, elements, groups, physicals);
 }
 
-MeshPaths mesh_paths(const std::string& prefix) { return {prefix + ".bzg", prefix + ".msh", prefix + ".report.json"}; }
+const std::vector<std::string>& vtu_kind_names() {
+  static const std::vector<std::string> names{"Face +n", "Face -n", "InnerEdge", "BoundaryEdge", "BoundaryEdge auxiliary",
+                                              "Straight"};
+  return names;
+}
+
+void write_volume_vtu(const std::string& path, const VolumeMesh& m, int degree) {
+  std::vector<VtuCell> cells;
+  const auto code = [](const std::string& name) {
+    const auto& names = vtu_kind_names();
+    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const auto add = [&](const BezierTet& net, const std::string& kind, long long patch) {
+    cells.push_back(VtuCell{rounded(net.points()), code(kind), patch});
+  };
+  for (const FaceElement& f : m.layer.layer.face_elements) add(f.net, kind_group(f), static_cast<long long>(f.patch));
+  for (const EdgeElement& e : m.layer.layer.edge_elements) add(e.net, kind_group(e), -1);
+  for (const BezierTet& h : m.straight.nets) add(h, "Straight", -1);
+  write_vtu_bezier_tetrahedra(path, degree, cells, vtu_kind_names());
+}
+
+MeshPaths mesh_paths(const std::string& prefix) {
+  return {prefix + ".bzg", prefix + ".msh", prefix + ".vtu", prefix + ".report.json"};
+}
 
 void remove_files(const std::vector<std::string>& paths) {
   std::error_code ignored;

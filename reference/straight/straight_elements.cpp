@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/straight/straight_elements.h"
 
+#include <algorithm>
 #include <map>
 #include <optional>
+
+#include "reference/guard/guardability.h"
 
 namespace bzg {
 
@@ -63,17 +66,52 @@ int restricted_edges_of_facet(const Restrictions& r, int m) {
   return count;
 }
 
-// Lemma 7's admissible case: all restrictions on one facet (that facet restricted or not).
-bool admissible(const Restrictions& r) {
+// Lemma 7's admissible case: all restrictions on one facet (that facet restricted or not);
+// that facet, the element's base in the lemma's argument.
+std::optional<int> base_facet(const Restrictions& r) {
   int facets = 0;
   for (bool f : r.facets) facets += f;
-  if (facets > 1) return false;
+  if (facets > 1) return std::nullopt;
   for (int m = 0; m < 4; ++m) {
     if (facets == 1 && !r.facets[static_cast<std::size_t>(m)]) continue;
     bool all = true;
     for (std::size_t e = 0; e < 6; ++e) all = all && (!r.edges[e] || edge_in_facet(e, m));
-    if (all) return true;
+    if (all) return m;
   }
+  return std::nullopt;
+}
+
+bool admissible(const Restrictions& r) { return base_facet(r).has_value(); }
+
+// Facet m of h as a Bezier triangle whose normal points into the element: corners
+// outward_facet reversed, point (a, b) with weights (n - a - b, a, b) on them.
+BezierTriangle inward_facet_net(const StraightTet& c, const BezierTet& h, int m) {
+  const auto out = outward_facet(c, m);
+  const std::array<Vec3, 3> corners{out[0], out[2], out[1]};
+  std::array<int, 3> index{};  // corner of h at each facet corner
+  for (std::size_t q = 0; q < 3; ++q)
+    for (int a = 0; a < 4; ++a)
+      if (c[static_cast<std::size_t>(a)] == corners[q]) index[q] = a;
+  const int n = h.degree();
+  auto t = BezierTriangle::filled(n, Vec3{});
+  for_each_triangle_index(n, [&](int a, int b) {
+    std::array<int, 4> w{};
+    w[static_cast<std::size_t>(index[0])] = n - a - b;
+    w[static_cast<std::size_t>(index[1])] = a;
+    w[static_cast<std::size_t>(index[2])] = b;
+    t.at(a, b) = h.at(w[1], w[2], w[3]);
+  });
+  return t;
+}
+
+// Lemma 7's premises where the element is made: its base (the facet holding every
+// restriction) is a planar triangle, guardable in some index rotation (Lemma 6, Fig. 10), and
+// every other control point is on the affine lattice (layers k > 0 uniform), with the
+// element's fourth corner strictly above the base (positive volume).
+bool lemma7_premises(const StraightTet& c, const BezierTet& h, int m) {
+  const BezierTriangle base = inward_facet_net(c, h, m);
+  for (int r = 0; r < 3; ++r)
+    if (is_guardable(rotated(base, r))) return true;
   return false;
 }
 
@@ -117,17 +155,6 @@ BezierTet control_net(const StraightTet& c, const FreeBoundary& free) {
 
 }  // namespace
 
-bool triple_determinants_positive(const BezierTet& h) {
-  const auto blue = blue_vectors(h).points(), red = red_vectors(h).points(), green = green_vectors(h).points();
-  for (const Vec3& b : blue)
-    for (const Vec3& r : red) {
-      const Vec3 n = cross(b, r);
-      for (const Vec3& g : green)
-        if (dot(n, g) <= 0) return false;
-    }
-  return true;
-}
-
 StraightElements straight_elements(std::vector<StraightTet> tets, const FreeBoundary& free) {
   StraightElements out;
   // 2:6 splits, until no facet between straight elements has two restricted edges. Both
@@ -163,13 +190,19 @@ StraightElements straight_elements(std::vector<StraightTet> tets, const FreeBoun
   }
   for (const StraightTet& t : pieces) {
     const Restrictions r = restrictions(t, free);
-    if (!admissible(r)) out.problems.push_back("a piece of a 1:4 split is still restricted on more than one facet");
+    const auto base = base_facet(r);
+    if (!base) out.problems.push_back("a piece of a 1:4 split is still restricted on more than one facet");
     BezierTet h = control_net(t, free);
     bool any = false;
     for (bool e : r.edges) any = any || e;
     for (bool f : r.facets) any = any || f;
     out.restricted += any;
-    if (any && !triple_determinants_positive(h)) ++out.lemma7_unproven;
+    if (any && base && !lemma7_premises(t, h, *base)) {
+      ++out.lemma7_unproven;
+      out.problems.push_back("Lemma 7: the base of a restricted straight element at (" + std::to_string(t[0].x.get_d()) +
+                             ", " + std::to_string(t[0].y.get_d()) + ", " + std::to_string(t[0].z.get_d()) +
+                             ") is not guardable");
+    }
     out.nets.push_back(std::move(h));
   }
   return out;

@@ -14,9 +14,9 @@
 // Then every element is restricted on at most one facet and its edges, or on edges of one facet
 // with at most one per interior facet: the base layer is a planar guardable triangle with a
 // half-space guard region (Lemma 6, Fig. 10) and the uniform layers above it are regular.
-// Lemma 7 is checked exactly where each element is made, by the sufficient condition that
-// every determinant det(D0_a, D1_b, D2_c) of a blue, a red and a green vector is positive
-// (det J is a positive combination of them, eq. 2).
+// Lemma 7's premises are checked exactly where each element is made: the facet holding the
+// restrictions is guardable (Def. 3, in some index rotation) as the paper's argument needs;
+// an element where it is not is a problem (counted in lemma7_unproven), not a result.
 #pragma once
 
 #include <string>
@@ -32,12 +32,9 @@ struct StraightElements {
   std::size_t facet_splits = 0;    // 2:6 splits
   std::size_t element_splits = 0;  // 1:4 splits
   std::size_t restricted = 0;      // elements adopting points of the layer
-  std::size_t lemma7_unproven = 0; // restricted elements the sufficient condition does not cover
+  std::size_t lemma7_unproven = 0; // restricted elements whose base is not guardable
   std::vector<std::string> problems;  // Lemma 7 checks that failed (never expected)
 };
-
-// The sufficient condition above, exact.
-bool triple_determinants_positive(const BezierTet& h);
 
 // Precondition: tets are positively oriented and conforming, and their boundary contains the
 // free facets (tetgen_domain.h checked both).
