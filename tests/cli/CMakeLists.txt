@@ -106,13 +106,36 @@ bzg_cli_test(validate_bad_threads 2 "--threads" validate --threads 0 ${fx}/cubic
 add_test(NAME cli:validate_progress
          COMMAND sh -c "$<TARGET_FILE:bzg> validate --threads 1 ${fx}/teapot.bpt 2>&1 >/dev/null | grep -q 'bzg validate: [0-9]* of 484 pairs checked'")
 
-# mesh: the validation gate of Algorithm 1 (the mesher itself is a later stage).
+# mesh: Algorithm 1 end to end, behind the validation gate; certified output.
 set(mesh_prefix ${CMAKE_CURRENT_BINARY_DIR}/mesh)
 bzg_cli_test(mesh_invalid 1 "crossing.bv: intersection (invalid): patch 0" mesh --quiet ${fx}/invalid/crossing.bv -o ${mesh_prefix}_invalid)
 bzg_cli_test(mesh_inconclusive 3 "touching_irrational.bv: inconclusive: 2 patches" mesh --quiet ${fx}/invalid/touching_irrational.bv -o ${mesh_prefix}_inconclusive)
-bzg_cli_test(mesh_valid 2 "the volume mesher (Algorithm 1, Sec. 3.3) is not in this version, nothing written" mesh --quiet ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_valid)
-# Skipped validation prints no problems (stdout stays empty), even for an invalid input.
-bzg_cli_test(mesh_skip_validation 2 "crossing.bv: validation skipped" mesh --quiet --skip-validation ${fx}/invalid/crossing.bv -o ${mesh_prefix}_skip)
+set(certified_mesh "CERTIFIED: every element regular, facets conform, no overlaps, injective, conforming to the input (exact)")
+bzg_cli_test(mesh_valid 0 "${certified_mesh}" mesh --quiet ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_valid)
+bzg_cli_test(mesh_cubic 0 "${certified_mesh}" mesh --quiet ${fx}/cubic_triangle.bv -o ${mesh_prefix}_cubic)
+bzg_cli_test(mesh_two_quadratic 0 "${certified_mesh}" mesh --quiet ${fx}/two_quadratic.bv -o ${mesh_prefix}_two_quadratic)
+bzg_cli_test(mesh_three_on_an_edge 0 "${certified_mesh}" mesh --quiet ${fx}/three_on_an_edge.bv -o ${mesh_prefix}_three)
+bzg_cli_test(mesh_polyhedral 0 "${certified_mesh}" mesh --quiet ${fx}/polyhedron_quad.bv -o ${mesh_prefix}_polyhedral)
+bzg_cli_test(mesh_tensor_product 0 "${certified_mesh}" mesh --quiet ${fx}/biquadratic_kind4.bv -o ${mesh_prefix}_tensor)
+bzg_cli_test(mesh_rounded_regular 0 "rounded .msh           126 of 126 elements regular" mesh --quiet ${fx}/two_quadratic.bv -o ${mesh_prefix}_rounded)
+bzg_cli_test(mesh_no_certify 0 "certificate            not-checked (--no-certify)" mesh --quiet --no-certify ${fx}/cubic_triangle.bv -o ${mesh_prefix}_no_certify)
+# What bzg mesh wrote, certified again by bzg-certify: the exact mesh with the patches, and the
+# rounded .msh as Gmsh's SDK reads it.
+add_test(NAME cli:mesh_certify_exact
+         COMMAND ${expect} 0 "verdict        CERTIFIED" $<TARGET_FILE:bzg-certify> --quiet ${mesh_prefix}_two_quadratic.bzg --patches ${fx}/two_quadratic.bv)
+set_tests_properties(cli:mesh_certify_exact PROPERTIES DEPENDS cli:mesh_two_quadratic)
+add_test(NAME cli:mesh_certify_msh
+         COMMAND ${expect} 0 "verdict        CERTIFIED" $<TARGET_FILE:bzg-certify> --quiet ${mesh_prefix}_two_quadratic.msh)
+set_tests_properties(cli:mesh_certify_msh PROPERTIES DEPENDS cli:mesh_two_quadratic)
+add_test(NAME cli:mesh_report
+         COMMAND sh -c "grep -q '\"straight_elements\": 104' \"$1.report.json\" && grep -q '\"certified\": true' \"$1.report.json\"" sh ${mesh_prefix}_two_quadratic)
+set_tests_properties(cli:mesh_report PROPERTIES DEPENDS cli:mesh_two_quadratic)
+bzg_cli_test(mesh_limit 3 "--max-triangles reached" mesh --quiet ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_limit --max-triangles 10)
+add_test(NAME cli:mesh_limit_writes_nothing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_nothing_written.sh 3 $<TARGET_FILE:bzg> mesh --quiet ${fx}/octahedron_quadratic.bv --max-triangles 10 -o ${mesh_prefix}_limit_nothing)
+bzg_cli_test(mesh_bad_margin 2 "--bbox-margin" mesh ${fx}/cubic_triangle.bv -o ${mesh_prefix}_margin --bbox-margin -1)
+# Skipped validation prints no problems; on an invalid input the loop runs until a limit.
+bzg_cli_test(mesh_skip_validation 3 "crossing.bv: --max-triangles reached" mesh --quiet --skip-validation --max-triangles 200 ${fx}/invalid/crossing.bv -o ${mesh_prefix}_skip)
 bzg_cli_test(mesh_missing 2 "no_such.bv: cannot open" mesh ${fx}/no_such.bv -o ${mesh_prefix}_missing)
 bzg_cli_test(mesh_no_output 2 "--output" mesh ${fx}/octahedron_quadratic.bv)
 bzg_cli_test(mesh_bad_depth 2 "--max-depth" mesh --max-depth 99 ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_depth)
@@ -124,8 +147,6 @@ add_test(NAME cli:mesh_invalid_stops
 set(nothing ${CMAKE_CURRENT_SOURCE_DIR}/expect_nothing_written.sh)
 add_test(NAME cli:mesh_invalid_writes_nothing
          COMMAND ${nothing} 1 $<TARGET_FILE:bzg> mesh --quiet ${fx}/invalid/crossing.bv -o ${mesh_prefix}_nothing_invalid)
-add_test(NAME cli:mesh_valid_writes_nothing
-         COMMAND ${nothing} 2 $<TARGET_FILE:bzg> mesh --quiet ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_nothing_valid)
 # Progress goes to stderr unless --quiet.
 add_test(NAME cli:mesh_progress
          COMMAND sh -c "$<TARGET_FILE:bzg> mesh ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_progress 2>&1 >/dev/null | grep -q 'bzg mesh: validating 8 patches'")
