@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
   mesh_cmd->add_option("-o,--output", mesh.prefix, "output prefix: PREFIX.bzg, PREFIX.msh, PREFIX.report.json")
       ->required();
   mesh_cmd->add_option("--mu", mesh.mu, "tip height factor of Algorithm 2 (exact, e.g. 1/10)")->capture_default_str();
+  mesh_cmd->add_flag("--interior-only", mesh.interior_only, "mesh only the inside of a closed input (Fig. 1)");
   mesh_cmd->add_option("--bbox-margin", mesh.bbox_margin, "box margin, a fraction of the input's diagonal")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -33,10 +33,10 @@ Counts edge_counts(const CurvedLayer& layer) {
 
 json table1(const VolumeMesh& m, double certify_seconds, double total) {
   const LoopStats& s = m.layer.stats;
-  const Counts c = edge_counts(m.layer.layer);
+  const Counts c = edge_counts(m.mesh_layer);
   return json{{"triangles_in", s.triangles_in},
               {"triangles_out", s.triangles_out},
-              {"face_elements", m.layer.layer.face_elements.size()},
+              {"face_elements", m.mesh_layer.face_elements.size()},
               {"inner_edge_elements", c.inner},
               {"boundary_edge_elements", c.boundary},
               {"straight_elements", m.straight.nets.size()},
@@ -104,7 +104,12 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
   const InputPatches in = input_patches(file);
   const std::vector<BezierTriangle> nets = patch_nets(in);
   try {
-    (void)build_patch_mesh(nets, LensPolicy::AllowLenses);
+    const PatchMesh patch_mesh = build_patch_mesh(nets, LensPolicy::AllowLenses);
+    if (options.interior_only && !is_closed(patch_mesh)) {
+      err << "bzg mesh: " << options.input << ": --interior-only needs a closed input, this one has "
+          << count_edges(patch_mesh).boundary << " boundary edges; nothing written\n";
+      return ExitCode::CheckFailed;
+    }
   } catch (const AdjacencyError& e) {
     err << "bzg mesh: " << options.input << ": " << e.what() << '\n';
     return ExitCode::CheckFailed;
@@ -117,6 +122,7 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
   vo.limits.max_triangles = options.max_triangles;
   if (options.time_limit) vo.limits.time_limit = std::chrono::duration<double>(*options.time_limit);
   vo.bbox_margin = options.bbox_margin;
+  vo.interior_only = options.interior_only;
   vo.tetgen_switches = options.tetgen_switches;
   ProgressCallback progress;
   if (!options.quiet)
@@ -167,7 +173,9 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const json row = table1(m, certify_seconds, total);
   out << "input                  " << in.patches.size() << " patches of degree " << in.degree << ", "
-      << (options.skip_validation ? "not validated (--skip-validation)" : "valid (Sec. 3.2)") << '\n';
+      << (options.skip_validation ? "not validated (--skip-validation)" : "valid (Sec. 3.2)") << '\n'
+      << "domain                 "
+      << (options.interior_only ? "the inside of the closed input (--interior-only)" : "a box around the input") << '\n';
   print_row(row, out);
   if (options.certify) {
     out << "certificate            "

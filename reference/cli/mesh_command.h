@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `bzg mesh INPUT -o PREFIX [--mu M] [--bbox-margin R] [--tetgen-switches S] [--max-triangles N]
+// `bzg mesh INPUT -o PREFIX [--mu M] [--interior-only] [--bbox-margin R] [--tetgen-switches S] [--max-triangles N]
 // [--time-limit S] [--no-certify] [--skip-validation] [--max-depth D] [--threads K] [--quiet]`:
 // Algorithm 1 end to end (Sec. 3.3; reference/straight/volume_mesh.h) on a bounding box around
-// the input, behind the validation gate (Sec. 3.2). The exact mesh is certified by the
+// the input, or with --interior-only inside a closed input (Fig. 1), behind the validation gate
+// (Sec. 3.2). The exact mesh is certified by the
 // independent certifier (as a library) unless --no-certify, and so is the regularity of the
 // double-rounded copy in PREFIX.msh (Sec. 7.1), which is reported, not hidden.
 // Writes PREFIX.bzg, PREFIX.msh and PREFIX.report.json (mesh_output.h), only when the mesh is
@@ -24,6 +25,7 @@ struct MeshOptions {
   std::string prefix;
   std::string mu = "1";
   double bbox_margin = 0.1;
+  bool interior_only = false;
   std::string tetgen_switches = "pYMQ";
   std::optional<std::size_t> max_triangles;
   std::optional<double> time_limit;

@@ -24,7 +24,7 @@ std::string kind_group(const EdgeElement& e) {
 }  // namespace
 
 ExactMesh exact_volume_mesh(const VolumeMesh& m, int degree) {
-  ExactMesh out = exact_layer(m.layer.layer, degree);
+  ExactMesh out = exact_layer(m.mesh_layer, degree);
   std::size_t tag = out.elements.size() + 1;
   for (const BezierTet& h : m.straight.nets) {
     ExactElement e{tag++, exact_kind(ElementKind::Straight), {}};
@@ -52,8 +52,8 @@ void write_volume_msh(const std::string& path, const VolumeMesh& m, int degree) 
     groups[it->second].elements.push_back(elements.size());
     elements.push_back(rounded(lagrange_nodes(net, lattice)));
   };
-  for (const FaceElement& f : m.layer.layer.face_elements) add(f.net, kind_group(f), static_cast<long long>(f.patch));
-  for (const EdgeElement& e : m.layer.layer.edge_elements) add(e.net, kind_group(e), -1);
+  for (const FaceElement& f : m.mesh_layer.face_elements) add(f.net, kind_group(f), static_cast<long long>(f.patch));
+  for (const EdgeElement& e : m.mesh_layer.edge_elements) add(e.net, kind_group(e), -1);
   for (const BezierTet& h : m.straight.nets) add(h, "Straight", -1);
   std::vector<MshPhysical> physicals;
   for (const auto& [kind, list] : by_kind) physicals.push_back({kind, list});
@@ -76,8 +76,8 @@ void write_volume_vtu(const std::string& path, const VolumeMesh& m, int degree) 
   const auto add = [&](const BezierTet& net, const std::string& kind, long long patch) {
     cells.push_back(VtuCell{rounded(net.points()), code(kind), patch});
   };
-  for (const FaceElement& f : m.layer.layer.face_elements) add(f.net, kind_group(f), static_cast<long long>(f.patch));
-  for (const EdgeElement& e : m.layer.layer.edge_elements) add(e.net, kind_group(e), -1);
+  for (const FaceElement& f : m.mesh_layer.face_elements) add(f.net, kind_group(f), static_cast<long long>(f.patch));
+  for (const EdgeElement& e : m.mesh_layer.edge_elements) add(e.net, kind_group(e), -1);
   for (const BezierTet& h : m.straight.nets) add(h, "Straight", -1);
   write_vtu_bezier_tetrahedra(path, degree, cells, vtu_kind_names());
 }

@@ -81,13 +81,14 @@ BoundingBox enlarged_box(const BoundingBox& b, double fraction) {
   return {b.min - m, b.max + m};
 }
 
-std::vector<std::string> check_straight_domain(const std::vector<StraightTet>& tets, const FreeBoundary& free,
-                                               const BoundingBox& box) {
+std::vector<std::string> check_straight_domain(const std::vector<StraightTet>& tets, const FacetSet& free,
+                                               const std::optional<BoundingBox>& box) {
   std::vector<std::string> problems;
   std::map<FacetKey, std::vector<std::array<Vec3, 3>>, FacetKeyLess> facets;
   for (std::size_t t = 0; t < tets.size(); ++t) {
-    if (volume6(tets[t]) <= 0) problems.push_back("tetrahedron " + std::to_string(t) + " at " + text(tets[t][0]) +
-                                                  " has no positive volume with the exact coordinates");
+    if (const Scalar v = volume6(tets[t]); v <= 0)
+      problems.push_back("tetrahedron " + std::to_string(t) + " at " + text(tets[t][0]) + " has " +
+                         (v == 0 ? "zero" : "negative") + " volume with the exact coordinates");
     for (int m = 0; m < 4; ++m) {
       const auto f = outward_facet(tets[t], m);
       facets[facet_key(f)].push_back(f);
@@ -98,38 +99,42 @@ std::vector<std::string> check_straight_domain(const std::vector<StraightTet>& t
   for (const auto& [key, list] : facets) {
     if (list.size() > 2) problems.push_back("a facet at " + text(key[0]) + " is shared by more than two tetrahedra");
     if (list.size() != 1) {
-      if (free.keys.count(key)) problems.push_back("free facet at " + text(key[0]) + " lies inside the straight part");
+      if (free.count(key)) problems.push_back("free facet at " + text(key[0]) + " lies inside the straight part");
       continue;
     }
-    if (free.keys.count(key)) {
+    if (free.count(key)) {
       ++free_found;
       continue;
     }
     int face = -1;
-    for (int f = 0; f < 6 && face < 0; ++f)
-      if (on_box_face(key[0], box, f) && on_box_face(key[1], box, f) && on_box_face(key[2], box, f)) face = f;
+    for (int f = 0; box && f < 6 && face < 0; ++f)
+      if (on_box_face(key[0], *box, f) && on_box_face(key[1], *box, f) && on_box_face(key[2], *box, f)) face = f;
     if (face < 0) problems.push_back("the straight part has a boundary facet at " + text(key[0]) + ", " + text(key[1]) +
                                      ", " + text(key[2]) + " that is neither a free facet of the layer nor on the box");
     else covered[static_cast<std::size_t>(face)] += area2_on_face(list.front(), face);
   }
-  if (free_found != free.keys.size())
-    problems.push_back(std::to_string(free.keys.size() - free_found) + " free facets of the layer are not facets of the straight part");
-  const Vec3 d = box.max - box.min;
+  if (free_found != free.size())
+    problems.push_back(std::to_string(free.size() - free_found) + " free facets of the layer are not facets of the straight part");
+  if (!box) return problems;
+  const Vec3 d = box->max - box->min;
   const std::array<Scalar, 3> face_area2{2 * d.y * d.z, 2 * d.x * d.z, 2 * d.x * d.y};
   for (std::size_t f = 0; f < 6; ++f)
     if (covered[f] != face_area2[f / 2]) problems.push_back("box face " + std::to_string(f) + " is not covered exactly");
   return problems;
 }
 
-StraightDomain tetrahedralize_domain(const FreeBoundary& free, const BoundingBox& box,
+StraightDomain tetrahedralize_domain(const FreeBoundary& free, const std::optional<BoundingBox>& box,
                                      const std::vector<Vec3>& hole_points, const std::string& switches) {
   StraightDomain out;
   Points points;
   std::vector<std::array<int, 3>> triangles;
   for (const FreeFacet& f : free.facets) triangles.push_back({points.add(f.corners[0]), points.add(f.corners[1]), points.add(f.corners[2])});
-  const auto corners = box_corners(box);
   std::array<int, 8> box_index{};
-  for (std::size_t i = 0; i < 8; ++i) box_index[i] = points.add(corners[i]);
+  if (box) {
+    const auto corners = box_corners(*box);
+    for (std::size_t i = 0; i < 8; ++i) box_index[i] = points.add(corners[i]);
+  }
+  const std::size_t box_facets = box ? 6 : 0;
   // Distinct exact points must stay distinct in double, or TetGen would see one point.
   std::map<std::array<double, 3>, std::size_t> rounded;
   for (std::size_t i = 0; i < points.exact.size(); ++i) {
@@ -147,11 +152,11 @@ StraightDomain tetrahedralize_domain(const FreeBoundary& free, const BoundingBox
     in.pointlist[3 * i + 1] = points.exact[i].y.get_d();
     in.pointlist[3 * i + 2] = points.exact[i].z.get_d();
   }
-  in.numberoffacets = static_cast<int>(triangles.size() + 6);
-  in.facetlist = new tetgenio::facet[triangles.size() + 6];
+  in.numberoffacets = static_cast<int>(triangles.size() + box_facets);
+  in.facetlist = new tetgenio::facet[triangles.size() + box_facets];
   for (std::size_t t = 0; t < triangles.size(); ++t)
     set_polygon(in.facetlist[t], {triangles[t][0], triangles[t][1], triangles[t][2]});
-  for (int f = 0; f < 6; ++f) {
+  for (int f = 0; f < static_cast<int>(box_facets); ++f) {
     std::vector<int> quad;
     for (int c : kBoxFaces[f]) quad.push_back(box_index[static_cast<std::size_t>(c)]);
     set_polygon(in.facetlist[triangles.size() + static_cast<std::size_t>(f)], quad);
@@ -177,13 +182,17 @@ StraightDomain tetrahedralize_domain(const FreeBoundary& free, const BoundingBox
                            std::to_string(triangles.size()) + " free facets); tetgen -d on it names intersecting facets");
     return out;
   }
+  // Output points are mapped back by their doubles, which TetGen copies from the input: it
+  // renumbers points when it drops unused ones (an interior-only domain drops the outer shell).
   std::vector<Vec3> exact;
   for (int i = 0; i < result.numberofpoints; ++i) {
-    if (i < in.numberofpoints) {
-      exact.push_back(points.exact[static_cast<std::size_t>(i)]);
+    const std::array<double, 3> x{result.pointlist[3 * i], result.pointlist[3 * i + 1], result.pointlist[3 * i + 2]};
+    const auto it = rounded.find(x);
+    if (it != rounded.end()) {
+      exact.push_back(points.exact[it->second]);
       continue;
     }
-    exact.emplace_back(Scalar(result.pointlist[3 * i]), Scalar(result.pointlist[3 * i + 1]), Scalar(result.pointlist[3 * i + 2]));
+    exact.emplace_back(Scalar(x[0]), Scalar(x[1]), Scalar(x[2]));
     ++out.steiner_points;
   }
   for (int t = 0; t < result.numberoftetrahedra; ++t) {
@@ -193,7 +202,6 @@ StraightDomain tetrahedralize_domain(const FreeBoundary& free, const BoundingBox
     // TetGen's corner order has det(b - a, c - a, d - a) > 0, ours; checked exactly below.
     out.tets.push_back(std::move(tet));
   }
-  out.problems = check_straight_domain(out.tets, free, box);
   return out;
 }
 

@@ -13,6 +13,7 @@
 // What fails is reported with the facets involved; nothing is repaired.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,14 +34,18 @@ struct StraightDomain {
 // value of that length, read exactly: any positive margin is a valid box).
 BoundingBox enlarged_box(const BoundingBox& b, double fraction);
 
-// Precondition: box strictly contains every free facet; hole_points lie strictly inside layer
-// elements, at least one per connected part of the layer. `switches` are TetGen's ("pYMQ" by
-// default: a PLC, no Steiner points on its facets, coplanar facets kept apart, quiet).
-StraightDomain tetrahedralize_domain(const FreeBoundary& free, const BoundingBox& box,
+// TetGen on the free facets and the box, if any (without one, TetGen keeps what the facets
+// enclose: the inside of a closed input's inner layer). Precondition: the box strictly contains
+// every free facet; hole_points lie strictly inside layer elements, at least one per connected
+// part of the layer. `switches` are TetGen's ("pYMQ" by default: a PLC, no Steiner points on its
+// facets, coplanar facets kept apart, quiet). Failures of TetGen itself are in `problems`; the
+// exact checks are check_straight_domain's.
+StraightDomain tetrahedralize_domain(const FreeBoundary& free, const std::optional<BoundingBox>& box,
                                      const std::vector<Vec3>& hole_points, const std::string& switches = "pYMQ");
 
-// The exact checks above, on any set of tetrahedra (used by tetrahedralize_domain).
-std::vector<std::string> check_straight_domain(const std::vector<StraightTet>& tets, const FreeBoundary& free,
-                                               const BoundingBox& box);
+// The exact checks above: positive volumes, and the straight part's boundary is exactly the
+// facets `free` plus, with a box, a triangulation of the box.
+std::vector<std::string> check_straight_domain(const std::vector<StraightTet>& tets, const FacetSet& free,
+                                               const std::optional<BoundingBox>& box);
 
 }  // namespace bzg

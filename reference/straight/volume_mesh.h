@@ -19,11 +19,15 @@ struct VolumeMeshOptions {
   FaceElementOptions face;
   LoopLimits limits;
   double bbox_margin = 0.1;              // of the input box's diagonal, on every side
+  // A closed input meshed only inside (Fig. 1): no box; the layer's part on the inner side of
+  // the patches and the straight part it encloses.
+  bool interior_only = false;
   std::string tetgen_switches = "pYMQ";  // tetgen_domain.h
 };
 
 struct VolumeMesh {
   LayerResult layer;
+  CurvedLayer mesh_layer;       // the layer elements in the mesh: all, or the inner side's
   BoundingBox box;
   std::size_t free_facets = 0;
   StraightDomain domain;        // TetGen's tetrahedra, exact
@@ -36,7 +40,13 @@ struct VolumeMesh {
 // The layer's elements in layer order (face elements, then edge elements).
 std::vector<const BezierTet*> layer_elements(const CurvedLayer& layer);
 
-// Precondition: as curved_layer_loop. Stops after the loop unless it completed.
+// The parts of the layer that the patches separate: elements joined through shared facets
+// other than a face element's base (which lies on a patch), as a part index per element of
+// layer_elements order.
+std::vector<std::size_t> layer_parts(const CurvedLayer& layer);
+
+// Precondition: as curved_layer_loop; with interior_only, a closed input. Stops after the loop
+// unless it completed.
 VolumeMesh mesh_volume(const std::vector<BezierTriangle>& patches, const VolumeMeshOptions& options,
                        const ProgressCallback& progress = {});
 

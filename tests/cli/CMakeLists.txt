@@ -133,6 +133,10 @@ set_tests_properties(cli:mesh_report PROPERTIES DEPENDS cli:mesh_two_quadratic)
 bzg_cli_test(mesh_limit 3 "--max-triangles reached" mesh --quiet ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_limit --max-triangles 10)
 add_test(NAME cli:mesh_limit_writes_nothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_nothing_written.sh 3 $<TARGET_FILE:bzg> mesh --quiet ${fx}/octahedron_quadratic.bv --max-triangles 10 -o ${mesh_prefix}_limit_nothing)
+bzg_cli_test(mesh_interior_only 0 "${certified_mesh}" mesh --quiet --interior-only ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_interior)
+add_test(NAME cli:mesh_interior_only_open_refused
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_nothing_written.sh 1 $<TARGET_FILE:bzg> mesh --quiet --interior-only ${fx}/two_quadratic.bv -o ${mesh_prefix}_interior_open)
+bzg_cli_test(mesh_interior_only_open 1 "--interior-only needs a closed input, this one has 4 boundary edges" mesh --quiet --interior-only ${fx}/two_quadratic.bv -o ${mesh_prefix}_interior_open2)
 bzg_cli_test(mesh_bad_margin 2 "--bbox-margin" mesh ${fx}/cubic_triangle.bv -o ${mesh_prefix}_margin --bbox-margin -1)
 # Skipped validation prints no problems; on an invalid input the loop runs until a limit.
 bzg_cli_test(mesh_skip_validation 3 "crossing.bv: --max-triangles reached" mesh --quiet --skip-validation --max-triangles 200 ${fx}/invalid/crossing.bv -o ${mesh_prefix}_skip)

@@ -23,8 +23,9 @@ std::vector<BezierTriangle> fixture_nets(const std::string& name) {
   return patch_nets(input_patches(read_patch_file(std::string(BZG_FIXTURES) + "/" + name)));
 }
 
-VolumeMesh mesh(const std::vector<BezierTriangle>& nets) {
+VolumeMesh mesh(const std::vector<BezierTriangle>& nets, bool interior_only = false) {
   VolumeMeshOptions o;
+  o.interior_only = interior_only;
   o.face = FaceElementOptions{1, input_length_unit(nets)};
   o.limits.max_triangles = 4000;
   return mesh_volume(nets, o);
@@ -56,4 +57,23 @@ TEST_CASE("bzg mesh's volume mesh of every valid fixture is certified by the cer
                     << m.straight.lemma7_unproven);
     CHECK(m.straight.lemma7_unproven == 0);
   }
+}
+
+TEST_CASE("--interior-only: the inside of the closed octahedron, with the inner half of its layer") {
+  const auto nets = fixture_nets("octahedron_quadratic.bv");
+  const VolumeMesh m = mesh(nets, true);
+  REQUIRE(m.complete());
+  // Half of the layer: one face element per triangle, the edge elements on the inner side.
+  CHECK(m.mesh_layer.face_elements.size() * 2 == m.layer.layer.face_elements.size());
+  CHECK(m.mesh_layer.edge_elements.size() < m.layer.layer.edge_elements.size());
+  const ExactMesh exact = exact_volume_mesh(m, nets.front().degree());
+  const auto c = test::certify_layer(exact, nets);
+  CAPTURE(c);
+  CHECK(c.regular == c.elements);
+  CHECK(c.facet_failures == 0);
+  CHECK(c.overlaps == 0);
+  CHECK(c.conformance == "ok");
+  // The boundary is the octahedron itself: the face elements' bases, curved, one per triangle.
+  CHECK(c.boundary_facets == m.layer.stats.triangles_out);
+  CHECK(c.open_boundary_edges == 0);
 }
