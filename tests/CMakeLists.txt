@@ -95,6 +95,7 @@ add_executable(bzg_bench_certify bench/bench_certify.cpp)
 bzg_project_target(bzg_bench_certify)
 target_link_libraries(bzg_bench_certify PRIVATE bzg_certify bzg_test_gmsh nlohmann_json::nlohmann_json)
 
+set(BZG_VTK_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with VTK's module (Debian python3-vtk9)")
 add_subdirectory(cli)
 add_subdirectory(render)
 
@@ -109,7 +110,6 @@ target_link_libraries(bzg_random_inputs PRIVATE bzg_reference bzg_generators)
 add_executable(make_vtu_samples io/make_vtu_samples.cpp)
 bzg_project_target(make_vtu_samples)
 target_link_libraries(make_vtu_samples PRIVATE bzg_core bzg_io nlohmann_json::nlohmann_json)
-set(BZG_VTK_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with VTK's module (Debian python3-vtk9)")
 set(vtu_dir ${CMAKE_CURRENT_BINARY_DIR}/vtu)
 add_test(NAME io:vtu_samples COMMAND sh -c "mkdir -p \"$1\" && \"$0\" \"$1\"" $<TARGET_FILE:make_vtu_samples> ${vtu_dir})
 add_test(NAME io:vtu_read_by_vtk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/check_vtu.sh ${BZG_VTK_PYTHON}

@@ -12,7 +12,7 @@ std::vector<Vec3> lagrange_nodes(const BezierTet& h, const std::vector<std::arra
 
 std::vector<std::array<double, 3>> rounded(const std::vector<Vec3>& points) {
   std::vector<std::array<double, 3>> out;
-  for (const Vec3& p : points) out.push_back({p.x.get_d(), p.y.get_d(), p.z.get_d()});
+  for (const Vec3& p : points) out.push_back({nearest_double(p.x), nearest_double(p.y), nearest_double(p.z)});
   return out;
 }
 

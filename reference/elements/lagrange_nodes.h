@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Lagrange nodes of a Bezier tetrahedron: H evaluated exactly at the lattice points
 // (i, j, k) / n, in a given node order (for Gmsh: gmsh_tetrahedron_lattice), then rounded to
-// doubles only for output.
+// the nearest doubles (nearest_double) only for output.
 #pragma once
 
 #include <array>

@@ -16,7 +16,7 @@ constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 Vec3 affine_point(const StraightTet& c, const std::array<int, 4>& w, int n) {
   Vec3 p;
   for (std::size_t a = 0; a < 4; ++a) p = p + Scalar(w[a]) * c[a];
-  return Scalar(1, n) * p;
+  return rational(1, n) * p;
 }
 
 // Does the free boundary prescribe, between corners a and b, a point off the affine lattice?
@@ -169,7 +169,7 @@ StraightElements straight_elements(std::vector<StraightTet> tets, const FreeBoun
         continue;
       }
       const auto f = others(*m);
-      const Vec3 centroid = Scalar(1, 3) * (t[static_cast<std::size_t>(f[0])] + t[static_cast<std::size_t>(f[1])] +
+      const Vec3 centroid = rational(1, 3) * (t[static_cast<std::size_t>(f[0])] + t[static_cast<std::size_t>(f[1])] +
                                             t[static_cast<std::size_t>(f[2])]);
       for (const StraightTet& piece : cone_split(t, centroid, f)) next.push_back(piece);
       ++out.facet_splits;
@@ -184,7 +184,7 @@ StraightElements straight_elements(std::vector<StraightTet> tets, const FreeBoun
       pieces.push_back(t);
       continue;
     }
-    const Vec3 centroid = Scalar(1, 4) * (t[0] + t[1] + t[2] + t[3]);
+    const Vec3 centroid = rational(1, 4) * (t[0] + t[1] + t[2] + t[3]);
     for (const StraightTet& piece : cone_split(t, centroid, {0, 1, 2, 3})) pieces.push_back(piece);
     ++out.element_splits;
   }

@@ -139,7 +139,7 @@ StraightDomain tetrahedralize_domain(const FreeBoundary& free, const std::option
   std::map<std::array<double, 3>, std::size_t> rounded;
   for (std::size_t i = 0; i < points.exact.size(); ++i) {
     const Vec3& p = points.exact[i];
-    if (!rounded.emplace(std::array<double, 3>{p.x.get_d(), p.y.get_d(), p.z.get_d()}, i).second)
+    if (!rounded.emplace(std::array<double, 3>{nearest_double(p.x), nearest_double(p.y), nearest_double(p.z)}, i).second)
       out.problems.push_back("two corners round to the same double point " + text(p));
   }
   if (!out.ok()) return out;
@@ -148,9 +148,9 @@ StraightDomain tetrahedralize_domain(const FreeBoundary& free, const std::option
   in.numberofpoints = static_cast<int>(points.exact.size());
   in.pointlist = new REAL[3 * points.exact.size()];
   for (std::size_t i = 0; i < points.exact.size(); ++i) {
-    in.pointlist[3 * i] = points.exact[i].x.get_d();
-    in.pointlist[3 * i + 1] = points.exact[i].y.get_d();
-    in.pointlist[3 * i + 2] = points.exact[i].z.get_d();
+    in.pointlist[3 * i] = nearest_double(points.exact[i].x);
+    in.pointlist[3 * i + 1] = nearest_double(points.exact[i].y);
+    in.pointlist[3 * i + 2] = nearest_double(points.exact[i].z);
   }
   in.numberoffacets = static_cast<int>(triangles.size() + box_facets);
   in.facetlist = new tetgenio::facet[triangles.size() + box_facets];

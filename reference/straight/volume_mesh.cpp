@@ -22,7 +22,7 @@ std::vector<Vec3> hole_points(const CurvedLayer& layer) {
   std::vector<Vec3> out;
   for (const FaceElement& f : layer.face_elements) {
     const auto c = linear_version(f.net);
-    out.push_back(Scalar(1, 4) * (c[0] + c[1] + c[2] + c[3]));
+    out.push_back(rational(1, 4) * (c[0] + c[1] + c[2] + c[3]));
   }
   return out;
 }

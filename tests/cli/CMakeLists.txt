@@ -130,6 +130,10 @@ set_tests_properties(cli:mesh_certify_msh PROPERTIES DEPENDS cli:mesh_two_quadra
 add_test(NAME cli:mesh_report
          COMMAND sh -c "grep -q '\"straight_elements\": 104' \"$1.report.json\" && grep -q '\"certified\": true' \"$1.report.json\"" sh ${mesh_prefix}_two_quadratic)
 set_tests_properties(cli:mesh_report PROPERTIES DEPENDS cli:mesh_two_quadratic)
+# The .vtu that bzg mesh wrote, read by VTK's own reader and compared with the exact .bzg.
+add_test(NAME cli:mesh_vtu_read_by_vtk
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/io/check_vtu.sh ${BZG_VTK_PYTHON} ${PROJECT_SOURCE_DIR}/tests/io/check_mesh_vtu.py ${mesh_prefix}_cubic)
+set_tests_properties(cli:mesh_vtu_read_by_vtk PROPERTIES DEPENDS cli:mesh_cubic LABELS slow)
 bzg_cli_test(mesh_limit 3 "--max-triangles reached" mesh --quiet ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_limit --max-triangles 10)
 add_test(NAME cli:mesh_limit_writes_nothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_nothing_written.sh 3 $<TARGET_FILE:bzg> mesh --quiet ${fx}/octahedron_quadratic.bv --max-triangles 10 -o ${mesh_prefix}_limit_nothing)

@@ -2,6 +2,8 @@
 #include <doctest/doctest.h>
 #include <rapidcheck.h>
 
+#include <cmath>
+
 #include "generators/core_generators.h"
 #include "reference/core/vec3.h"
 
@@ -25,4 +27,20 @@ TEST_CASE("det is alternating and cross is orthogonal to its factors") {
     RC_ASSERT(dot(a, cross(a, b)) == 0);
     RC_ASSERT(dot(b, cross(a, b)) == 0);
   }));
+}
+
+TEST_CASE("nearest_double rounds to the nearest double, ties to even (get_d truncates)") {
+  // The expected values come from the compiler (decimal literals round to nearest) and from
+  // IEEE division (correctly rounded), not from nearest_double.
+  CHECK(nearest_double(rational(1, 10)) == 0.1);
+  CHECK(nearest_double(rational(-1, 10)) == -0.1);
+  CHECK(nearest_double(rational(1, 3)) == 1.0 / 3.0);
+  CHECK(nearest_double(rational(2, 3)) == 2.0 / 3.0);
+  CHECK(nearest_double(Scalar(5)) == 5.0);
+  // 1 + 2^-53 lies halfway between 1 and 1 + 2^-52: the even one is 1. 1 + 3 2^-53 lies halfway
+  // between 1 + 2^-52 and 1 + 2^-51: the even one is 1 + 2^-51.
+  const Scalar ulp_half = Scalar(1) / Scalar(mpz_class(1) << 53);
+  CHECK(nearest_double(1 + ulp_half) == 1.0);
+  CHECK(nearest_double(1 + 3 * ulp_half) == 1.0 + std::ldexp(1.0, -51));
+  CHECK(nearest_double(-(1 + 3 * ulp_half)) == -(1.0 + std::ldexp(1.0, -51)));
 }

@@ -92,7 +92,7 @@ TEST_CASE("Lemma 12, measured: two close parallel triangles stop overlapping aft
   // lower element; each 1:4 split divides the height by 4 (area), so two levels suffice
   // (0.24 / 16 = 0.015 < 1/20, half the gap).
   std::vector<BezierTriangle> nets;
-  for (const Scalar& z : {Scalar(0), Scalar(1, 10)}) {
+  for (const Scalar& z : {Scalar(0), rational(1, 10)}) {
     auto p = BezierTriangle::filled(1, Vec3{});
     p.at(0, 0) = Vec3(0, 0, z);
     p.at(1, 0) = Vec3(1, 0, z);
@@ -169,7 +169,7 @@ TEST_CASE("property: a single strongly curved triangle (Fig. 12's spirit) gives 
   Branches b;
   CHECK(rc::check("complete and certified", [&] {
     // Graphs over a rotated lattice triangle (regular and injective: valid), heights up to 2.
-    require_certified_layer({*gen::graph_triangle(2, 3, {Scalar(1, 4), Scalar(1, 2), Scalar(1), Scalar(2)})}, b);
+    require_certified_layer({*gen::graph_triangle(2, 3, {rational(1, 4), rational(1, 2), Scalar(1), Scalar(2)})}, b);
   }));
   b.print("single curved triangles");
   CHECK(b.by_cause[0] > 0);

@@ -109,7 +109,7 @@ BezierTriangle fixture_patch(const char* name) {
 // control points 0, 0, 2 on the x-axis row, 1 in the middle: exact Bernstein coefficients).
 BezierTriangle bent() {
   auto p = BezierTriangle::filled(2, Vec3{});
-  for_each_triangle_index(2, [&](int i, int j) { p.at(i, j) = Vec3(Scalar(i, 2), Scalar(j, 2), 0); });
+  for_each_triangle_index(2, [&](int i, int j) { p.at(i, j) = Vec3(rational(i, 2), rational(j, 2), 0); });
   p.at(2, 0).z = 2;
   p.at(1, 1).z = 1;
   return p;
