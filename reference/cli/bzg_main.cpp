@@ -22,6 +22,20 @@ int parse_error(const CLI::App& app, const CLI::ParseError& e) {
   return bzg::to_int(bzg::ExitCode::Usage);
 }
 
+// A clear one-line message for options that must be positive (CLI11's ranges print the
+// largest double in full).
+const CLI::Validator kPositive(
+    [](std::string& value) -> std::string {
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(value, &used);
+        if (used == value.size() && v > 0) return {};
+      } catch (const std::exception&) {
+      }
+      return "must be a positive number, got '" + value + "'";
+    },
+    "POSITIVE");
+
 unsigned default_threads() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
@@ -51,9 +65,9 @@ int main(int argc, char** argv) {
   layer_cmd->add_option("--mu", layer.mu, "tip height factor of Algorithm 2 (exact, e.g. 1/10)")
       ->capture_default_str();
   layer_cmd->add_option("--max-triangles", layer.max_triangles, "stop (exit 3) when the patch mesh grows beyond N")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   layer_cmd->add_option("--time-limit", layer.time_limit, "stop (exit 3) after S seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   layer_cmd->add_flag("--no-subdivision", layer.no_subdivision,
                       "build what stands on the input as it is, and list what is missing");
   layer_cmd->add_flag("--skip-validation", layer.skip_validation,
@@ -93,13 +107,13 @@ int main(int argc, char** argv) {
   mesh_cmd->add_option("--mu", mesh.mu, "tip height factor of Algorithm 2 (exact, e.g. 1/10)")->capture_default_str();
   mesh_cmd->add_flag("--interior-only", mesh.interior_only, "mesh only the inside of a closed input (Fig. 1)");
   mesh_cmd->add_option("--bbox-margin", mesh.bbox_margin, "box margin, a fraction of the input's diagonal")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   mesh_cmd->add_option("--tetgen-switches", mesh.tetgen_switches, "TetGen's switches")->capture_default_str();
   mesh_cmd->add_option("--max-triangles", mesh.max_triangles, "stop (exit 3) when the patch mesh grows beyond N")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   mesh_cmd->add_option("--time-limit", mesh.time_limit, "stop (exit 3) after S seconds of the loop")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   mesh_cmd->add_flag("!--no-certify", mesh.certify, "do not certify (the report says not-checked)");
   mesh_cmd->add_flag(
       "--skip-validation", mesh.skip_validation,

@@ -94,6 +94,7 @@ ExitCode limit_reached(const LayerResult& r, const CurvedLayerOptions& options, 
 }  // namespace
 
 ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, std::ostream& err) {
+  if (!options.prefix.empty()) remove_layer_files(options.prefix);  // an old result must not pass for this run's
   const ParsedNumber mu = parse_exact_number(options.mu);
   if (!mu.ok || mu.value <= 0) {
     err << "bzg curved-layer: --mu must be a positive number, got '" << options.mu << "'\n";
@@ -103,7 +104,6 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
     err << "bzg curved-layer: --time-limit must be a positive number of seconds\n";
     return ExitCode::Usage;
   }
-  remove_layer_files(options.prefix);  // an old result must not pass for this run's
   const auto input = read_input(options.input, "curved-layer", err);
   if (!input) return ExitCode::Usage;
   const PatchFile& file = *input;
@@ -148,7 +148,8 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
       << (empty ? std::string("nothing")
                 : options.prefix + ".bzg (exact) and " + options.prefix + ".msh (nodes rounded to doubles); bzg-certify them")
       << '\n';
-  return ExitCode::Success;
+  // --no-subdivision writes what stands; a layer that is not complete fails the check.
+  return r.outcome == LoopOutcome::Complete ? ExitCode::Success : ExitCode::CheckFailed;
 }
 
 }  // namespace bzg

@@ -7,7 +7,7 @@
 // 1 invalid input, 2 usage or unreadable input, 3 a limit reached (which one, and how far the
 // loop got; nothing written). --no-subdivision builds what stands on the input as it is (face
 // elements of strongly guardable patches, edge elements where they can be built), writes it,
-// and lists what is missing and which pairs overlap.
+// lists what is missing and which pairs overlap, and exits 1 unless that layer is complete.
 #pragma once
 
 #include <iosfwd>

@@ -87,6 +87,8 @@ void print_row(const json& t, std::ostream& out) {
 
 ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& err) {
   const auto start = std::chrono::steady_clock::now();
+  const MeshPaths paths = mesh_paths(options.prefix);
+  if (!options.prefix.empty()) remove_files(paths.all());  // an old result must not pass for this run's
   const ParsedNumber mu = parse_exact_number(options.mu);
   if (!mu.ok || mu.value <= 0) {
     err << "bzg mesh: --mu must be a positive number, got '" << options.mu << "'\n";
@@ -96,8 +98,6 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
     err << "bzg mesh: --bbox-margin must be positive\n";
     return ExitCode::Usage;
   }
-  const MeshPaths paths = mesh_paths(options.prefix);
-  remove_files(paths.all());  // an old result must not pass for this run's
   const auto input = read_input(options.input, "mesh", err);
   if (!input) return ExitCode::Usage;
   const PatchFile& file = *input;

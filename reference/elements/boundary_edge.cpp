@@ -56,6 +56,15 @@ std::optional<Vec3> auxiliary_direction(const Vec3& p1, const Vec3& p2, const Ve
   return best;
 }
 
+Vec3 auxiliary_cap(const BezierTriangle& patch, int edge, bool at_first) {
+  const std::vector<Vec3> e = edge_control_points(patch, edge);
+  const Vec3& a = e.front();
+  const Vec3& b = e.back();
+  const Vec3 w = cross(b - a, base_normal(patch));
+  const Vec3 d = at_first ? b - a : a - b;
+  return (1 / norm_1(d)) * d + (1 / (2 * norm_1(w))) * w;
+}
+
 std::optional<BezierTriangle> auxiliary_triangle(const BezierTriangle& patch, int edge,
                                                  const std::array<EndpointConstraints, 2>& at_ends,
                                                  std::string* why) {

@@ -22,6 +22,11 @@ namespace bzg {
 // constrains: the triangle's trace on the base plane near p. (The whole line would also forbid
 // the half pointing away from the triangle, and a neighbour touching e's end from a plane
 // through e's chord would then block S at every level of subdivision.)
+// The widest direction S may take at an endpoint of boundary edge `edge` of `patch`: the
+// pi / 3 cap d1 + w / (2 |w|_1) of auxiliary_direction, from the edge's first corner
+// (at_first) or from its second. Other boundary edges at a vertex are kept off this wedge.
+Vec3 auxiliary_cap(const BezierTriangle& patch, int edge, bool at_first);
+
 struct EndpointConstraints {
   std::vector<std::array<Vec3, 2>> wedges;
   std::vector<Vec3> chords;

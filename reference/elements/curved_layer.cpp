@@ -92,6 +92,15 @@ EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patc
         if (q == patch && qe == edge) continue;
         const std::size_t other = corners[static_cast<std::size_t>(qe == k ? (k + 1) % 3 : (k + 2) % 3)];
         c.chords.push_back(mesh.vertices[other] - at);
+        // Another boundary edge at p gets an auxiliary triangle of its own, in its patch's base
+        // plane, within the pi / 3 cap of its chord: S must keep off that whole wedge too, or
+        // two auxiliary triangles of patches that share only p can cross at every level (the
+        // premise of Sec. 5.3's "do not overlap with those of adjacent boundary edges").
+        if (q != patch && mesh.edges[mesh.patch_edges[q][static_cast<std::size_t>(qe)]].kind() == EdgeKind::Boundary) {
+          const Vec3 cap = auxiliary_cap(patches[q], qe, qe == k);
+          c.wedges.push_back({mesh.vertices[other] - at, cap});
+          c.chords.push_back(cap);
+        }
       }
     }
   }

@@ -68,6 +68,22 @@ std::vector<std::vector<std::size_t>> triangles_at_vertices(const PatchMesh& mes
   return at;
 }
 
+// Linear versions as keys, corners in storage order (the loop's elements keep theirs).
+struct TetLess {
+  bool operator()(const StraightTet& a, const StraightTet& b) const {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
+                                        [](const Vec3& x, const Vec3& y) { return lex_less(x, y); });
+  }
+};
+struct TetPairLess {
+  bool operator()(const std::pair<StraightTet, StraightTet>& a, const std::pair<StraightTet, StraightTet>& b) const {
+    const TetLess less;
+    if (less(a.first, b.first)) return true;
+    if (less(b.first, a.first)) return false;
+    return less(a.second, b.second);
+  }
+};
+
 // One round's view of the refined patch mesh.
 struct RoundMesh {
   std::vector<BezierTriangle> nets;
@@ -89,12 +105,18 @@ RoundMesh round_mesh(const RefinablePatchMesh& rmesh) {
 
 // The loop's memory across rounds: face elements by triangle, edge elements by fan.
 struct LoopState {
+  LoopState(const std::vector<BezierTriangle>& patches, const FaceElementOptions& o, const LoopLimits& l)
+      : rmesh(patches), options(o), limits(l) {}
   RefinablePatchMesh rmesh;
   FaceElementOptions options;
   LoopLimits limits;
   std::map<TriangleKey, std::optional<FacePair>> faces;
   std::map<EdgeKey, std::vector<EdgeElement>> covered;
   std::map<std::size_t, SubdivisionCause> marked;  // this round's triangles to subdivide
+  // The last disjointness pass: the linear versions it saw and the pairs it found overlapping.
+  // A pair of linear versions both seen then and not found overlapping needs no new test.
+  std::set<StraightTet, TetLess> tested;
+  std::set<std::pair<StraightTet, StraightTet>, TetPairLess> overlapping;
   std::vector<UncoveredEdge> uncovered;            // this round's reasons
   LoopStats stats;
   LoopProgress progress;
@@ -123,6 +145,14 @@ const std::optional<FacePair>& faces_of(LoopState& s, const RoundMesh& r, std::s
 }
 
 void mark(LoopState& s, std::size_t t, SubdivisionCause cause) { s.marked.emplace(t, cause); }
+
+// Face and edge elements built so far (both sides of every strongly guardable triangle).
+std::size_t standing_elements(const LoopState& s) {
+  std::size_t n = 0;
+  for (const auto& [key, f] : s.faces) n += f ? 2 : 0;
+  for (const auto& [key, els] : s.covered) n += els.size();
+  return n;
+}
 
 // The incident triangle with the tallest face element (Sec. 5.3), ties to the first.
 std::size_t tallest(LoopState& s, const RoundMesh& r, const std::vector<std::size_t>& triangles) {
@@ -231,15 +261,28 @@ std::vector<ElementOverlap> disjointness_pass(LoopState& s, const RoundMesh& r, 
   std::vector<StraightTet> tets;
   for (const FaceElement& f : layer.face_elements) tets.push_back(linear_version(f.net));
   for (const EdgeElement& e : layer.edge_elements) tets.push_back(linear_version(e.net));
+  std::vector<BoundingBox> boxes;
+  std::vector<bool> seen;
+  for (const StraightTet& t : tets) {
+    boxes.push_back(tet_box(t));
+    seen.push_back(s.tested.count(t) > 0);
+  }
   std::vector<ElementOverlap> out;
-  for (const ContactPair& p : overlapping_pairs(tets)) {
-    out.push_back({p.first, p.second});
+  std::set<std::pair<StraightTet, StraightTet>, TetPairLess> found;
+  for (const auto& [i, j] : touching_box_pairs(boxes)) {
+    const auto pair = std::pair{tets[i], tets[j]};
+    if (seen[i] && seen[j] && !s.overlapping.count(pair)) continue;  // unchanged, and apart then
+    if (tet_contact(tets[i], tets[j]) != TetContact::Overlap) continue;
+    found.insert(pair);
+    out.push_back({i, j});
     if (!s.limits.subdivide) continue;
-    std::vector<std::size_t> tris = involved(s, layer, owner, p.first);
-    const auto more = involved(s, layer, owner, p.second);
+    std::vector<std::size_t> tris = involved(s, layer, owner, i);
+    const auto more = involved(s, layer, owner, j);
     tris.insert(tris.end(), more.begin(), more.end());
     mark(s, tallest(s, r, tris), SubdivisionCause::Overlap);
   }
+  s.tested = std::set<StraightTet, TetLess>(tets.begin(), tets.end());
+  s.overlapping = std::move(found);
   s.progress.overlapping_pairs = out.size();
   return out;
 }
@@ -292,7 +335,7 @@ Scalar squared_height(const FaceElement& f) {
 LayerResult curved_layer_loop(const std::vector<BezierTriangle>& patches, const FaceElementOptions& options,
                               const LoopLimits& limits, const ProgressCallback& progress,
                               std::chrono::duration<double> progress_interval) {
-  LoopState s{RefinablePatchMesh(patches), options, limits, {}, {}, {}, {}, {}, {}};
+  LoopState s(patches, options, limits);
   s.stats.triangles_in = patches.size();
   for (;;) {
     ++s.stats.rounds;
@@ -306,9 +349,9 @@ LayerResult curved_layer_loop(const std::vector<BezierTriangle>& patches, const 
     s.progress.round = s.stats.rounds;
     s.progress.triangles = r.keys.size();
     for (std::size_t i = 0; i < queue.size(); ++i) {
-      if (out_of_time(s)) return finish(s, r, LoopOutcome::TimeLimit, {}, {});
       s.progress.queue = queue.size() - i;
-      s.progress.elements = 2 * s.faces.size() + s.covered.size();
+      if (out_of_time(s)) return finish(s, r, LoopOutcome::TimeLimit, {}, {});
+      if (Clock::now() - s.last_report >= progress_interval) s.progress.elements = standing_elements(s);
       report(s, progress, progress_interval, false);
       process_edge(s, r, queue[i]);
     }
@@ -333,10 +376,12 @@ LayerResult curved_layer_loop(const std::vector<BezierTriangle>& patches, const 
       split.push_back(t);
       ++s.stats.subdivisions[static_cast<std::size_t>(cause)];
     }
+    if (out_of_time(s)) return finish(s, r, LoopOutcome::TimeLimit, {}, {});
     {
       StageTimer timer(s.stats.seconds_subdiv);
       s.rmesh.subdivide(split);
     }
+    s.progress.triangles = s.rmesh.triangles().size();
     if (limits.max_triangles && s.rmesh.triangles().size() > *limits.max_triangles) {
       const RoundMesh now = round_mesh(s.rmesh);
       s.progress.triangles = now.keys.size();

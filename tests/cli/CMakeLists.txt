@@ -35,7 +35,7 @@ bzg_cli_test(teapot_lens_rejected 1 "patch 24 (record 12 at line 206) and patch 
 # curved-layer: Algorithm 1's loop behind the validation gate.
 set(out_prefix ${CMAKE_CURRENT_BINARY_DIR}/layer)
 bzg_cli_test(layer_octahedron 0 "layer                  complete (Algorithm 1's loop)" curved-layer --quiet ${fx}/octahedron_quadratic.bv -o ${out_prefix}_octahedron)
-bzg_cli_test(layer_octahedron_as_is 0 "uncovered edges        12" curved-layer --quiet --no-subdivision ${fx}/octahedron_quadratic.bv -o ${out_prefix}_octahedron_as_is)
+bzg_cli_test(layer_octahedron_as_is 1 "uncovered edges        12" curved-layer --quiet --no-subdivision ${fx}/octahedron_quadratic.bv -o ${out_prefix}_octahedron_as_is)
 bzg_cli_test(layer_two_quadratic 0 "uncovered edges        0" curved-layer --quiet ${fx}/two_quadratic.bv -o ${out_prefix}_two_quadratic)
 bzg_cli_test(layer_table 0 "triangles in           8" curved-layer --quiet ${fx}/octahedron_quadratic.bv -o ${out_prefix}_table)
 # A stale PREFIX.msh / PREFIX.bzg from an earlier run is removed when this run writes nothing
@@ -48,7 +48,7 @@ add_test(NAME cli:layer_stale_output
 add_test(NAME cli:layer_invalid
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_stderr_line.sh 1 "crossing.bv violates the input conditions of Sec. 3.2"
                  $<TARGET_FILE:bzg> curved-layer --quiet ${fx}/invalid/crossing.bv -o ${out_prefix}_invalid)
-bzg_cli_test(layer_teapot 0 "not strongly guardable 48" curved-layer --quiet --no-subdivision --skip-validation ${fx}/teapot.bpt -o ${out_prefix}_teapot)
+bzg_cli_test(layer_teapot 1 "not strongly guardable 48" curved-layer --quiet --no-subdivision --skip-validation ${fx}/teapot.bpt -o ${out_prefix}_teapot)
 bzg_cli_test(layer_mu 0 "layer                  complete" curved-layer --quiet ${fx}/octahedron_quadratic.bv -o ${out_prefix}_mu --mu 1/10)
 bzg_cli_test(layer_bad_mu 2 "--mu must be a positive number" curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_bad --mu -1)
 bzg_cli_test(layer_missing 2 "no_such.bv: cannot open" curved-layer ${fx}/no_such.bv -o ${out_prefix}_missing)

@@ -41,7 +41,9 @@ Written run(const std::string& fixture) {
   command.no_subdivision = true;  // the layer of the input as it stands, as build_curved_layer makes it
   command.skip_validation = true;
   command.quiet = true;
-  REQUIRE(run_curved_layer(command, out, err) == ExitCode::Success);
+  // Exit 0 when the layer as it stands is complete, 1 when something is missing; written both ways.
+  const ExitCode code = run_curved_layer(command, out, err);
+  REQUIRE((code == ExitCode::Success || code == ExitCode::CheckFailed));
   CHECK(err.str().empty());
   const InputPatches in = input_patches(read_patch_file(input));
   const std::vector<BezierTriangle> nets = patch_nets(in);

@@ -74,6 +74,17 @@ TEST_CASE("Algorithm 1 on the valid fixtures: a complete layer that the certifie
   }
 }
 
+TEST_CASE("regression: two patches sharing only a vertex, one edge hovering over the other's") {
+  // Their boundary edges leave the shared vertex 0.57 degrees apart, in base planes 0.57
+  // degrees apart: before each auxiliary triangle was kept off the other edge's cap wedge
+  // (endpoint_constraints), the two triangles crossed at every level and the loop never ended.
+  const auto nets = fixture_nets("vertex_near.bv");
+  const LayerResult r = run_loop(nets);
+  REQUIRE(r.outcome == LoopOutcome::Complete);
+  MESSAGE("vertex_near.bv: " << table_row(r));
+  CHECK(certified(r, nets).ok());
+}
+
 TEST_CASE("the octahedron needs subdivision, and every cause but one is counted where it happens") {
   // Its face elements (mu = 1) are tall enough that the two of each inner sector overlap, so
   // no edge is coverable before subdivision (test_curved_layer.cpp); the loop subdivides.
@@ -198,4 +209,27 @@ TEST_CASE("property: a closed curved octahedron gives a certified layer") {
   }));
   b.print("closed curved octahedra");
   CHECK(b.subdivided > 0);
+}
+
+TEST_CASE("property: two triangles sharing only a vertex, the second just above the first, give a certified layer") {
+  test::limit_rapidcheck_cases(6);
+  Branches b;
+  CHECK(rc::check("complete and certified", [&] {
+    // The first flat in z = 0; the second has its other corners strictly above z = 0, so the two
+    // meet only at the origin (valid), its edge to (1, 0, h) hovering over the first's x-edge.
+    const Scalar h = *rc::gen::elementOf(std::vector<Scalar>{rational(1, 100), rational(1, 30), rational(1, 8)});
+    const Scalar y = rational(*rc::gen::inRange(-8, 9), 8), z = rational(*rc::gen::inRange(1, 9), 40);
+    const auto rot = gen::rational_rotation(rational(*rc::gen::inRange(-6, 7), 5), rational(*rc::gen::inRange(-6, 7), 5),
+                                            rational(*rc::gen::inRange(-6, 7), 5));
+    std::vector<BezierTriangle> nets;
+    for (const std::array<Vec3, 2>& c : {std::array<Vec3, 2>{Vec3(1, 0, 0), Vec3(0, 1, 0)},
+                                         std::array<Vec3, 2>{Vec3(rational(1, 2), y, z), Vec3(1, 0, h)}}) {
+      auto p = BezierTriangle::filled(1, Vec3{});
+      p.at(1, 0) = gen::apply(rot, c[0]);
+      p.at(0, 1) = gen::apply(rot, c[1]);
+      nets.push_back(p);
+    }
+    require_certified_layer(nets, b);
+  }));
+  b.print("triangles sharing a vertex");
 }
