@@ -60,7 +60,11 @@ add_library(bzg_certify STATIC
   certify/checks/conformance.cpp
   certify/checks/aabb_tree.cpp
   certify/checks/boundary_embedding.cpp
-  certify/checks/enclosed_volume.cpp)
+  certify/checks/enclosed_volume.cpp
+  certify/checks/mesh_view.cpp
+  certify/checks/boundary_check.cpp
+  certify/checks/embedding_filter.cpp
+  certify/checks/direction_search.cpp)
 bzg_project_target(bzg_certify)
 target_include_directories(bzg_certify SYSTEM PUBLIC $<BUILD_INTERFACE:${FLINT_INCLUDE_DIR}>)
 find_package(Threads REQUIRED)

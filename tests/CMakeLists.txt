@@ -58,7 +58,8 @@ add_executable(test_certify
   certify/test_mesh_checks.cpp
   certify/test_bad_input.cpp
   certify/test_boundary_embedding.cpp
-  certify/test_irregularity_kind.cpp)
+  certify/test_irregularity_kind.cpp
+  certify/test_filters.cpp)
 bzg_project_target(test_certify)
 target_include_directories(test_certify PRIVATE ${PROJECT_SOURCE_DIR})
 find_library(TETGEN_LIB tet REQUIRED)
@@ -81,9 +82,22 @@ add_executable(make_gmsh_fixtures certify/make_gmsh_fixtures.cpp)
 bzg_project_target(make_gmsh_fixtures)
 target_link_libraries(make_gmsh_fixtures PRIVATE bzg_io bzg_test_gmsh)
 
+# Gmsh's core Jacobian routine (declared in gmsh_core.h: exported, not in gmsh.h) and the
+# whole-process program the benchmark compares bzg-certify with.
+add_library(bzg_bench_gmsh_core STATIC bench/gmsh_core.cpp)
+bzg_project_target(bzg_bench_gmsh_core)
+target_link_libraries(bzg_bench_gmsh_core PUBLIC ${GMSH_LIBRARY})
+add_executable(bzg_gmsh_check bench/gmsh_check_main.cpp)
+bzg_project_target(bzg_gmsh_check)
+target_link_libraries(bzg_gmsh_check PRIVATE bzg_bench_gmsh_core)
+
 add_executable(bzg_bench_certify bench/bench_certify.cpp)
 bzg_project_target(bzg_bench_certify)
-target_link_libraries(bzg_bench_certify PRIVATE bzg_certify bzg_test_gmsh nlohmann_json::nlohmann_json)
+target_link_libraries(bzg_bench_certify PRIVATE bzg_certify bzg_test_gmsh bzg_bench_gmsh_core
+                                                nlohmann_json::nlohmann_json)
+add_dependencies(bzg_bench_certify bzg-certify bzg_gmsh_check)
+target_compile_definitions(bzg_bench_certify PRIVATE
+  BZG_CERTIFY_EXE="$<TARGET_FILE:bzg-certify>" BZG_GMSH_CHECK_EXE="$<TARGET_FILE:bzg_gmsh_check>")
 
 add_subdirectory(cli)
 add_subdirectory(render)

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -63,16 +64,30 @@ struct BoundedDouble {
   // tell (including an exact zero). The 1.25 covers gamma(d) / (1 - gamma(d)) <= 1.0205 d u for
   // d u <= 1/100 and the roundings of the threshold itself.
   std::optional<int> sign_if_certain() const {
-    constexpr double u = 0x1p-53;
-    if (!std::isfinite(value) || !std::isfinite(magnitude) || depth * u > 0.01) return std::nullopt;
-    const double threshold = 1.25 * depth * u * magnitude;
-    if (value > threshold) return 1;
-    if (value < -threshold) return -1;
+    const auto t = threshold();
+    if (!t) return std::nullopt;
+    if (value > *t) return 1;
+    if (value < -*t) return -1;
     return std::nullopt;
+  }
+
+  // An interval [lo, hi] that contains the exact quantity: value -+ the threshold above (which
+  // bounds |value - q| by the same argument), each end moved one more ulp outward for the
+  // rounding of the subtraction or addition. (-inf, inf) when the bound does not apply.
+  std::array<double, 2> enclosure() const {
+    const auto t = threshold();
+    if (!t) return {-INFINITY, INFINITY};
+    return {std::nextafter(value - *t, -INFINITY), std::nextafter(value + *t, INFINITY)};
   }
 
  private:
   BoundedDouble(double v, double m, int d) : value(v), magnitude(m), depth(d) {}
+  // 1.25 depth u magnitude >= gamma(depth) magnitude >= |value - q|, where it applies.
+  std::optional<double> threshold() const {
+    constexpr double u = 0x1p-53;
+    if (!std::isfinite(value) || !std::isfinite(magnitude) || depth * u > 0.01) return std::nullopt;
+    return 1.25 * depth * u * magnitude;
+  }
 };
 
 // Filter inputs stay where neither overflow nor underflow can occur in the Jacobian
@@ -81,6 +96,16 @@ struct BoundedDouble {
 inline bool in_filter_range(double x) {
   const double a = std::fabs(x);
   return a == 0 || (a >= 0x1p-60 && a <= 0x1p60);
+}
+
+// A filter input from an exact rational (a .bzg coordinate): its double, rounded (below 1
+// ulp), when that is in the filter's range. Nothing for a nonzero value whose double is 0
+// (an underflow the bound would not cover).
+template <class Rational>
+std::optional<BoundedDouble> bounded_input(const Rational& q) {
+  const double x = q.get_d();
+  if (!in_filter_range(x) || (x == 0 && sgn(q) != 0)) return std::nullopt;
+  return BoundedDouble::rounded(x);
 }
 
 }  // namespace bzg::certify

@@ -2,20 +2,27 @@
 #include "certify/checks/aabb_tree.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace bzg::certify {
 
 namespace {
 constexpr std::size_t kLeafSize = 8;
 
-Box merge(const Box& a, const Box& b) {
-  Box out = a;
+DoubleBox merge(const DoubleBox& a, const DoubleBox& b) {
+  DoubleBox out = a;
   for (std::size_t c = 0; c < 3; ++c) {
     out.lo[c] = std::min(a.lo[c], b.lo[c]);
     out.hi[c] = std::max(a.hi[c], b.hi[c]);
   }
   return out;
 }
+// A sort key only (any order gives a correct tree): unbounded boxes sort as 0, never NaN.
+double centre(const DoubleBox& b, std::size_t axis) {
+  const double c = b.lo[axis] / 2 + b.hi[axis] / 2;
+  return std::isnan(c) ? 0 : c;
+}
+
 }  // namespace
 
 bool boxes_meet(const Box& a, const Box& b) {
@@ -24,7 +31,30 @@ bool boxes_meet(const Box& a, const Box& b) {
   return true;
 }
 
-AabbTree::AabbTree(std::vector<Box> boxes) : boxes_(std::move(boxes)) {
+bool boxes_meet(const DoubleBox& a, const DoubleBox& b) {
+  for (std::size_t c = 0; c < 3; ++c)
+    if (a.hi[c] < b.lo[c] || b.hi[c] < a.lo[c]) return false;
+  return true;
+}
+
+// get_d truncates towards zero, so one step outward from it bounds the rational.
+DoubleBox enclosing(const Box& b) {
+  DoubleBox out;
+  for (std::size_t c = 0; c < 3; ++c) {
+    out.lo[c] = std::nextafter(b.lo[c].get_d(), -INFINITY);
+    out.hi[c] = std::nextafter(b.hi[c].get_d(), INFINITY);
+  }
+  return out;
+}
+
+AabbTree::AabbTree(const std::vector<Box>& boxes) : exact_(boxes) {
+  for (const Box& b : boxes) boxes_.push_back(enclosing(b));
+  order_.resize(boxes_.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  if (!boxes_.empty()) build(0, boxes_.size());
+}
+
+AabbTree::AabbTree(std::vector<DoubleBox> boxes) : boxes_(std::move(boxes)) {
   order_.resize(boxes_.size());
   for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
   if (!boxes_.empty()) build(0, boxes_.size());
@@ -40,15 +70,15 @@ int AabbTree::build(std::size_t begin, std::size_t end) {
   nodes_.push_back(node);
   if (end - begin <= kLeafSize) return id;
   std::size_t axis = 0;
-  mpq_class widest = -1;
+  double widest = -1;
   for (std::size_t c = 0; c < 3; ++c) {
-    const mpq_class w = node.box.hi[c] - node.box.lo[c];
+    const double w = node.box.hi[c] - node.box.lo[c];
     if (w > widest) widest = w, axis = c;
   }
   const std::size_t mid = begin + (end - begin) / 2;
   std::nth_element(order_.begin() + static_cast<long>(begin), order_.begin() + static_cast<long>(mid),
                    order_.begin() + static_cast<long>(end), [&](std::size_t a, std::size_t b) {
-                     return boxes_[a].lo[axis] + boxes_[a].hi[axis] < boxes_[b].lo[axis] + boxes_[b].hi[axis];
+                     return centre(boxes_[a], axis) < centre(boxes_[b], axis);
                    });
   const int left = build(begin, mid);
   const int right = build(mid, end);
@@ -94,6 +124,10 @@ void AabbTree::self_pairs(int a, std::vector<std::pair<std::size_t, std::size_t>
 std::vector<std::pair<std::size_t, std::size_t>> AabbTree::meeting_pairs() const {
   std::vector<std::pair<std::size_t, std::size_t>> out;
   if (!nodes_.empty()) self_pairs(0, out);
+  if (!exact_.empty())
+    out.erase(std::remove_if(out.begin(), out.end(),
+                             [&](const auto& p) { return !boxes_meet(exact_[p.first], exact_[p.second]); }),
+              out.end());
   return out;
 }
 

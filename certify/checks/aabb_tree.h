@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// A bounding-volume hierarchy of exact axis-aligned boxes, for the broad phase of the
-// pairwise checks (overlaps, boundary embeddedness): only pairs whose boxes meet (closed
-// boxes, so touching counts) are returned, never all pairs.
+// A bounding-volume hierarchy of axis-aligned boxes, for the broad phase of the pairwise
+// checks (overlaps, boundary embeddedness): only pairs whose boxes meet (closed boxes, so
+// touching counts) are returned, never all pairs. The tree works in doubles: exact boxes are
+// rounded outward (a double box contains its exact box), so no pair whose exact boxes meet is
+// missed, and for exact boxes the candidates are then kept only if the exact boxes meet.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -16,18 +19,29 @@ struct Box {
   RawPoint lo, hi;
 };
 
+struct DoubleBox {
+  std::array<double, 3> lo, hi;
+};
+
 bool boxes_meet(const Box& a, const Box& b);
+bool boxes_meet(const DoubleBox& a, const DoubleBox& b);
+// The smallest double box around an exact one, rounded outward.
+DoubleBox enclosing(const Box& b);
 
 // Built by recursive median splits along the longest axis (leaves of at most 8 boxes).
 class AabbTree {
  public:
-  explicit AabbTree(std::vector<Box> boxes);
+  // Boxes that contain what they bound (boundary_embedding's enclosures): every pair whose
+  // double boxes meet, a superset of the pairs whose exact contents' boxes meet.
+  explicit AabbTree(std::vector<DoubleBox> boxes);
+  // Exact boxes: exactly the pairs whose exact boxes meet.
+  explicit AabbTree(const std::vector<Box>& boxes);
   // Every pair (i, j), i < j, of input boxes that meet.
   std::vector<std::pair<std::size_t, std::size_t>> meeting_pairs() const;
 
  private:
   struct Node {
-    Box box;
+    DoubleBox box;
     std::size_t begin = 0, end = 0;  // range in order_ (leaves)
     int left = -1, right = -1;
   };
@@ -35,7 +49,8 @@ class AabbTree {
   void pairs(int a, int b, std::vector<std::pair<std::size_t, std::size_t>>& out) const;
   void self_pairs(int a, std::vector<std::pair<std::size_t, std::size_t>>& out) const;
 
-  std::vector<Box> boxes_;
+  std::vector<DoubleBox> boxes_;
+  std::vector<Box> exact_;  // empty for double boxes
   std::vector<std::size_t> order_;
   std::vector<Node> nodes_;
 };

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "certify/bernstein/simplex.h"
+#include "certify/checks/direction_search.h"
 #include "certify/checks/overlaps.h"
 
 namespace bzg::certify {
@@ -13,19 +14,21 @@ namespace bzg::certify {
 namespace {
 
 using Bary = std::array<mpq_class, 3>;  // barycentric coordinates in the original facet
-using Vec = std::array<double, 3>;
+using Vec = direction::V3;
+using direction::add;
+using direction::cross;
+using direction::dot;
+using direction::sub;
+using direction::finite_nonzero;
+using direction::positive_direction;
+using direction::scale;
 
 struct Piece {
   std::vector<RawPoint> net;
   std::array<Bary, 3> corners;  // the piece's corners in the original facet
 };
 
-// The structure the mesh makes two facets share: corner pairs and at most one edge, A's
-// corners a1 -> a2 carrying the same control points as B's b1 -> b2.
-struct Contact {
-  std::vector<std::array<int, 2>> vertices;  // (corner of A, corner of B) at the same point
-  std::optional<std::array<int, 4>> edge;    // a1, a2, b1, b2
-};
+using Contact = FacetContact;
 
 std::size_t corner_index(int n, int c) {
   return c == 0   ? simplex2_index(n, 0, 0)
@@ -126,75 +129,6 @@ std::array<Piece, 4> split(const Piece& p, int n) {
 Vec to_vec(const RawPoint& p) {
   return {p[0].get_d(), p[1].get_d(), p[2].get_d()};
 }
-Vec sub(const Vec& a, const Vec& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-Vec add(const Vec& a, const Vec& b) {
-  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
-}
-Vec scale(const Vec& a, double s) {
-  return {a[0] * s, a[1] * s, a[2] * s};
-}
-double dot(const Vec& a, const Vec& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec unit(const Vec& a) {
-  const double l = std::sqrt(dot(a, a));
-  return l > 0 && std::isfinite(l) ? scale(a, 1 / l) : Vec{0, 0, 0};
-}
-Vec mean_direction(const std::vector<Vec>& vs) {
-  Vec s{0, 0, 0};
-  for (const Vec& v : vs) s = add(s, unit(v));
-  return unit(s);
-}
-
-bool finite_nonzero(const Vec& v) {
-  return std::isfinite(dot(v, v)) && dot(v, v) > 0;
-}
-
-// A direction m with m.x > 0 for every x (a strictly positive functional on their cone), in
-// doubles: only a proposal, verified exactly by the caller. First the perceptron rule on unit
-// vectors; for thin cones (small margins) the extreme rays of the closed dual cone, which are
-// among the +-(x_i cross x_j), summed: the sum of all extreme rays lies in the interior when
-// the interior is not empty.
-std::optional<Vec> positive_direction(const std::vector<Vec>& xs, bool thin_cones = true) {
-  std::vector<Vec> us;
-  for (const Vec& x : xs) us.push_back(unit(x));
-  const auto worst = [&](const Vec& m) {
-    double w = INFINITY;
-    for (const Vec& u : us) w = std::min(w, dot(m, u));
-    return w;
-  };
-  Vec m = mean_direction(xs);
-  for (int iteration = 0; iteration < 64; ++iteration) {
-    if (worst(m) > 0) return m;
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < us.size(); ++i)
-      if (dot(m, us[i]) < dot(m, us[k])) k = i;
-    m = unit(add(m, scale(us[k], 0.5)));
-  }
-  if (!thin_cones) return std::nullopt;
-  Vec sum{0, 0, 0};
-  for (std::size_t i = 0; i < us.size(); ++i)
-    for (std::size_t j = i + 1; j < us.size(); ++j) {
-      const Vec r = unit(cross(us[i], us[j]));
-      if (!finite_nonzero(r)) continue;
-      for (const Vec& ray : {r, scale(r, -1)}) {
-        bool ok = true;
-        // A rounding slack for picking candidate rays in doubles, not a decision: whatever
-        // direction comes out, every caller tests it exactly (all_signed, amax < bmin).
-        for (const Vec& u : us) ok = ok && dot(ray, u) >= -1e-12;
-        if (ok) sum = add(sum, ray);
-      }
-    }
-  sum = unit(sum);
-  if (finite_nonzero(sum) && worst(sum) > 0) return sum;
-  return std::nullopt;
-}
-
 RawPoint exact(const Vec& v) {
   return {mpq_class(v[0]), mpq_class(v[1]), mpq_class(v[2])};
 }
@@ -419,7 +353,9 @@ bool decided(const Piece& a, const Piece& b, const Contact& c, int n) {
   return false;
 }
 
-Contact contact_of(const TrianglePatch& a, const TrianglePatch& b) {
+}  // namespace
+
+FacetContact facet_contact(const TrianglePatch& a, const TrianglePatch& b) {
   const int n = a.degree;
   Contact c;
   for (int ka = 0; ka < 3; ++ka)
@@ -435,6 +371,8 @@ Contact contact_of(const TrianglePatch& a, const TrianglePatch& b) {
     }
   return c;
 }
+
+namespace {
 
 Tri corner_triangle(const TrianglePatch& t) {
   return {t.net[corner_index(t.degree, 0)], t.net[corner_index(t.degree, 1)],
@@ -465,7 +403,7 @@ PairEmbedding check_facet_pair(const TrianglePatch& a, const TrianglePatch& b,
     return out;
   }
   const int n = a.degree;
-  const Contact contact = contact_of(a, b);
+  const Contact contact = facet_contact(a, b);
   const Bary e0{1, 0, 0}, e1{0, 1, 0}, e2{0, 0, 1};
   struct Job {
     Piece a, b;

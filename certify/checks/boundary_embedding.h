@@ -14,7 +14,9 @@
 // Directions are proposed in doubles and verified exactly (mpq), so a verdict is exact.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,13 @@ namespace bzg::certify {
 struct TrianglePatch {
   int degree = 1;
   std::vector<RawPoint> net;  // simplex2_count(degree) points, simplex2_index(i, j) order
+};
+
+// The structure the mesh makes two facets share: corner pairs and at most one edge, A's
+// corners a1 -> a2 carrying the same control points as B's b1 -> b2.
+struct FacetContact {
+  std::vector<std::array<int, 2>> vertices;  // (corner of A, corner of B) at the same point
+  std::optional<std::array<int, 4>> edge;    // a1, a2, b1, b2
 };
 
 enum class EmbeddingVerdict {
@@ -46,6 +55,10 @@ struct PairEmbedding {
 
 PairEmbedding check_facet_pair(const TrianglePatch& a, const TrianglePatch& b,
                                const EmbeddingOptions& options = {});
+
+// The pair's contact from its exact control points: equal corners, and an edge whose control
+// points are equal.
+FacetContact facet_contact(const TrianglePatch& a, const TrianglePatch& b);
 
 // The control points are the affine lattice of the corners (a flat triangle).
 bool is_flat(const TrianglePatch& t);

@@ -103,13 +103,17 @@ std::optional<BoundedDouble> facet_volume_filtered(const TrianglePatch& f) {
   for (const RawPoint& p : f.net) {
     std::array<BoundedDouble, 3> q;
     for (std::size_t k = 0; k < 3; ++k) {
-      const double x = p[k].get_d();
-      if (!in_filter_range(x)) return std::nullopt;
-      q[k] = BoundedDouble::rounded(x);
+      const auto x = bounded_input(p[k]);
+      if (!x) return std::nullopt;
+      q[k] = *x;
     }
     net.push_back(q);
   }
   return volume_term(net, f.degree);
+}
+
+BoundedDouble facet_volume_bounded(const std::vector<std::array<BoundedDouble, 3>>& net, int n) {
+  return volume_term(net, n);
 }
 
 }  // namespace bzg::certify

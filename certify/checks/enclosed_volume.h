@@ -9,6 +9,7 @@
 
 #include <gmpxx.h>
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -25,5 +26,7 @@ mpq_class facet_volume_term(const TrianglePatch& facet);
 // The same computation in doubles with a forward-error bound (bounded_double.h), for the
 // filter that decides a component's sign; nothing when a coordinate is outside its range.
 std::optional<BoundedDouble> facet_volume_filtered(const TrianglePatch& facet);
+// The same from control points that are already bounded doubles (filter inputs in range).
+BoundedDouble facet_volume_bounded(const std::vector<std::array<BoundedDouble, 3>>& net, int n);
 
 }  // namespace bzg::certify

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,20 @@ struct FacetCheck {
   std::vector<FacetFailure> failures;
 };
 
+// The exact version on control points, kept for comparison tests.
 FacetCheck check_facets(const std::vector<ElementNet>& elements, const std::vector<std::size_t>& tags);
+
+class MeshView;
+// The same check on point ids (mesh_view.h): facets grouped by their corner ids and matched
+// by their ids under the six re-indexings, which decides exactly what comparing the control
+// points decides, without converting a single element.
+FacetCheck check_facets(const MeshView& mesh);
+
+// Storage index (simplex.h) of point (a, b) of facet f of a degree-n element, as element_facet.
+std::size_t facet_point(int n, int f, int a, int b);
+
+// The ids of facet f of element e in element_facet's order (resized to the facet's size).
+void facet_ids(const MeshView& mesh, std::size_t e, int f, std::vector<std::uint32_t>& out);
 
 // Re-indexings of a triangle net: rotation (q_ij = p_(n-i-j)i, even) and reversal (q_ij = p_ji,
 // odd), as used to match two facets.

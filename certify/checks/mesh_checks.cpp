@@ -3,6 +3,8 @@
 
 #include <chrono>
 
+#include "certify/checks/mesh_view.h"
+
 namespace bzg::certify {
 
 bool MeshCheckResult::ok() const {
@@ -34,6 +36,12 @@ std::string facet_pair_text(const MeshCheckResult& r, const std::vector<std::siz
 MeshCheckResult check_mesh(const std::vector<ElementNet>& elements,
                            const std::vector<std::size_t>& tags, const std::vector<bool>& pairwise,
                            bool all_regular, unsigned threads) {
+  return check_mesh(NetsView(elements, tags, pairwise), all_regular, threads);
+}
+
+MeshCheckResult check_mesh(const MeshView& mesh, bool all_regular, unsigned threads) {
+  std::vector<std::size_t> tags(mesh.size());
+  for (std::size_t i = 0; i < tags.size(); ++i) tags[i] = mesh.tag(i);
   MeshCheckResult r;
   auto start = std::chrono::steady_clock::now();
   const auto lap = [&start] {
@@ -42,11 +50,11 @@ MeshCheckResult check_mesh(const std::vector<ElementNet>& elements,
     start = now;
     return t;
   };
-  r.facets = check_facets(elements, tags);
-  r.overlaps = overlapping_pairs(elements, tags, pairwise);
-  for (bool b : pairwise) r.pairwise_elements += b ? 1 : 0;
+  r.facets = check_facets(mesh);
+  r.overlaps = overlapping_pairs(mesh);
+  for (std::size_t i = 0; i < mesh.size(); ++i) r.pairwise_elements += mesh.pairwise(i) ? 1 : 0;
   r.facet_seconds = lap();
-  r.boundary = check_boundary(elements, r.facets.boundary, threads);
+  r.boundary = check_boundary(mesh, r.facets.boundary, threads);
   r.boundary_seconds = lap();
   if (!all_regular)
     r.injectivity = "not certified: not every element is regular";

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "certify/checks/boundary_check.h"
 #include "certify/checks/facets.h"
 #include "certify/checks/overlaps.h"
 
@@ -25,8 +26,13 @@ struct MeshCheckResult {
   bool ok() const;              // no facet error, no overlap, and the certificate holds
 };
 
-// pairwise[i]: element i takes part in the pairwise overlap test (straight elements, and in
-// the exact format every element's linear version).
+class MeshView;
+// Every check on a mesh view (mesh_view.h): filters first, exact conversion only where they
+// cannot decide.
+MeshCheckResult check_mesh(const MeshView& mesh, bool all_regular, unsigned threads = 1);
+
+// The same on exact nets. pairwise[i]: element i takes part in the pairwise overlap test
+// (straight elements, and in the exact format every element's linear version).
 MeshCheckResult check_mesh(const std::vector<ElementNet>& elements,
                            const std::vector<std::size_t>& tags, const std::vector<bool>& pairwise,
                            bool all_regular, unsigned threads = 1);

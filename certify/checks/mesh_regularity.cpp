@@ -8,6 +8,7 @@
 
 #include "certify/bernstein/jacobian.h"
 #include "certify/checks/lagrange.h"
+#include "certify/checks/mesh_view.h"
 #include "certify/checks/parallel_jobs.h"
 
 namespace bzg::certify {
@@ -19,25 +20,6 @@ struct Job {
   const LagrangeToBernstein* conversion;
   std::size_t element;  // index within the block
 };
-
-std::unique_ptr<LagrangeToBernstein> conversion_for(const MshElementType& t) {
-  if (t.order > kMaxCertifyDegree)
-    throw std::invalid_argument("Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
-                                ") has order " + std::to_string(t.order) +
-                                "; the certifier supports up to " +
-                                std::to_string(kMaxCertifyDegree));
-  if (static_cast<std::size_t>(t.num_nodes) != simplex3_count(t.order))
-    throw std::invalid_argument(
-        "Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
-        ") is an incomplete (serendipity) tetrahedron; only complete Lagrange "
-        "tetrahedra are supported");
-  try {
-    return std::make_unique<LagrangeToBernstein>(t.order, t.local_coords);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument("Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
-                                "): " + e.what());
-  }
-}
 
 // The filter straight from the nodes' doubles first; the exact conversion and the exact
 // path only for the elements it cannot decide (and for the witnesses of irregular ones).
@@ -90,7 +72,7 @@ std::vector<ElementNet> exact_nets(const MshFile& mesh, std::vector<std::size_t>
   std::vector<ElementNet> out;
   tags.clear();
   for (const MshTetrahedra& block : mesh.tetrahedra) {
-    const auto conversion = conversion_for(block.type);
+    const auto conversion = lagrange_conversion(block.type);
     const auto n = static_cast<std::size_t>(block.type.num_nodes);
     for (std::size_t e = 0; e < block.tags.size(); ++e) {
       std::vector<RawPoint> nodes;
@@ -138,7 +120,7 @@ MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularity
   std::vector<Job> jobs;
   std::set<int> orders;
   for (const MshTetrahedra& block : mesh.tetrahedra) {
-    conversions.push_back(conversion_for(block.type));
+    conversions.push_back(lagrange_conversion(block.type));
     orders.insert(block.type.order);
     for (std::size_t e = 0; e < block.tags.size(); ++e)
       jobs.push_back(Job{&block, conversions.back().get(), e});

@@ -6,9 +6,7 @@
 
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/aabb_tree.h"
-#include "certify/checks/boundary_embedding.h"
-#include "certify/checks/enclosed_volume.h"
-#include "certify/checks/parallel_jobs.h"
+#include "certify/checks/mesh_view.h"
 
 namespace bzg::certify {
 
@@ -134,42 +132,6 @@ bool on_segment(const RawPoint& p, const RawPoint& a, const RawPoint& b) {
   return t >= 0 && t <= dot(ab, ab);
 }
 
-// A closed surface is a 2-manifold at its vertices too: the boundary facets around each corner
-// point form one fan, joined through the edges at that point. Two fans at one point (a pinch:
-// two parts of the boundary touching at a vertex) make the boundary not a closed surface.
-template <class EdgeMap>
-void check_vertex_fans(const std::vector<Tri>& tris, const EdgeMap& edges, BoundaryCheck& out) {
-  std::vector<std::size_t> parent(3 * tris.size());  // node 3 f + c: corner c of facet f
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
-  const auto root = [&](std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  const auto corner_of = [&](std::size_t f, const RawPoint& p) {
-    for (std::size_t c = 0; c < 3; ++c)
-      if (tris[f][c] == p) return 3 * f + c;
-    return 3 * f;  // not reached: an edge's endpoints are corners of its facets
-  };
-  for (const auto& [edge, users] : edges)
-    for (const RawPoint* end : {&edge.front(), &edge.back()})
-      for (std::size_t u : users)
-        parent[root(corner_of(u, *end))] = root(corner_of(users.front(), *end));
-  std::map<RawPoint, std::size_t, bool (*)(const RawPoint&, const RawPoint&)> fan(point_less);
-  for (std::size_t f = 0; f < tris.size(); ++f)
-    for (std::size_t c = 0; c < 3; ++c) {
-      const auto [it, fresh] = fan.emplace(tris[f][c], root(3 * f + c));
-      if (!fresh && root(it->second) != root(3 * f + c)) {
-        out.closed = false;
-        out.problem = "the boundary is pinched at the vertex (" +
-                      std::to_string(tris[f][c][0].get_d()) + ", " +
-                      std::to_string(tris[f][c][1].get_d()) + ", " +
-                      std::to_string(tris[f][c][2].get_d()) +
-                      "): two fans of boundary facets meet only there";
-        return;
-      }
-    }
-}
-
 }  // namespace
 
 bool interiors_disjoint(const Tet& a, const Tet& b) {
@@ -202,22 +164,20 @@ bool is_straight(const ElementNet& e) {
   return ok;
 }
 
-std::vector<OverlapPair> overlapping_pairs(const std::vector<ElementNet>& elements,
-                                           const std::vector<std::size_t>& tags,
-                                           const std::vector<bool>& include) {
+std::vector<OverlapPair> overlapping_pairs(const MeshView& mesh) {
   std::vector<std::size_t> ids;
   std::vector<Tet> tets;
   std::vector<Box> boxes;
-  for (std::size_t i = 0; i < elements.size(); ++i) {
-    if (!include[i]) continue;
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    if (!mesh.pairwise(i)) continue;
     ids.push_back(i);
-    tets.push_back(linear_version(elements[i]));
+    tets.push_back(linear_version(mesh.exact(i)));
     boxes.push_back(box_of(tets.back()));
   }
   std::vector<OverlapPair> out;
   for (const auto& [a, b] : candidate_pairs(boxes))
     if (!interiors_disjoint(tets[a], tets[b]))
-      out.push_back(OverlapPair{tags[ids[std::min(a, b)]], tags[ids[std::max(a, b)]]});
+      out.push_back(OverlapPair{mesh.tag(ids[std::min(a, b)]), mesh.tag(ids[std::max(a, b)])});
   return out;
 }
 
@@ -241,111 +201,6 @@ bool meet_only_in_shared_corners(const Tri& a, const Tri& b) {
     if (!ok) return false;
   }
   return true;
-}
-
-BoundaryCheck check_boundary(const std::vector<ElementNet>& elements,
-                             const std::vector<BoundaryFacet>& boundary, unsigned threads) {
-  BoundaryCheck out;
-  // Closed: edges of boundary facets as sorted corner pairs with their control points.
-  std::map<std::vector<RawPoint>, std::vector<std::size_t>,
-           bool (*)(const std::vector<RawPoint>&, const std::vector<RawPoint>&)>
-      edges([](const std::vector<RawPoint>& a, const std::vector<RawPoint>& b) {
-        return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), point_less);
-      });
-  std::vector<Tri> tris;
-  out.planar = true;
-  for (const BoundaryFacet& f : boundary) {
-    const ElementNet& e = elements[f.element_index];
-    const int n = e.degree;
-    const auto t = element_facet(e, f.facet);
-    for (int side = 0; side < 3; ++side) {
-      std::vector<RawPoint> pts;
-      for (int s = 0; s <= n; ++s) {
-        if (side == 0) pts.push_back(t[simplex2_index(n, s, 0)]);
-        if (side == 1) pts.push_back(t[simplex2_index(n, n - s, s)]);
-        if (side == 2) pts.push_back(t[simplex2_index(n, 0, n - s)]);
-      }
-      if (point_less(pts.back(), pts.front())) std::reverse(pts.begin(), pts.end());
-      edges[pts].push_back(tris.size());
-    }
-    const Tri corners{t[simplex2_index(n, 0, 0)], t[simplex2_index(n, n, 0)],
-                      t[simplex2_index(n, 0, n)]};
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i + j <= n; ++i)
-        for (std::size_t k = 0; k < 3; ++k) {
-          const mpq_class x =
-              ((n - i - j) * corners[0][k] + i * corners[1][k] + j * corners[2][k]) / n;
-          out.planar = out.planar && x == t[simplex2_index(n, i, j)][k];
-        }
-    tris.push_back(corners);
-  }
-  out.closed = !boundary.empty();
-  std::vector<std::size_t> parent(tris.size());
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
-  const auto root = [&](std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (const auto& [edge, users] : edges) {
-    if (users.size() != 2 && out.closed) {
-      out.closed = false;
-      out.problem =
-          "a boundary edge is used by " + std::to_string(users.size()) + " boundary facets";
-    }
-    for (std::size_t u : users) parent[root(u)] = root(users.front());
-  }
-  for (std::size_t i = 0; i < parent.size(); ++i) out.components += root(i) == i ? 1 : 0;
-  if (out.closed) check_vertex_fans(tris, edges, out);
-  if (!out.closed) return out;  // neither the embedding nor the volumes mean anything then
-  std::vector<TrianglePatch> patches;
-  std::vector<Box> boxes;
-  std::map<std::size_t, std::vector<std::size_t>> members;  // facets by component root
-  for (std::size_t i = 0; i < boundary.size(); ++i) {
-    const ElementNet& e = elements[boundary[i].element_index];
-    patches.push_back(TrianglePatch{e.degree, element_facet(e, boundary[i].facet)});
-    boxes.push_back(box_of(patches.back().net));
-    members[root(i)].push_back(i);
-  }
-  // Each component's volume sign: the filter first, the exact sum only where it cannot tell.
-  for (const auto& [component, facets] : members) {
-    std::optional<BoundedDouble> filtered = BoundedDouble(0);
-    for (std::size_t i : facets) {
-      const auto v = facet_volume_filtered(patches[i]);
-      if (!v || !filtered) {
-        filtered.reset();
-        break;
-      }
-      *filtered += BoundedDouble(outward_sign(boundary[i].facet)) * *v;
-    }
-    int sign = filtered ? filtered->sign_if_certain().value_or(0) : 0;
-    double approx = filtered ? filtered->value : 0;
-    if (sign == 0) {
-      mpq_class exact = 0;
-      for (std::size_t i : facets)
-        exact += outward_sign(boundary[i].facet) * facet_volume_term(patches[i]);
-      sign = sgn(exact);
-      approx = exact.get_d();
-    }
-    out.component_volumes.push_back(approx);
-    out.component_signs.push_back(sign);
-  }
-  const auto pairs = candidate_pairs(boxes);
-  out.pairs_tested = pairs.size();
-  const auto verdicts =
-      parallel_map<EmbeddingVerdict>(pairs.size(), threads, {}, [&](std::size_t i) {
-        return check_facet_pair(patches[pairs[i].first], patches[pairs[i].second]).verdict;
-      });
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    if (verdicts[i] == EmbeddingVerdict::Crossing) out.crossing.push_back(pairs[i]);
-    if (verdicts[i] == EmbeddingVerdict::Undecided) out.undecided.push_back(pairs[i]);
-  }
-  out.checked = out.crossing.size() + out.undecided.size() == 0 || !out.crossing.empty();
-  out.embedded = out.crossing.empty() && out.undecided.empty();
-  if (!out.crossing.empty())
-    out.problem = "two boundary facets intersect outside their common corners";
-  else if (!out.undecided.empty())
-    out.problem = std::to_string(out.undecided.size()) + " pairs of boundary facets undecided";
-  return out;
 }
 
 }  // namespace bzg::certify

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "certify/checks/element.h"
+#include "certify/checks/boundary_check.h"
 #include "certify/checks/facets.h"
 
 namespace bzg::certify {
@@ -34,36 +35,12 @@ struct OverlapPair {
   std::size_t first = 0, second = 0;  // tags
 };
 
-// Pairs among the given elements whose linear versions' interiors intersect.
-std::vector<OverlapPair> overlapping_pairs(const std::vector<ElementNet>& elements,
-                                           const std::vector<std::size_t>& tags,
-                                           const std::vector<bool>& include);
+class MeshView;
+// Pairs among the mesh's pairwise elements whose linear versions' interiors intersect.
+std::vector<OverlapPair> overlapping_pairs(const MeshView& mesh);
 
 // The set of points two triangles have in common lies within the simplex they share (their
 // common corners: nothing, a vertex, or an edge). Exact, by clipping.
 bool meet_only_in_shared_corners(const Tri& a, const Tri& b);
-
-struct BoundaryCheck {
-  bool closed = false;         // every boundary edge is shared by exactly two boundary facets
-  std::size_t components = 0;  // connected components of the boundary surface (via edges)
-  bool planar = false;         // every boundary facet is a flat triangle (affine control points)
-  bool checked = false;        // every pair of boundary facets whose boxes meet was decided
-  bool embedded = false;       // when checked: no two boundary facets meet outside what they share
-  std::string problem;         // first failure, if any
-  // Pairs of indices into the boundary list: proven crossing, and undecided (budget).
-  std::vector<std::pair<std::size_t, std::size_t>> crossing, undecided;
-  std::size_t pairs_tested = 0;  // facet pairs whose boxes meet
-  // Signed volume each component encloses with the orientation the elements induce
-  // (enclosed_volume.h): > 0 for an outer surface, < 0 for a cavity. Only when closed.
-  // (approximately), and its sign exactly (a floating-point filter with a written error bound,
-  // the exact sum where it cannot tell).
-  std::vector<double> component_volumes;
-  std::vector<int> component_signs;
-};
-
-// Closed and components always; embedded by boundary_embedding.h on every pair of boundary
-// facets whose control-point boxes meet, flat or curved, on `threads` threads.
-BoundaryCheck check_boundary(const std::vector<ElementNet>& elements,
-                             const std::vector<BoundaryFacet>& boundary, unsigned threads = 1);
 
 }  // namespace bzg::certify

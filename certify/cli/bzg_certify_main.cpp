@@ -8,9 +8,12 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <thread>
 
 #include "certify/checks/conformance.h"
+#include "certify/checks/mesh_checks.h"
+#include "certify/checks/mesh_view.h"
 #include "certify/cli/report.h"
 #include "certify/io/exact_mesh.h"
 #include "certify/io/exit_code.h"
@@ -78,6 +81,8 @@ int run(const Options& o) {
     std::vector<bzg::certify::ElementNet> nets;
     std::vector<std::size_t> tags;
     std::vector<bool> pairwise;
+    bzg::MshFile mesh;
+    std::unique_ptr<bzg::certify::MeshView> view;
     if (is_exact_format(o.mesh)) {
       const bzg::ExactMesh exact = bzg::read_exact_mesh(o.mesh);
       for (const bzg::ExactElement& e : exact.elements) {
@@ -86,6 +91,7 @@ int run(const Options& o) {
       }
       // Face, edge and straight elements: their union is that of their linear versions.
       pairwise.assign(nets.size(), true);
+      view = std::make_unique<bzg::certify::NetsView>(nets, tags, pairwise);
       report.stages.read = lap();
       report.regularity = bzg::certify::certify_nets(nets, tags, options);
       report.stages.regularity = lap();
@@ -96,18 +102,16 @@ int run(const Options& o) {
         report.conformance_problems = c.problems;
       }
     } else {
-      const bzg::MshFile mesh = bzg::read_msh(o.mesh);
+      mesh = bzg::read_msh(o.mesh);
       report.stages.read = lap();
       report.regularity = bzg::certify::certify_mesh_regularity(mesh, options);
       report.stages.regularity = lap();
-      nets = bzg::certify::exact_nets(mesh, tags);
-      for (const auto& e : nets) pairwise.push_back(bzg::certify::is_straight(e));
+      view = std::make_unique<bzg::certify::MshView>(mesh);
     }
-    const double conversion = lap();  // the exact nets for the mesh checks
+    const double conversion = lap();  // node ids and straightness for the mesh checks
     bzg::certify::set_mesh_checks(
-        report, bzg::certify::check_mesh(nets, tags, pairwise,
-                                         report.regularity.regular == report.regularity.elements,
-                                         o.threads));
+        report, bzg::certify::check_mesh(
+                    *view, report.regularity.regular == report.regularity.elements, o.threads));
     report.stages.facets = conversion + report.mesh.facet_seconds;
     report.stages.boundary = report.mesh.boundary_seconds;
   } catch (const bzg::InputError& e) {

@@ -181,6 +181,8 @@ void write_json(std::ostream& out, const CertifyReport& r) {
         {"boundary_components", r.mesh.boundary.components},
         {"boundary_planar", r.mesh.boundary.planar},
         {"boundary_pairs_tested", r.mesh.boundary.pairs_tested},
+        {"boundary_pairs_by_filter", r.mesh.boundary.pairs_by_filter},
+        {"boundary_facets_exact", r.mesh.boundary.exact_facets},
         {"boundary_pairs_crossing", r.mesh.boundary.crossing.size()},
         {"boundary_pairs_undecided", r.mesh.boundary.undecided.size()},
         {"boundary_component_volumes", component_volumes(r.mesh.boundary)},

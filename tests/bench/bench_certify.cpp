@@ -1,92 +1,194 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `./run bench certify`: throughput of bzg-certify's regularity check (exact, with the
-// floating-point filter) against Gmsh's own Jacobian check (AnalyseMeshQuality, double
-// precision) on the same meshes, in the same run, one thread each. JSON out.
+// `./run bench certify`: bzg-certify against Gmsh's fastest validity check on the same Gmsh
+// meshes (a sphere and a spherical shell, orders 2-4), in the same run. Measured, best of
+// --repeat runs each: our regularity check and our full certificate (in process, after the
+// file is read), Gmsh's core routine jacobianBasedQuality::minMaxJacobianDeterminant
+// (gmsh_core.h, after the file is read), and whole processes: `bzg-certify --quiet FILE`
+// against bzg_gmsh_check (read with the Gmsh SDK, Gmsh's core check on every element). One
+// thread and all threads. JSON out (--out), the ratios against issue 14's targets on stderr.
+// Timings, never assertions: nothing here fails on a slow machine.
 #include <gmsh.h>
 #include <nlohmann/json.hpp>
+#include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <string>
+#include <thread>
 
 #include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_regularity.h"
+#include "certify/checks/mesh_view.h"
 #include "certify/io/msh_file.h"
+#include "tests/bench/gmsh_core.h"
 #include "tests/certify/gmsh_meshes.h"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using bzg::test::Shape;
 
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
+// The interval-arithmetic peer (Sichetti et al., ACM TOG 2025) on the 20,375-element order-3
+// sphere, one thread, check only, as issue 14 reports it (another machine).
+constexpr double kPeerSphereOrder3 = 20375 / 0.103;
+
+struct Settings {
+  int repeat = 3;
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  std::string dir;
+};
+
+// The best (smallest) wall time of `repeat` runs of f.
+double best_of(int repeat, const std::function<void()>& f) {
+  double best = INFINITY;
+  for (int r = 0; r < repeat; ++r) {
+    const auto start = Clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  return best;
 }
 
-nlohmann::ordered_json run(int order, double size) {
-  bzg::test::make_mesh(bzg::test::MeshSpec{bzg::test::Shape::Sphere, order, false, size, false});
-  const bzg::MshFile mesh = bzg::current_gmsh_model("sphere");
+int run_command(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
 
-  auto start = Clock::now();
-  const auto gmsh_ratio = bzg::test::gmsh_jacobian_ratio();
-  const double gmsh_seconds = seconds_since(start);
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  in >> one >> five >> fifteen;
+  return one + " " + five + " " + fifteen;
+}
 
-  bzg::certify::MeshRegularityOptions options;
-  options.threads = 1;
-  start = Clock::now();
-  const auto ours = bzg::certify::certify_mesh_regularity(mesh, options);
-  const double our_seconds = seconds_since(start);
+nlohmann::ordered_json rate(double elements, double seconds) {
+  return {{"seconds", seconds}, {"elements_per_second", elements / seconds}};
+}
 
-  options.threads = 2;
-  start = Clock::now();
-  (void)bzg::certify::certify_mesh_regularity(mesh, options);
-  const double two_thread_seconds = seconds_since(start);
+nlohmann::ordered_json ratio(double value, double target) {
+  return {{"ratio", value}, {"target", target}, {"met", value >= target}};
+}
 
-  // The full certificate after regularity, one thread: exact nets, facets, boundary.
-  start = Clock::now();
-  std::vector<std::size_t> tags;
-  const auto nets = bzg::certify::exact_nets(mesh, tags);
-  std::vector<bool> pairwise;
-  for (const auto& e : nets) pairwise.push_back(bzg::certify::is_straight(e));
-  const auto checks = bzg::certify::check_mesh(nets, tags, pairwise, ours.regular == ours.elements, 1);
-  const double full_seconds = our_seconds + seconds_since(start);
+nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, double size) {
+  bzg::test::make_mesh(bzg::test::MeshSpec{shape, order, false, size, false});
+  const std::string name = std::string(shape == Shape::Sphere ? "sphere" : "shell") + "_order" +
+                           std::to_string(order);
+  const std::string path = s.dir + "/certify_" + name + ".msh";
+  bzg::test::write_msh(path, 4.1, false);
 
-  const double n = static_cast<double>(ours.elements);
-  return {{"order", order},
-          {"full_certificate_seconds", full_seconds},
-          {"full_certificate_elements_per_second", n / full_seconds},
-          {"full_certificate_facets_seconds", checks.facet_seconds},
-          {"full_certificate_boundary_seconds", checks.boundary_seconds},
-          {"injectivity", checks.injectivity},
-          {"ratio_full_over_gmsh_check", gmsh_seconds / full_seconds},
-          {"regularity_two_threads_speedup", our_seconds / two_thread_seconds},
-          {"elements", ours.elements},
-          {"gmsh_elements_checked", gmsh_ratio.size()},
-          {"bzg_seconds", our_seconds},
-          {"gmsh_seconds", gmsh_seconds},
-          {"bzg_elements_per_second", n / our_seconds},
-          {"gmsh_elements_per_second", n / gmsh_seconds},
-          {"ratio_bzg_over_gmsh", gmsh_seconds / our_seconds},
-          {"decided_by_filter", ours.by_filter},
-          {"regular", ours.regular},
-          {"irregular", ours.irregular},
-          {"inconclusive", ours.inconclusive}};
+  bzg::MshFile mesh;
+  const double read = best_of(s.repeat, [&] { mesh = bzg::read_msh(path); });
+  bzg::certify::MeshRegularity regularity;
+  const auto regularity_on = [&](unsigned threads) {
+    bzg::certify::MeshRegularityOptions options;
+    options.threads = threads;
+    return best_of(s.repeat, [&] { regularity = bzg::certify::certify_mesh_regularity(mesh, options); });
+  };
+  const double regularity_1 = regularity_on(1), regularity_all = regularity_on(s.threads);
+  std::string injectivity;
+  const auto full_on = [&](unsigned threads) {
+    bzg::certify::MeshRegularityOptions options;
+    options.threads = threads;
+    return best_of(s.repeat, [&] {
+      const auto r = bzg::certify::certify_mesh_regularity(mesh, options);
+      const bzg::certify::MshView view(mesh);
+      injectivity = bzg::certify::check_mesh(view, r.regular == r.elements, threads).injectivity;
+    });
+  };
+  const double full_1 = full_on(1), full_all = full_on(s.threads);
+
+  const auto tags = bzg::bench::volume_element_tags();  // the file is Gmsh's current model
+  bzg::bench::GmshCoreResult gmsh;
+  const double gmsh_core = best_of(s.repeat, [&] { gmsh = bzg::bench::gmsh_core_check(tags); });
+
+  int bzg_exit = 0, gmsh_exit = 0;
+  const auto bzg_process = [&](unsigned threads) {
+    return best_of(s.repeat, [&] {
+      bzg_exit = run_command(std::string(BZG_CERTIFY_EXE) + " --quiet --threads " +
+                             std::to_string(threads) + " '" + path + "' > /dev/null");
+    });
+  };
+  const double process_1 = bzg_process(1), process_all = bzg_process(s.threads);
+  const double gmsh_process = best_of(s.repeat, [&] {
+    gmsh_exit = run_command(std::string(BZG_GMSH_CHECK_EXE) + " '" + path + "' > /dev/null");
+  });
+
+  const double n = static_cast<double>(regularity.elements);
+  nlohmann::ordered_json ratios = {
+      {"full_process_1_thread_vs_gmsh_process", ratio(gmsh_process / process_1, 1)},
+      {"regularity_1_thread_vs_gmsh_core", ratio(gmsh_core / regularity_1, 2)},
+      {"regularity_speedup_all_threads", ratio(regularity_1 / regularity_all, 1.7)},
+      {"full_certificate_speedup_all_threads", ratio(full_1 / full_all, 1.7)},
+      {"process_speedup_all_threads", ratio(process_1 / process_all, 1.7)}};
+  if (shape == Shape::Sphere && order == 3)
+    ratios["regularity_1_thread_vs_interval_peer"] = ratio((n / regularity_1) / kPeerSphereOrder3, 1);
+  return {{"mesh", name},
+          {"file", path},
+          {"elements", regularity.elements},
+          {"regular", regularity.regular},
+          {"decided_by_filter", regularity.by_filter},
+          {"injectivity", injectivity},
+          {"bzg_certify_exit", bzg_exit},
+          {"gmsh_elements", gmsh.elements},
+          {"gmsh_nonpositive_lower_bound", gmsh.nonpositive},
+          {"gmsh_check_exit", gmsh_exit},
+          {"read", rate(n, read)},
+          {"regularity_1_thread", rate(n, regularity_1)},
+          {"regularity_all_threads", rate(n, regularity_all)},
+          {"full_certificate_1_thread", rate(n, full_1)},
+          {"full_certificate_all_threads", rate(n, full_all)},
+          {"gmsh_core_1_thread", rate(n, gmsh_core)},
+          {"process_bzg_certify_1_thread", rate(n, process_1)},
+          {"process_bzg_certify_all_threads", rate(n, process_all)},
+          {"process_gmsh_check", rate(n, gmsh_process)},
+          {"ratios", ratios}};
+}
+
+void print_ratios(const nlohmann::ordered_json& results) {
+  for (const auto& r : results) {
+    std::cerr << r["mesh"].get<std::string>() << " (" << r["elements"] << " elements)\n";
+    for (const auto& [what, v] : r["ratios"].items())
+      std::cerr << "  " << what << ": " << v["ratio"].get<double>() << " (target "
+                << v["target"].get<double>() << ", " << (v["met"].get<bool>() ? "met" : "NOT met")
+                << ")\n";
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string out_path;
-  for (int i = 1; i + 1 < argc; i += 2)
-    if (std::string(argv[i]) == "--out") out_path = argv[i + 1];
+  Settings s;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--out") out_path = argv[i + 1];
+    if (flag == "--repeat") s.repeat = std::max(1, std::atoi(argv[i + 1]));
+  }
+  s.dir = out_path.empty() ? std::filesystem::temp_directory_path().string()
+                           : std::filesystem::path(out_path).parent_path().string();
+  if (s.dir.empty()) s.dir = ".";
   bzg::GmshSession session;
   gmsh::option::setNumber("General.NumThreads", 1);
+  const std::string load_before = load_average();
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
-  results.push_back(run(3, 0.07));
-  results.push_back(run(4, 0.07));
-  const nlohmann::ordered_json report = {{"suite", "certify"},
-                                         {"target", "bzg at least half of Gmsh's throughput"},
-                                         {"threads", 1},
-                                         {"benchmarks", results}};
+  for (Shape shape : {Shape::Sphere, Shape::SphericalShell})
+    for (int order : {2, 3, 4}) results.push_back(run_case(s, shape, order, 0.1));
+  const nlohmann::ordered_json report = {
+      {"suite", "certify"},
+      {"targets",
+       "issue 14: full certificate, whole process, one thread >= Gmsh's whole-process check; "
+       "regularity >= 2x Gmsh's core routine and >= the interval peer; all threads >= 1.7x one"},
+      {"threads_all", s.threads},
+      {"repeat_best_of", s.repeat},
+      {"load_average_before", load_before},
+      {"load_average_after", load_average()},
+      {"benchmarks", results}};
+  print_ratios(results);
   if (out_path.empty())
     std::cout << report.dump(2) << '\n';
   else

@@ -8,10 +8,13 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "certify/bernstein/evaluate.h"
 #include "certify/checks/lagrange.h"
+#include "certify/checks/mesh_checks.h"
+#include "certify/checks/mesh_view.h"
 #include "certify/checks/mesh_regularity.h"
 #include "certify/io/msh_file.h"
 #include "tests/certify/gmsh_meshes.h"
@@ -172,4 +175,57 @@ TEST_CASE("verdicts agree with Gmsh's Jacobian bound: spherical shell") {
 }
 TEST_CASE("verdicts agree with Gmsh's Jacobian bound: filleted box") {
   compare_with_gmsh(Shape::FilletedBox);
+}
+
+namespace {
+
+std::multiset<int> signs(const BoundaryCheck& b) { return {b.component_signs.begin(), b.component_signs.end()}; }
+
+// The mesh checks on the .msh's nodes (MshView: node ids, filters from the nodes' doubles)
+// against the same checks on the exact nets (NetsView: ids of exact control points, filters
+// from rounded exact values), the facet check against the exact control-point version, and the
+// straightness filter against the exact test on the converted nets.
+void compare_views(const std::string& what) {
+  CAPTURE(what);
+  const MshFile mesh = current_gmsh_model("m");
+  std::vector<std::size_t> tags;
+  const auto nets = exact_nets(mesh, tags);
+  std::vector<bool> straight;
+  for (const auto& e : nets) straight.push_back(is_straight(e));
+  const MshView view(mesh);
+  for (std::size_t e = 0; e < nets.size(); ++e) REQUIRE(view.pairwise(e) == straight[e]);
+  const MeshCheckResult fast = check_mesh(view, true, 2);
+  const MeshCheckResult exact = check_mesh(nets, tags, straight, true, 2);
+  const FacetCheck reference = check_facets(nets, tags);
+  for (const FacetCheck* f : {&fast.facets, &exact.facets}) {
+    CHECK(f->interior == reference.interior);
+    CHECK(f->boundary.size() == reference.boundary.size());
+    CHECK(f->failures.size() == reference.failures.size());
+  }
+  CHECK(fast.overlaps.size() == exact.overlaps.size());
+  CHECK(fast.boundary.closed == exact.boundary.closed);
+  CHECK(fast.boundary.components == exact.boundary.components);
+  CHECK(fast.boundary.planar == exact.boundary.planar);
+  CHECK(fast.boundary.crossing.empty() == exact.boundary.crossing.empty());
+  CHECK(fast.boundary.undecided.size() == exact.boundary.undecided.size());
+  CHECK(signs(fast.boundary) == signs(exact.boundary));
+  CHECK(fast.injectivity.substr(0, 20) == exact.injectivity.substr(0, 20));
+  MESSAGE(what << ": " << nets.size() << " elements, " << fast.boundary.pairs_tested << " facet pairs, "
+               << fast.boundary.pairs_by_filter << " by the filter, " << fast.boundary.exact_facets
+               << " facets converted exactly; " << fast.injectivity);
+}
+
+}  // namespace
+
+TEST_CASE("filtered mesh checks on the nodes agree with the checks on exact nets") {
+  GmshSession session;
+  for (int order : {1, 2, 3}) {
+    test::make_mesh(MeshSpec{Shape::Sphere, order, false, 0.5, false});
+    compare_views("sphere order " + std::to_string(order));
+  }
+  test::make_mesh(MeshSpec{Shape::SphericalShell, 3, false, 0.5, false});
+  compare_views("shell order 3");
+  test::make_mesh(MeshSpec{Shape::Sphere, 2, true, 1.0, false});
+  test::add_shifted_copy(1.6, 0, 0);
+  compare_views("overlapping sphere copies, order 2");
 }

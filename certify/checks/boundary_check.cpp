@@ -1,0 +1,306 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "certify/checks/boundary_check.h"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+#include "certify/bernstein/simplex.h"
+#include "certify/checks/aabb_tree.h"
+#include "certify/checks/boundary_embedding.h"
+#include "certify/checks/embedding_filter.h"
+#include "certify/checks/enclosed_volume.h"
+#include "certify/checks/mesh_view.h"
+#include "certify/checks/parallel_jobs.h"
+
+namespace bzg::certify {
+
+namespace {
+
+using Ids = std::vector<std::uint32_t>;
+
+struct Facet {
+  std::size_t element = 0;
+  int facet = 0;
+  int degree = 1;
+  Ids ids;                                           // simplex2_index order
+  std::optional<std::vector<BoundedPoint>> bounded;  // nothing: outside the filter's range
+  std::optional<TrianglePatch> exact;                // only where a filter could not decide
+};
+
+std::uint32_t corner_id(const Facet& f, int c) {
+  const int n = f.degree;
+  return f.ids[c == 0   ? simplex2_index(n, 0, 0)
+               : c == 1 ? simplex2_index(n, n, 0)
+                        : simplex2_index(n, 0, n)];
+}
+
+// Side s of the facet's corner triangle as ids, oriented by its end ids (a canonical key).
+Ids side_ids(const Facet& f, int side) {
+  const int n = f.degree;
+  Ids out;
+  for (int s = 0; s <= n; ++s) {
+    if (side == 0) out.push_back(f.ids[simplex2_index(n, s, 0)]);
+    if (side == 1) out.push_back(f.ids[simplex2_index(n, n - s, s)]);
+    if (side == 2) out.push_back(f.ids[simplex2_index(n, 0, n - s)]);
+  }
+  if (out.back() < out.front()) std::reverse(out.begin(), out.end());
+  return out;
+}
+
+// The ids along corners from -> to (boundary_embedding.cpp's edge_points).
+Ids edge_ids(const Facet& f, int from, int to) {
+  const int n = f.degree;
+  Ids out;
+  for (int s = 0; s <= n; ++s) {
+    std::array<int, 3> x{0, 0, 0};
+    x[static_cast<std::size_t>(from)] = n - s;
+    x[static_cast<std::size_t>(to)] = s;
+    out.push_back(f.ids[simplex2_index(n, x[1], x[2])]);
+  }
+  return out;
+}
+
+// boundary_embedding.cpp's contact_of on ids: equal corner ids are equal corners, equal edge
+// ids equal edge nets (mesh_view.h).
+FacetContact contact_of(const Facet& a, const Facet& b) {
+  FacetContact c;
+  for (int ka = 0; ka < 3; ++ka)
+    for (int kb = 0; kb < 3; ++kb)
+      if (corner_id(a, ka) == corner_id(b, kb)) c.vertices.push_back({ka, kb});
+  for (std::size_t p = 0; p < c.vertices.size() && !c.edge; ++p)
+    for (std::size_t q = 0; q < c.vertices.size() && !c.edge; ++q) {
+      const auto [a1, b1] = c.vertices[p];
+      const auto [a2, b2] = c.vertices[q];
+      if (a1 == a2 || b1 == b2) continue;
+      if (edge_ids(a, a1, a2) == edge_ids(b, b1, b2)) c.edge = std::array<int, 4>{a1, a2, b1, b2};
+    }
+  return c;
+}
+
+// The exact nets of the facets listed (each converted once, in parallel).
+void make_exact(const MeshView& mesh, std::vector<Facet>& facets, std::vector<std::size_t> which,
+                unsigned threads) {
+  std::sort(which.begin(), which.end());
+  which.erase(std::unique(which.begin(), which.end()), which.end());
+  which.erase(std::remove_if(which.begin(), which.end(),
+                             [&](std::size_t i) { return facets[i].exact.has_value(); }),
+              which.end());
+  const auto nets = parallel_map<TrianglePatch>(which.size(), threads, {}, [&](std::size_t k) {
+    const Facet& f = facets[which[k]];
+    return TrianglePatch{f.degree, element_facet(mesh.exact(f.element), f.facet)};
+  });
+  for (std::size_t k = 0; k < which.size(); ++k) facets[which[k]].exact = nets[k];
+}
+
+// A closed surface is a 2-manifold at its vertices too: the boundary facets around each corner
+// point form one fan, joined through the edges at that point. Two fans at one point (a pinch:
+// two parts of the boundary touching at a vertex) make the boundary not a closed surface.
+void check_vertex_fans(const MeshView& mesh, const std::vector<Facet>& facets,
+                       const std::map<Ids, std::vector<std::size_t>>& edges, BoundaryCheck& out) {
+  std::vector<std::size_t> parent(3 * facets.size());  // node 3 f + c: corner c of facet f
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  const auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  const auto corner_of = [&](std::size_t f, std::uint32_t id) {
+    for (int c = 0; c < 3; ++c)
+      if (corner_id(facets[f], c) == id) return 3 * f + static_cast<std::size_t>(c);
+    return 3 * f;  // not reached: an edge's endpoints are corners of its facets
+  };
+  for (const auto& [edge, users] : edges)
+    for (std::uint32_t end : {edge.front(), edge.back()})
+      for (std::size_t u : users)
+        parent[root(corner_of(u, end))] = root(corner_of(users.front(), end));
+  std::unordered_map<std::uint32_t, std::size_t> fan;
+  for (std::size_t f = 0; f < facets.size(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t node = 3 * f + static_cast<std::size_t>(c);
+      const auto [it, fresh] = fan.emplace(corner_id(facets[f], c), root(node));
+      if (fresh || root(it->second) == root(node)) continue;
+      const int n = facets[f].degree;
+      const auto net = element_facet(mesh.exact(facets[f].element), facets[f].facet);
+      const RawPoint& p = net[c == 0   ? simplex2_index(n, 0, 0)
+                              : c == 1 ? simplex2_index(n, n, 0)
+                                       : simplex2_index(n, 0, n)];
+      out.closed = false;
+      out.problem = "the boundary is pinched at the vertex (" + std::to_string(p[0].get_d()) +
+                    ", " + std::to_string(p[1].get_d()) + ", " + std::to_string(p[2].get_d()) +
+                    "): two fans of boundary facets meet only there";
+      return;
+    }
+}
+
+// Flat facets: the filter calls most curved facets curved; the exact test decides the rest.
+bool all_flat(std::vector<Facet>& facets, const MeshView& mesh, unsigned threads) {
+  std::vector<std::size_t> unknown;
+  for (std::size_t i = 0; i < facets.size(); ++i) {
+    if (facets[i].bounded && flat_by_filter(*facets[i].bounded, facets[i].degree) == false)
+      return false;
+    unknown.push_back(i);
+  }
+  make_exact(mesh, facets, unknown, threads);
+  for (std::size_t i : unknown)
+    if (!is_flat(*facets[i].exact)) return false;
+  return true;
+}
+
+// Each component's volume sign: the filter first, the exact sum only where it cannot tell.
+void component_volumes(const MeshView& mesh, std::vector<Facet>& facets,
+                       const std::map<std::size_t, std::vector<std::size_t>>& members,
+                       unsigned threads, BoundaryCheck& out) {
+  for (const auto& [component, list] : members) {
+    // A facet outside the filter's range contributes its exact term, rounded once.
+    std::vector<std::size_t> unfiltered;
+    for (std::size_t i : list)
+      if (!facets[i].bounded) unfiltered.push_back(i);
+    make_exact(mesh, facets, unfiltered, threads);
+    std::optional<BoundedDouble> filtered = BoundedDouble(0);
+    for (std::size_t i : list) {
+      const auto term =
+          facets[i].bounded
+              ? std::optional(facet_volume_bounded(*facets[i].bounded, facets[i].degree))
+              : bounded_input(facet_volume_term(*facets[i].exact));
+      if (!term) {
+        filtered.reset();
+        break;
+      }
+      *filtered += BoundedDouble(outward_sign(facets[i].facet)) * *term;
+    }
+    int sign = filtered ? filtered->sign_if_certain().value_or(0) : 0;
+    double approx = filtered ? filtered->value : 0;
+    if (sign == 0) {
+      make_exact(mesh, facets, list, threads);
+      mpq_class exact = 0;
+      for (std::size_t i : list)
+        exact += outward_sign(facets[i].facet) * facet_volume_term(*facets[i].exact);
+      sign = sgn(exact);
+      approx = exact.get_d();
+    }
+    out.component_volumes.push_back(approx);
+    out.component_signs.push_back(sign);
+  }
+}
+
+DoubleBox box_of(const Facet& f) {
+  if (f.bounded) {
+    const auto b = enclosing_box(*f.bounded);
+    return DoubleBox{b[0], b[1]};
+  }
+  Box exact{f.exact->net[0], f.exact->net[0]};
+  for (const RawPoint& p : f.exact->net)
+    for (std::size_t c = 0; c < 3; ++c) {
+      exact.lo[c] = std::min(exact.lo[c], p[c]);
+      exact.hi[c] = std::max(exact.hi[c], p[c]);
+    }
+  return enclosing(exact);
+}
+
+// Embedding of every pair whose boxes meet: the filter on the whole facets, the exact
+// subdivision (check_facet_pair) for the pairs it cannot decide.
+void check_pairs(const MeshView& mesh, std::vector<Facet>& facets, unsigned threads,
+                 BoundaryCheck& out) {
+  std::vector<std::size_t> no_filter;
+  for (std::size_t i = 0; i < facets.size(); ++i)
+    if (!facets[i].bounded) no_filter.push_back(i);
+  make_exact(mesh, facets, no_filter, threads);
+  std::vector<DoubleBox> boxes;
+  for (const Facet& f : facets) boxes.push_back(box_of(f));
+  const auto pairs = AabbTree(std::move(boxes)).meeting_pairs();
+  out.pairs_tested = pairs.size();
+  const auto by_filter = parallel_map<char>(pairs.size(), threads, {}, [&](std::size_t i) -> char {
+    const Facet& a = facets[pairs[i].first];
+    const Facet& b = facets[pairs[i].second];
+    return a.bounded && b.bounded && a.degree == b.degree &&
+           separate_by_filter(*a.bounded, *b.bounded, a.degree, contact_of(a, b));
+  });
+  std::vector<std::pair<std::size_t, std::size_t>> rest;
+  std::vector<std::size_t> need;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (by_filter[i]) continue;
+    rest.push_back(pairs[i]);
+    need.push_back(pairs[i].first);
+    need.push_back(pairs[i].second);
+  }
+  out.pairs_by_filter = pairs.size() - rest.size();
+  make_exact(mesh, facets, need, threads);
+  const auto verdicts =
+      parallel_map<EmbeddingVerdict>(rest.size(), threads, {}, [&](std::size_t i) {
+        return check_facet_pair(*facets[rest[i].first].exact, *facets[rest[i].second].exact)
+            .verdict;
+      });
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    if (verdicts[i] == EmbeddingVerdict::Crossing) out.crossing.push_back(rest[i]);
+    if (verdicts[i] == EmbeddingVerdict::Undecided) out.undecided.push_back(rest[i]);
+  }
+}
+
+}  // namespace
+
+BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFacet>& boundary,
+                             unsigned threads) {
+  BoundaryCheck out;
+  std::vector<Facet> facets(boundary.size());
+  std::map<Ids, std::vector<std::size_t>> edges;  // closed: sides as canonical id sequences
+  for (std::size_t i = 0; i < boundary.size(); ++i) {
+    Facet& f = facets[i];
+    f.element = boundary[i].element_index;
+    f.facet = boundary[i].facet;
+    f.degree = mesh.degree(f.element);
+    facet_ids(mesh, f.element, f.facet, f.ids);
+    for (int side = 0; side < 3; ++side) edges[side_ids(f, side)].push_back(i);
+  }
+  out.closed = !boundary.empty();
+  std::vector<std::size_t> parent(facets.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  const auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const auto& [edge, users] : edges) {
+    if (users.size() != 2 && out.closed) {
+      out.closed = false;
+      out.problem =
+          "a boundary edge is used by " + std::to_string(users.size()) + " boundary facets";
+    }
+    for (std::size_t u : users) parent[root(u)] = root(users.front());
+  }
+  for (std::size_t i = 0; i < parent.size(); ++i) out.components += root(i) == i ? 1 : 0;
+  if (out.closed) check_vertex_fans(mesh, facets, edges, out);
+  // The control points in bounded doubles, each facet's element converted once per facet.
+  const auto bounded = parallel_map<std::optional<std::vector<BoundedPoint>>>(
+      facets.size(), threads, {}, [&](std::size_t i) -> std::optional<std::vector<BoundedPoint>> {
+        const Facet& f = facets[i];
+        const auto all = mesh.bounded(f.element);
+        if (!all) return std::nullopt;
+        std::vector<BoundedPoint> net(simplex2_count(f.degree));
+        for (int b = 0; b <= f.degree; ++b)
+          for (int a = 0; a + b <= f.degree; ++a)
+            net[simplex2_index(f.degree, a, b)] = (*all)[facet_point(f.degree, f.facet, a, b)];
+        return net;
+      });
+  for (std::size_t i = 0; i < facets.size(); ++i) facets[i].bounded = bounded[i];
+  out.planar = !facets.empty() && all_flat(facets, mesh, threads);
+  if (!out.closed) {
+    out.exact_facets = static_cast<std::size_t>(std::count_if(
+        facets.begin(), facets.end(), [](const Facet& f) { return f.exact.has_value(); }));
+    return out;  // neither the embedding nor the volumes mean anything then
+  }
+  std::map<std::size_t, std::vector<std::size_t>> members;  // facets by component root
+  for (std::size_t i = 0; i < facets.size(); ++i) members[root(i)].push_back(i);
+  component_volumes(mesh, facets, members, threads, out);
+  check_pairs(mesh, facets, threads, out);
+  out.exact_facets = static_cast<std::size_t>(std::count_if(
+      facets.begin(), facets.end(), [](const Facet& f) { return f.exact.has_value(); }));
+  out.checked = out.crossing.size() + out.undecided.size() == 0 || !out.crossing.empty();
+  out.embedded = out.crossing.empty() && out.undecided.empty();
+  if (!out.crossing.empty())
+    out.problem = "two boundary facets intersect outside their common corners";
+  else if (!out.undecided.empty())
+    out.problem = std::to_string(out.undecided.size()) + " pairs of boundary facets undecided";
+  return out;
+}
+
+}  // namespace bzg::certify

@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "certify/checks/mesh_view.h"
+
+#include <functional>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "certify/bernstein/simplex.h"
+
+namespace bzg::certify {
+
+namespace {
+
+using Key = std::array<double, 3>;
+
+struct KeyHash {
+  std::size_t operator()(const Key& k) const {
+    std::size_t h = 0;
+    for (double x : k) h = h * 1000003u ^ std::hash<double>{}(x);
+    return h;
+  }
+};
+
+// -0.0 and 0.0 are the same rational: one key.
+Key key_of(double x, double y, double z) {
+  return {x + 0.0, y + 0.0, z + 0.0};
+}
+
+}  // namespace
+
+std::unique_ptr<LagrangeToBernstein> lagrange_conversion(const MshElementType& t) {
+  if (t.order > kMaxCertifyDegree)
+    throw std::invalid_argument("Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
+                                ") has order " + std::to_string(t.order) +
+                                "; the certifier supports up to " +
+                                std::to_string(kMaxCertifyDegree));
+  if (static_cast<std::size_t>(t.num_nodes) != simplex3_count(t.order))
+    throw std::invalid_argument(
+        "Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
+        ") is an incomplete (serendipity) tetrahedron; only complete Lagrange "
+        "tetrahedra are supported");
+  try {
+    return std::make_unique<LagrangeToBernstein>(t.order, t.local_coords);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
+                                "): " + e.what());
+  }
+}
+
+NetsView::NetsView(const std::vector<ElementNet>& nets, const std::vector<std::size_t>& tags,
+                   const std::vector<bool>& pairwise)
+    : nets_(nets), tags_(tags), pairwise_(pairwise) {
+  // Equal rationals have equal doubles: bucket by the doubles, compare exactly in a bucket.
+  std::unordered_map<Key, std::vector<std::uint32_t>, KeyHash> buckets;
+  std::vector<const RawPoint*> representative;
+  for (const ElementNet& e : nets) {
+    offsets_.push_back(ids_.size());
+    for (const RawPoint& p : e.points) {
+      auto& bucket = buckets[key_of(p[0].get_d(), p[1].get_d(), p[2].get_d())];
+      std::uint32_t id = static_cast<std::uint32_t>(representative.size());
+      for (std::uint32_t candidate : bucket)
+        if (*representative[candidate] == p) id = candidate;
+      if (id == representative.size()) {
+        bucket.push_back(id);
+        representative.push_back(&p);
+      }
+      ids_.push_back(id);
+    }
+  }
+}
+
+std::optional<std::vector<BoundedPoint>> NetsView::bounded(std::size_t e) const {
+  std::vector<BoundedPoint> out;
+  out.reserve(nets_[e].points.size());
+  for (const RawPoint& p : nets_[e].points) {
+    BoundedPoint q;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto x = bounded_input(p[k]);
+      if (!x) return std::nullopt;
+      q[k] = *x;
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
+MshView::MshView(const MshFile& mesh) : mesh_(mesh) {
+  // Node coordinates are exact doubles: equal doubles, equal points.
+  std::unordered_map<Key, std::uint32_t, KeyHash> canonical;
+  std::vector<std::uint32_t> node_id(mesh.coordinates.size());
+  for (std::size_t i = 0; i < mesh.coordinates.size(); ++i) {
+    const auto& c = mesh.coordinates[i];
+    node_id[i] =
+        canonical.emplace(key_of(c[0], c[1], c[2]), static_cast<std::uint32_t>(canonical.size()))
+            .first->second;
+  }
+  for (std::size_t b = 0; b < mesh.tetrahedra.size(); ++b) {
+    const MshTetrahedra& block = mesh.tetrahedra[b];
+    conversions_.push_back(lagrange_conversion(block.type));
+    const LagrangeToBernstein& conversion = *conversions_.back();
+    const int n = conversion.order();
+    const std::size_t count = conversion.num_nodes();
+    for (std::size_t e = 0; e < block.tags.size(); ++e) {
+      elements_.push_back(Element{b, e});
+      offsets_.push_back(ids_.size());
+      ids_.resize(ids_.size() + count);
+      for (std::size_t k = 0; k < count; ++k)
+        ids_[offsets_.back() + simplex3_index(n, conversion.lattice(k))] =
+            node_id[block.nodes[e * count + k]];
+    }
+  }
+  straight_.resize(elements_.size());
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    bool by_filter = false;
+    straight_[e] = straight(e, by_filter);
+    straight_by_filter_ += by_filter ? 1 : 0;
+  }
+}
+
+int MshView::degree(std::size_t e) const {
+  return conversions_[elements_[e].block]->order();
+}
+
+std::size_t MshView::tag(std::size_t e) const {
+  return mesh_.tetrahedra[elements_[e].block].tags[elements_[e].index];
+}
+
+const std::size_t* MshView::nodes(std::size_t e) const {
+  const MshTetrahedra& block = mesh_.tetrahedra[elements_[e].block];
+  return &block.nodes[elements_[e].index * static_cast<std::size_t>(block.type.num_nodes)];
+}
+
+ElementNet MshView::exact(std::size_t e) const {
+  const LagrangeToBernstein& conversion = *conversions_[elements_[e].block];
+  const std::size_t* ids = nodes(e);
+  std::vector<RawPoint> points;
+  points.reserve(conversion.num_nodes());
+  for (std::size_t k = 0; k < conversion.num_nodes(); ++k) points.push_back(mesh_.points[ids[k]]);
+  return conversion.convert(points);
+}
+
+std::optional<std::vector<BoundedPoint>> MshView::bounded(std::size_t e) const {
+  const LagrangeToBernstein& conversion = *conversions_[elements_[e].block];
+  const std::size_t* ids = nodes(e);
+  const auto coords = conversion.convert_bounded(
+      [&](std::size_t k) -> const std::array<double, 3>& { return mesh_.coordinates[ids[k]]; });
+  if (!coords) return std::nullopt;
+  std::vector<BoundedPoint> out((*coords)[0].size());
+  for (std::size_t r = 0; r < out.size(); ++r)
+    for (std::size_t d = 0; d < 3; ++d) out[r][d] = (*coords)[d][r];
+  return out;
+}
+
+// Node k at lattice a (storage convention: a[3] = n - a[0] - a[1] - a[2] weighs p_000) is at
+// the affine lattice point iff n X_k = a3 c0 + a0 c1 + a1 c2 + a2 c3 for the corners c0 = p_000,
+// c1 = p_n00, c2 = p_0n0, c3 = p_00n. The element is straight iff that holds for every node: then
+// the Lagrange interpolant is the affine map (both interpolate the same values), whose control
+// points are the affine lattice (is_straight in overlaps.h).
+bool MshView::straight(std::size_t e, bool& by_filter) const {
+  const LagrangeToBernstein& conversion = *conversions_[elements_[e].block];
+  const int n = conversion.order();
+  const std::size_t* ids = nodes(e);
+  std::array<std::size_t, 4> corner{};
+  for (std::size_t k = 0; k < conversion.num_nodes(); ++k) {
+    const Index4& a = conversion.lattice(k);
+    for (std::size_t c = 0; c < 4; ++c)
+      if (a[(c + 3) % 4] == n) corner[c] = ids[k];
+  }
+  const auto weights = [&](std::size_t k) {
+    const Index4& a = conversion.lattice(k);
+    return std::array<long, 4>{a[3], a[0], a[1], a[2]};
+  };
+  for (std::size_t k = 0; k < conversion.num_nodes(); ++k) {
+    const auto w = weights(k);
+    for (std::size_t d = 0; d < 3; ++d) {
+      const double x = mesh_.coordinates[ids[k]][d];
+      if (!in_filter_range(x)) continue;
+      BoundedDouble r = BoundedDouble(static_cast<long>(n)) * BoundedDouble::exact(x);
+      bool in_range = true;
+      for (std::size_t c = 0; c < 4; ++c) {
+        const double y = mesh_.coordinates[corner[c]][d];
+        in_range = in_range && in_filter_range(y);
+        r -= BoundedDouble(w[c]) * BoundedDouble::exact(y);
+      }
+      if (in_range && r.sign_if_certain()) {
+        by_filter = true;
+        return false;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < conversion.num_nodes(); ++k) {
+    const auto w = weights(k);
+    for (std::size_t d = 0; d < 3; ++d) {
+      mpq_class r = n * mesh_.points[ids[k]][d];
+      for (std::size_t c = 0; c < 4; ++c) r -= w[c] * mesh_.points[corner[c]][d];
+      if (sgn(r) != 0) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace bzg::certify

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The floating-point filters in front of the exact mesh checks (issue 14, speed): the
+// enclosure of a bounded double contains the exact value; the embedding filter
+// (embedding_filter.h) proves pairs the exact test also proves, cannot decide what lies below
+// its error bound (the exact test then does), and never calls a crossing pair separate; the
+// flatness filter only ever says "curved" for curved nets.
+#include <doctest/doctest.h>
+#include <rapidcheck.h>
+
+#include <cmath>
+#include <map>
+
+#include "certify/bernstein/simplex.h"
+#include "certify/checks/boundary_embedding.h"
+#include "certify/checks/embedding_filter.h"
+#include "generators/certify_generators.h"
+
+using namespace bzg::certify;
+using bzg::RawPoint;
+using gen::rational;
+
+namespace {
+
+std::vector<BoundedPoint> bounded(const TrianglePatch& t) {
+  std::vector<BoundedPoint> out;
+  for (const RawPoint& p : t.net) {
+    BoundedPoint q;
+    for (std::size_t k = 0; k < 3; ++k) q[k] = *bounded_input(p[k]);
+    out.push_back(q);
+  }
+  return out;
+}
+
+// A double m 2^e with a random 20-bit mantissa, e in [-30, 30], random sign (exact in mpq).
+rc::Gen<double> scaled_double() {
+  return rc::gen::exec([] {
+    const double m = *rc::gen::inRange(1, 1 << 20);
+    const int e = *rc::gen::inRange(-30, 31);
+    return (*rc::gen::arbitrary<bool>() ? 1 : -1) * std::ldexp(m, e - 20);
+  });
+}
+
+// The flat triangle (0,0,z) (1,0,z) (0,1,z) shifted by (dx, dy), as a net of degree n.
+TrianglePatch flat_at(int n, double z, double dx) {
+  TrianglePatch t{n, {}};
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i + j <= n; ++i)
+      t.net.push_back(RawPoint{mpq_class(dx) + rational(i, n), rational(j, n), mpq_class(z)});
+  return t;
+}
+
+// A curved graph z = sum c_ij B_ij over the triangle with the given xy corners.
+TrianglePatch graph(int n, const std::array<std::array<mpq_class, 2>, 3>& c,
+                    const std::function<mpq_class(int, int)>& z) {
+  TrianglePatch t{n, {}};
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i + j <= n; ++i) {
+      RawPoint p;
+      for (std::size_t k = 0; k < 2; ++k) p[k] = ((n - i - j) * c[0][k] + i * c[1][k] + j * c[2][k]) / n;
+      p[2] = z(i, j);
+      t.net.push_back(p);
+    }
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("bounded doubles: the enclosure contains the exact sum of products; claimed signs are right") {
+  std::map<std::string, int> branch;
+  CHECK(rc::check("lo <= sum a_i b_i <= hi, exactly, with cancellation", [&] {
+    const int terms = *rc::gen::inRange(1, 12);
+    BoundedDouble s(0);
+    mpq_class exact = 0;
+    for (int t = 0; t < terms; ++t) {
+      const double a = *scaled_double(), b = *scaled_double();
+      s.add_product(BoundedDouble::exact(a), BoundedDouble::exact(b));
+      exact += mpq_class(a) * mpq_class(b);
+      if (*rc::gen::inRange(0, 3) == 0) {  // a near-cancelling term: -a (b + one ulp)
+        const double b2 = std::nextafter(b, INFINITY);
+        s.add_product(BoundedDouble::exact(-a), BoundedDouble::exact(b2));
+        exact -= mpq_class(a) * mpq_class(b2);
+      }
+    }
+    const auto e = s.enclosure();
+    RC_ASSERT(mpq_class(e[0]) <= exact);
+    RC_ASSERT(exact <= mpq_class(e[1]));
+    const auto sign = s.sign_if_certain();
+    if (sign) RC_ASSERT(*sign == sgn(exact));
+    ++branch[sign ? "sign certain" : "sign left to the exact path"];
+  }));
+  for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
+}
+
+TEST_CASE("embedding filter: decides separate curved facets, as the exact test does") {
+  // Two curved graphs over triangles sharing the edge (0,0)-(1,0), one above and one below it.
+  const auto za = [](int i, int j) { return rational(i * j + 1, 8); };
+  const auto zb = [](int i, int j) { return j == 0 ? rational(1, 8) : rational(-i - j, 8); };
+  const TrianglePatch a = graph(2, {{{0, 0}, {1, 0}, {rational(1, 2), 1}}}, za);
+  const TrianglePatch b = graph(2, {{{0, 0}, {1, 0}, {rational(1, 2), -1}}}, zb);
+  REQUIRE(facet_contact(a, b).edge.has_value());
+  CHECK(separate_by_filter(bounded(a), bounded(b), 2, facet_contact(a, b)));
+  CHECK(check_facet_pair(a, b).verdict == EmbeddingVerdict::Separate);
+  // Far apart: no contact, a separating plane.
+  const TrianglePatch far = flat_at(2, 5, 0);
+  CHECK(facet_contact(a, far).vertices.empty());
+  CHECK(separate_by_filter(bounded(a), bounded(far), 2, facet_contact(a, far)));
+  CHECK(flat_by_filter(bounded(a), 2) == std::optional<bool>(false));
+  CHECK(!is_flat(a));
+}
+
+TEST_CASE("embedding filter: a one-ulp gap is below its bound; the exact test decides") {
+  const double z = 1, above = std::nextafter(1.0, 2.0);
+  const TrianglePatch low = flat_at(1, z, 0), high = flat_at(1, above, 0.25);
+  CHECK(facet_contact(low, high).vertices.empty());
+  CHECK_FALSE(separate_by_filter(bounded(low), bounded(high), 1, facet_contact(low, high)));
+  CHECK(check_facet_pair(low, high).verdict == EmbeddingVerdict::Separate);
+  // The same at degree 3 (curved code path of the exact check, flat nets).
+  const TrianglePatch low3 = flat_at(3, z, 0), high3 = flat_at(3, above, 0.25);
+  CHECK_FALSE(separate_by_filter(bounded(low3), bounded(high3), 3, facet_contact(low3, high3)));
+  CHECK(check_facet_pair(low3, high3).verdict == EmbeddingVerdict::Separate);
+  // Flat nets: the flatness filter cannot call them flat, the exact test does.
+  CHECK_FALSE(flat_by_filter(bounded(low3), 3).has_value());
+  CHECK(is_flat(low3));
+}
+
+TEST_CASE("embedding filter against the exact test on random pairs") {
+  std::map<std::string, int> branch;
+  CHECK(rc::check("filter Separate => exact Separate; crossing pairs never filtered", [&] {
+    const int n = *rc::gen::inRange(1, 5);
+    const int kind = *rc::gen::inRange(0, 4);  // 0 edge, 1 corner, 2 apart, 3 crossing
+    const auto random_z = [&](int range, int den) {
+      std::map<std::pair<int, int>, mpq_class> z;
+      for (int j = 0; j <= n; ++j)
+        for (int i = 0; i + j <= n; ++i) z[{i, j}] = rational(*rc::gen::inRange(-range, range + 1), den);
+      return z;
+    };
+    auto z1 = random_z(4, 8), z2 = random_z(4, 8);
+    const mpq_class ax = rational(*rc::gen::inRange(-4, 9), 4), ay = rational(*rc::gen::inRange(1, 9), 4);
+    const mpq_class bx = rational(*rc::gen::inRange(-4, 9), 4), by = -rational(*rc::gen::inRange(1, 9), 4);
+    std::array<std::array<mpq_class, 2>, 3> t1{{{0, 0}, {1, 0}, {ax, ay}}};
+    std::array<std::array<mpq_class, 2>, 3> t2{{{0, 0}, {1, 0}, {bx, by}}};
+    if (kind == 0)
+      for (int i = 0; i <= n; ++i) z2[{i, 0}] = z1[{i, 0}];
+    if (kind == 1) {
+      t2 = {{{0, 0}, {-1, 0}, {-ax, -ay}}};
+      z2[{0, 0}] = z1[{0, 0}];
+    }
+    if (kind == 2) t2 = {{{3, 3}, {4, 3}, {3, 4}}};
+    if (kind == 3) {  // b's corners below and above a, inside a's footprint (no shared corner)
+      t1 = {{{-2, -2}, {3, -2}, {-2, 3}}};
+      z1 = random_z(1, 8);
+      t2 = {{{0, 0}, {rational(1, 2), 0}, {0, rational(1, 2)}}};
+      z2 = random_z(1, 8);
+      z2[{0, 0}] = 1;
+      z2[{n, 0}] = -1;
+    }
+    const TrianglePatch a = graph(n, t1, [&](int i, int j) { return z1[{i, j}]; });
+    const TrianglePatch b = graph(n, t2, [&](int i, int j) { return z2[{i, j}]; });
+    const bool filtered = separate_by_filter(bounded(a), bounded(b), n, facet_contact(a, b));
+    const EmbeddingVerdict exact = check_facet_pair(a, b).verdict;
+    static const char* const kinds[] = {"edge", "corner", "apart", "crossing"};
+    ++branch[std::string(kinds[kind]) + (filtered ? ": filter proved it" : ": left to the exact test")];
+    if (filtered) RC_ASSERT(exact == EmbeddingVerdict::Separate);
+    if (kind == 3) RC_ASSERT(!filtered);
+    if (kind == 3) RC_ASSERT(exact != EmbeddingVerdict::Separate);
+  }));
+  for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
+}
