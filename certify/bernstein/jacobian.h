@@ -16,6 +16,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
@@ -41,6 +42,7 @@ namespace detail {
 template <class Num>
 std::vector<Vec<Num>> scaled_derivative(const Coords<Num>& p, int n, int axis) {
   std::vector<Vec<Num>> out;
+  out.reserve(simplex3_count(n - 1));
   for_each_index4(n - 1, [&](const Index4& a) {
     Index4 next = a;
     next[static_cast<std::size_t>(axis)] += 1;
@@ -55,6 +57,40 @@ std::vector<Vec<Num>> scaled_derivative(const Coords<Num>& p, int n, int axis) {
     out.push_back(std::move(d));
   });
   return out;
+}
+
+// The convolution pattern of two polynomials of degrees p and q: for every pair (alpha, beta)
+// in storage order (alpha outer), their storage indices and that of alpha + beta in degree
+// p + q. Computed once per (p, q) (thread-safe static initialization), so the hot loops of
+// jacobian_scaled index tables instead of recomputing simplex3_index; the order of the terms,
+// and so every rounding of the filter, is the same as the nested loops'.
+using ProductTable = std::vector<std::array<std::uint32_t, 3>>;
+
+inline ProductTable make_product_table(int p, int q) {
+  ProductTable t;
+  std::uint32_t a = 0;
+  for_each_index4(p, [&](const Index4& alpha) {
+    std::uint32_t b = 0;
+    for_each_index4(q, [&](const Index4& beta) {
+      t.push_back({a, b, static_cast<std::uint32_t>(simplex3_index(p + q, add(alpha, beta)))});
+      ++b;
+    });
+    ++a;
+  });
+  return t;
+}
+
+// Tables for (m, m) and (m, 2m), m = n - 1 < kMaxCertifyDegree.
+inline const ProductTable& product_table(int m, bool twice) {
+  static const auto tables = [] {
+    std::array<std::array<ProductTable, 2>, kMaxCertifyDegree> t;
+    for (int k = 0; k < kMaxCertifyDegree; ++k) {
+      t[static_cast<std::size_t>(k)][0] = make_product_table(k, k);
+      t[static_cast<std::size_t>(k)][1] = make_product_table(k, 2 * k);
+    }
+    return t;
+  }();
+  return tables[static_cast<std::size_t>(m)][twice ? 1 : 0];
 }
 
 template <class Num>
@@ -81,26 +117,11 @@ TetPoly<Num> jacobian_scaled(const Coords<Num>& p, int n) {
   const auto dv = detail::scaled_derivative(p, n, 1);
   const auto dw = detail::scaled_derivative(p, n, 2);
   std::vector<Vec<Num>> cross(simplex3_count(2 * m), Vec<Num>{Num(0), Num(0), Num(0)});
-  std::size_t b = 0;
-  for_each_index4(m, [&](const Index4& beta) {
-    std::size_t d = 0;
-    for_each_index4(m, [&](const Index4& delta) {
-      detail::add_cross(cross[simplex3_index(2 * m, add(beta, delta))], dv[b], dw[d]);
-      ++d;
-    });
-    ++b;
-  });
+  for (const auto& [b, d, out] : detail::product_table(m, false))
+    detail::add_cross(cross[out], dv[b], dw[d]);
   TetPoly<Num> s = TetPoly<Num>::zeros(3 * m);
-  std::size_t a = 0;
-  for_each_index4(m, [&](const Index4& alpha) {
-    std::size_t e = 0;
-    for_each_index4(2 * m, [&](const Index4& eta) {
-      Num& out = s.at(add(alpha, eta));
-      for (std::size_t c = 0; c < 3; ++c) out.add_product(du[a][c], cross[e][c]);
-      ++e;
-    });
-    ++a;
-  });
+  for (const auto& [a, e, out] : detail::product_table(m, true))
+    for (std::size_t c = 0; c < 3; ++c) s.coeffs[out].add_product(du[a][c], cross[e][c]);
   return s;
 }
 

@@ -85,9 +85,13 @@ LagrangeToBernstein::LagrangeToBernstein(int order, const std::vector<double>& l
   fmpz_init(inverse_denominator_);
   if (invertible) {
     fmpq_mat_get_fmpz_mat_matwise(inverse_numerators_, inverse_denominator_, inv);
+    nonzero_rows_.resize(count);
     for (slong r = 0; r < rows; ++r)
-      for (slong c = 0; c < rows; ++c)
+      for (slong c = 0; c < rows; ++c) {
         inverse_approx_.push_back(BoundedDouble::rounded(fmpq_get_d(fmpq_mat_entry(inv, r, c))));
+        if (!fmpq_is_zero(fmpq_mat_entry(inv, r, c)))
+          nonzero_rows_[static_cast<std::size_t>(c)].push_back(static_cast<std::size_t>(r));
+      }
   }
   fmpq_mat_clear(m);
   fmpq_mat_clear(inv);

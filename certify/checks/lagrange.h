@@ -48,7 +48,7 @@ class LagrangeToBernstein {
       for (std::size_t d = 0; d < 3; ++d) {
         if (!in_filter_range(x[d])) return std::nullopt;
         const BoundedDouble xd = BoundedDouble::exact(x[d]);
-        for (std::size_t r = 0; r < n; ++r) out[d][r].add_product(inverse_approx_[r * n + k], xd);
+        for (std::size_t r : nonzero_rows_[k]) out[d][r].add_product(inverse_approx_[r * n + k], xd);
       }
     }
     return out;
@@ -62,6 +62,10 @@ class LagrangeToBernstein {
   fmpz_mat_t inverse_numerators_;  // M^-1 = inverse_numerators_ / inverse_denominator_
   fmpz_t inverse_denominator_;
   std::vector<BoundedDouble> inverse_approx_;  // rows by cols, each entry rounded once
+  // Per node (column), the rows whose exact entry is nonzero: a zero term changes neither the
+  // value nor the magnitude, so skipping it keeps the bound (and M^-1 is sparse: a control
+  // point on an edge or a facet depends only on the nodes there).
+  std::vector<std::vector<std::size_t>> nonzero_rows_;
 };
 
 }  // namespace bzg::certify

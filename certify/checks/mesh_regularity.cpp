@@ -40,7 +40,7 @@ RegularityResult certify_job(const MshFile& mesh, const Job& job,
   }
   std::vector<RawPoint> nodes;
   nodes.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) nodes.push_back(mesh.points[ids[k]]);
+  for (std::size_t k = 0; k < n; ++k) nodes.push_back(mesh.point(ids[k]));
   RegularityOptions exact = options;
   exact.use_filter = false;
   return certify_regularity(job.conversion->convert(nodes), exact);
@@ -76,7 +76,7 @@ std::vector<ElementNet> exact_nets(const MshFile& mesh, std::vector<std::size_t>
     const auto n = static_cast<std::size_t>(block.type.num_nodes);
     for (std::size_t e = 0; e < block.tags.size(); ++e) {
       std::vector<RawPoint> nodes;
-      for (std::size_t k = 0; k < n; ++k) nodes.push_back(mesh.points[block.nodes[e * n + k]]);
+      for (std::size_t k = 0; k < n; ++k) nodes.push_back(mesh.point(block.nodes[e * n + k]));
       out.push_back(conversion->convert(nodes));
       tags.push_back(block.tags[e]);
     }

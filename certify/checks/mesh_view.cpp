@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "certify/checks/mesh_view.h"
 
+#include <flint/fmpz.h>
+
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <stdexcept>
 #include <unordered_map>
@@ -24,6 +28,41 @@ struct KeyHash {
 // -0.0 and 0.0 are the same rational: one key.
 Key key_of(double x, double y, double z) {
   return {x + 0.0, y + 0.0, z + 0.0};
+}
+
+// sum factor_i v_i == 0 exactly, for doubles v_i and small integers factor_i: each nonzero
+// v_i is M_i 2^E_i with an integer |M_i| < 2^53 (frexp, then 53 bits up); with E the least
+// exponent, sum factor_i M_i 2^(E_i - E) is an integer (FLINT fmpz: no allocation while it is
+// small, exact however large it gets) that is zero iff the sum is.
+bool is_zero_combination(const std::array<double, 5>& v, const std::array<long, 5>& factor) {
+  std::array<long, 5> mantissa{};
+  std::array<int, 5> exponent{};
+  int least = 0;
+  bool any = false;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (v[i] == 0 || factor[i] == 0) continue;
+    int e = 0;
+    const double f = std::frexp(v[i], &e);
+    mantissa[i] = static_cast<long>(std::ldexp(f, 53));
+    exponent[i] = e - 53;
+    least = any ? std::min(least, exponent[i]) : exponent[i];
+    any = true;
+  }
+  if (!any) return true;
+  fmpz_t sum, term;
+  fmpz_init(sum);
+  fmpz_init(term);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (mantissa[i] == 0) continue;
+    fmpz_set_si(term, mantissa[i]);
+    fmpz_mul_2exp(term, term, static_cast<ulong>(exponent[i] - least));
+    fmpz_mul_si(term, term, factor[i]);
+    fmpz_add(sum, sum, term);
+  }
+  const bool zero = fmpz_is_zero(sum) != 0;
+  fmpz_clear(sum);
+  fmpz_clear(term);
+  return zero;
 }
 
 }  // namespace
@@ -87,6 +126,7 @@ std::optional<std::vector<BoundedPoint>> NetsView::bounded(std::size_t e) const 
 MshView::MshView(const MshFile& mesh) : mesh_(mesh) {
   // Node coordinates are exact doubles: equal doubles, equal points.
   std::unordered_map<Key, std::uint32_t, KeyHash> canonical;
+  canonical.reserve(mesh.coordinates.size());
   std::vector<std::uint32_t> node_id(mesh.coordinates.size());
   for (std::size_t i = 0; i < mesh.coordinates.size(); ++i) {
     const auto& c = mesh.coordinates[i];
@@ -135,7 +175,7 @@ ElementNet MshView::exact(std::size_t e) const {
   const std::size_t* ids = nodes(e);
   std::vector<RawPoint> points;
   points.reserve(conversion.num_nodes());
-  for (std::size_t k = 0; k < conversion.num_nodes(); ++k) points.push_back(mesh_.points[ids[k]]);
+  for (std::size_t k = 0; k < conversion.num_nodes(); ++k) points.push_back(mesh_.point(ids[k]));
   return conversion.convert(points);
 }
 
@@ -188,12 +228,20 @@ bool MshView::straight(std::size_t e, bool& by_filter) const {
       }
     }
   }
+  // Exactly: the corners hold trivially; the first non-corner coordinate off the lattice
+  // ends it (for Gmsh's interior elements, whose nodes are the lattice points rounded, usually
+  // the first one).
   for (std::size_t k = 0; k < conversion.num_nodes(); ++k) {
     const auto w = weights(k);
+    if (std::count(w.begin(), w.end(), 0L) == 3) continue;
     for (std::size_t d = 0; d < 3; ++d) {
-      mpq_class r = n * mesh_.points[ids[k]][d];
-      for (std::size_t c = 0; c < 4; ++c) r -= w[c] * mesh_.points[corner[c]][d];
-      if (sgn(r) != 0) return false;
+      std::array<double, 5> v{mesh_.coordinates[ids[k]][d]};
+      std::array<long, 5> factor{n};
+      for (std::size_t c = 0; c < 4; ++c) {
+        v[c + 1] = mesh_.coordinates[corner[c]][d];
+        factor[c + 1] = -w[c];
+      }
+      if (!is_zero_combination(v, factor)) return false;
     }
   }
   return true;

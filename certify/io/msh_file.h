@@ -33,9 +33,13 @@ struct MshTetrahedra {
 
 struct MshFile {
   std::string path;
-  std::vector<RawPoint> points;                    // every node, exactly
-  std::vector<std::array<double, 3>> coordinates;  // the same nodes as Gmsh's doubles
+  // Every node as Gmsh's doubles, which are its exact coordinates (a double is a rational).
+  std::vector<std::array<double, 3>> coordinates;
   std::vector<MshTetrahedra> tetrahedra;           // one block per tetrahedron type present
+  // Node i exactly, made when asked (most nodes never need a rational: the filters decide).
+  RawPoint point(std::size_t i) const {
+    return {mpq_class(coordinates[i][0]), mpq_class(coordinates[i][1]), mpq_class(coordinates[i][2])};
+  }
   std::size_t surface_triangles = 0;               // 2D triangle elements of any order
   // 3-D elements that are not tetrahedra (hexahedra, prisms, pyramids): Gmsh's type name
   // and how many. The certifier refuses them unless asked to check the tetrahedra only.

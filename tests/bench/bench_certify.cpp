@@ -8,8 +8,8 @@
 // thread and all threads. JSON out (--out), the ratios against issue 14's targets on stderr.
 // Timings, never assertions: nothing here fails on a slow machine.
 #include <gmsh.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -39,6 +39,7 @@ constexpr double kPeerSphereOrder3 = 20375 / 0.103;
 
 struct Settings {
   int repeat = 3;
+  bool quick = false;  // --quick 1: the order-3 sphere only
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   std::string dir;
 };
@@ -76,8 +77,8 @@ nlohmann::ordered_json ratio(double value, double target) {
 
 nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, double size) {
   bzg::test::make_mesh(bzg::test::MeshSpec{shape, order, false, size, false});
-  const std::string name = std::string(shape == Shape::Sphere ? "sphere" : "shell") + "_order" +
-                           std::to_string(order);
+  const std::string name =
+      std::string(shape == Shape::Sphere ? "sphere" : "shell") + "_order" + std::to_string(order);
   const std::string path = s.dir + "/certify_" + name + ".msh";
   bzg::test::write_msh(path, 4.1, false);
 
@@ -87,7 +88,8 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
   const auto regularity_on = [&](unsigned threads) {
     bzg::certify::MeshRegularityOptions options;
     options.threads = threads;
-    return best_of(s.repeat, [&] { regularity = bzg::certify::certify_mesh_regularity(mesh, options); });
+    return best_of(s.repeat,
+                   [&] { regularity = bzg::certify::certify_mesh_regularity(mesh, options); });
   };
   const double regularity_1 = regularity_on(1), regularity_all = regularity_on(s.threads);
   std::string injectivity;
@@ -106,17 +108,22 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
   bzg::bench::GmshCoreResult gmsh;
   const double gmsh_core = best_of(s.repeat, [&] { gmsh = bzg::bench::gmsh_core_check(tags); });
 
+  // The three processes interleaved, so that each sees the same load; best of each.
   int bzg_exit = 0, gmsh_exit = 0;
-  const auto bzg_process = [&](unsigned threads) {
-    return best_of(s.repeat, [&] {
-      bzg_exit = run_command(std::string(BZG_CERTIFY_EXE) + " --quiet --threads " +
-                             std::to_string(threads) + " '" + path + "' > /dev/null");
-    });
+  double process_1 = INFINITY, process_all = INFINITY, gmsh_process = INFINITY;
+  const auto bzg_command = [&](unsigned threads) {
+    return std::string(BZG_CERTIFY_EXE) + " --quiet --threads " + std::to_string(threads) + " '" +
+           path + "' > /dev/null";
   };
-  const double process_1 = bzg_process(1), process_all = bzg_process(s.threads);
-  const double gmsh_process = best_of(s.repeat, [&] {
-    gmsh_exit = run_command(std::string(BZG_GMSH_CHECK_EXE) + " '" + path + "' > /dev/null");
-  });
+  for (int r = 0; r < s.repeat; ++r) {
+    process_1 = std::min(process_1, best_of(1, [&] { bzg_exit = run_command(bzg_command(1)); }));
+    gmsh_process = std::min(
+        gmsh_process, best_of(1, [&] {
+          gmsh_exit = run_command(std::string(BZG_GMSH_CHECK_EXE) + " '" + path + "' > /dev/null");
+        }));
+    process_all =
+        std::min(process_all, best_of(1, [&] { bzg_exit = run_command(bzg_command(s.threads)); }));
+  }
 
   const double n = static_cast<double>(regularity.elements);
   nlohmann::ordered_json ratios = {
@@ -126,7 +133,8 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
       {"full_certificate_speedup_all_threads", ratio(full_1 / full_all, 1.7)},
       {"process_speedup_all_threads", ratio(process_1 / process_all, 1.7)}};
   if (shape == Shape::Sphere && order == 3)
-    ratios["regularity_1_thread_vs_interval_peer"] = ratio((n / regularity_1) / kPeerSphereOrder3, 1);
+    ratios["regularity_1_thread_vs_interval_peer"] =
+        ratio((n / regularity_1) / kPeerSphereOrder3, 1);
   return {{"mesh", name},
           {"file", path},
           {"elements", regularity.elements},
@@ -168,6 +176,7 @@ int main(int argc, char** argv) {
     const std::string flag = argv[i];
     if (flag == "--out") out_path = argv[i + 1];
     if (flag == "--repeat") s.repeat = std::max(1, std::atoi(argv[i + 1]));
+    if (flag == "--quick") s.quick = std::atoi(argv[i + 1]) != 0;
   }
   s.dir = out_path.empty() ? std::filesystem::temp_directory_path().string()
                            : std::filesystem::path(out_path).parent_path().string();
@@ -177,7 +186,9 @@ int main(int argc, char** argv) {
   const std::string load_before = load_average();
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
   for (Shape shape : {Shape::Sphere, Shape::SphericalShell})
-    for (int order : {2, 3, 4}) results.push_back(run_case(s, shape, order, 0.1));
+    for (int order : {2, 3, 4})
+      if (!s.quick || (shape == Shape::Sphere && order == 3))
+        results.push_back(run_case(s, shape, order, 0.1));
   const nlohmann::ordered_json report = {
       {"suite", "certify"},
       {"targets",

@@ -4,7 +4,8 @@
 // bounds of det J in doubles). libgmsh 4.8 exports it but gmsh.h does not declare it, so it is
 // declared here from Gmsh's qualityMeasuresJacobian.h (4.8), together with the two GModel
 // members that give an element by tag; check the symbols with
-//   nm -DC /usr/lib/x86_64-linux-gnu/libgmsh.so.4.8 | grep -e minMaxJacobianDeterminant -e 'GModel::current' -e getMeshElementByTag
+//   nm -DC /usr/lib/x86_64-linux-gnu/libgmsh.so.4.8 | grep -e minMaxJacobianDeterminant -e
+//   'GModel::current' -e getMeshElementByTag
 // Only pointers to these classes are used, never their layout.
 #pragma once
 

@@ -11,8 +11,11 @@
 #include <map>
 
 #include "certify/bernstein/simplex.h"
+#include "certify/checks/aabb_tree.h"
 #include "certify/checks/boundary_embedding.h"
 #include "certify/checks/embedding_filter.h"
+#include "certify/checks/mesh_view.h"
+#include "certify/checks/overlaps.h"
 #include "generators/certify_generators.h"
 
 using namespace bzg::certify;
@@ -56,7 +59,8 @@ TrianglePatch graph(int n, const std::array<std::array<mpq_class, 2>, 3>& c,
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i + j <= n; ++i) {
       RawPoint p;
-      for (std::size_t k = 0; k < 2; ++k) p[k] = ((n - i - j) * c[0][k] + i * c[1][k] + j * c[2][k]) / n;
+      for (std::size_t k = 0; k < 2; ++k)
+        p[k] = ((n - i - j) * c[0][k] + i * c[1][k] + j * c[2][k]) / n;
       p[2] = z(i, j);
       t.net.push_back(p);
     }
@@ -65,7 +69,8 @@ TrianglePatch graph(int n, const std::array<std::array<mpq_class, 2>, 3>& c,
 
 }  // namespace
 
-TEST_CASE("bounded doubles: the enclosure contains the exact sum of products; claimed signs are right") {
+TEST_CASE(
+    "bounded doubles: the enclosure contains the exact sum of products; claimed signs are right") {
   std::map<std::string, int> branch;
   CHECK(rc::check("lo <= sum a_i b_i <= hi, exactly, with cancellation", [&] {
     const int terms = *rc::gen::inRange(1, 12);
@@ -131,12 +136,15 @@ TEST_CASE("embedding filter against the exact test on random pairs") {
     const auto random_z = [&](int range, int den) {
       std::map<std::pair<int, int>, mpq_class> z;
       for (int j = 0; j <= n; ++j)
-        for (int i = 0; i + j <= n; ++i) z[{i, j}] = rational(*rc::gen::inRange(-range, range + 1), den);
+        for (int i = 0; i + j <= n; ++i)
+          z[{i, j}] = rational(*rc::gen::inRange(-range, range + 1), den);
       return z;
     };
     auto z1 = random_z(4, 8), z2 = random_z(4, 8);
-    const mpq_class ax = rational(*rc::gen::inRange(-4, 9), 4), ay = rational(*rc::gen::inRange(1, 9), 4);
-    const mpq_class bx = rational(*rc::gen::inRange(-4, 9), 4), by = -rational(*rc::gen::inRange(1, 9), 4);
+    const mpq_class ax = rational(*rc::gen::inRange(-4, 9), 4),
+                    ay = rational(*rc::gen::inRange(1, 9), 4);
+    const mpq_class bx = rational(*rc::gen::inRange(-4, 9), 4),
+                    by = -rational(*rc::gen::inRange(1, 9), 4);
     std::array<std::array<mpq_class, 2>, 3> t1{{{0, 0}, {1, 0}, {ax, ay}}};
     std::array<std::array<mpq_class, 2>, 3> t2{{{0, 0}, {1, 0}, {bx, by}}};
     if (kind == 0)
@@ -159,10 +167,85 @@ TEST_CASE("embedding filter against the exact test on random pairs") {
     const bool filtered = separate_by_filter(bounded(a), bounded(b), n, facet_contact(a, b));
     const EmbeddingVerdict exact = check_facet_pair(a, b).verdict;
     static const char* const kinds[] = {"edge", "corner", "apart", "crossing"};
-    ++branch[std::string(kinds[kind]) + (filtered ? ": filter proved it" : ": left to the exact test")];
+    ++branch[std::string(kinds[kind]) +
+             (filtered ? ": filter proved it" : ": left to the exact test")];
     if (filtered) RC_ASSERT(exact == EmbeddingVerdict::Separate);
     if (kind == 3) RC_ASSERT(!filtered);
     if (kind == 3) RC_ASSERT(exact != EmbeddingVerdict::Separate);
   }));
   for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
+}
+
+TEST_CASE("filter inputs: an underflowing rational is refused, exact boxes are rounded outward") {
+  mpq_class tiny(1);
+  tiny /= mpq_class(mpz_class(1) << 1100);  // 2^-1100: its double is 0
+  CHECK(tiny.get_d() == 0);
+  CHECK_FALSE(bounded_input(tiny).has_value());
+  CHECK(bounded_input(mpq_class(0)).has_value());
+  CHECK_FALSE(bounded_input(mpq_class(mpq_class(1, 3) * tiny)).has_value());
+  const auto third = bounded_input(mpq_class(1, 3));
+  REQUIRE(third.has_value());
+  const auto e = third->enclosure();
+  CHECK(mpq_class(e[0]) < mpq_class(1, 3));
+  CHECK(mpq_class(1, 3) < mpq_class(e[1]));
+  const Box exact{RawPoint{mpq_class(1, 3), mpq_class(-2, 7), 0},
+                  RawPoint{mpq_class(2, 3), 5, mpq_class(1, 10)}};
+  const DoubleBox d = enclosing(exact);
+  for (std::size_t c = 0; c < 3; ++c) {
+    CHECK(mpq_class(d.lo[c]) <= exact.lo[c]);
+    CHECK(exact.hi[c] <= mpq_class(d.hi[c]));
+  }
+}
+
+namespace {
+
+// One order-2 tetrahedron whose nodes are the affine images of the reference lattice, each
+// rounded to a double: x = c0 + u (c1 - c0) + v (c2 - c0) + w (c3 - c0).
+bzg::MshFile affine_order2(const std::array<std::array<double, 3>, 4>& c) {
+  const std::vector<std::array<double, 3>> reference{
+      {0, 0, 0},  {1, 0, 0},  {0, 1, 0},   {0, 0, 1},   {.5, 0, 0},
+      {0, .5, 0}, {0, 0, .5}, {.5, .5, 0}, {0, .5, .5}, {.5, 0, .5}};
+  bzg::MshFile m;
+  bzg::MshTetrahedra block;
+  block.type = bzg::MshElementType{11, "Tetrahedron 10", 2, 10, {}};
+  for (std::size_t k = 0; k < reference.size(); ++k) {
+    const auto& r = reference[k];
+    block.type.local_coords.insert(block.type.local_coords.end(), r.begin(), r.end());
+    std::array<double, 3> x{};
+    for (std::size_t d = 0; d < 3; ++d)
+      x[d] = c[0][d] + r[0] * (c[1][d] - c[0][d]) + r[1] * (c[2][d] - c[0][d]) +
+             r[2] * (c[3][d] - c[0][d]);
+    m.coordinates.push_back(x);
+    block.nodes.push_back(k);
+  }
+  block.tags = {1};
+  m.tetrahedra.push_back(block);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("straightness on the nodes: exact where the filter cannot tell, as on the exact net") {
+  // Dyadic corners: every node is exactly its lattice point, the filter cannot call it curved
+  // and the exact test on the nodes finds it straight.
+  const bzg::MshFile dyadic = affine_order2({{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.25, 0.5, 1}}});
+  const MshView a(dyadic);
+  CHECK(a.pairwise(0));
+  CHECK(is_straight(a.exact(0)));
+  CHECK(a.straight_by_filter() == 0);
+  // Corners 0.1, 0.7, ...: the midpoints are rounded (off the lattice by less than an ulp),
+  // below the filter's bound, so the exact test decides: not straight, as on the exact net.
+  const bzg::MshFile rounded =
+      affine_order2({{{0.1, 0.2, 0.3}, {0.7, 0.2, 0.3}, {0.1, 0.9, 0.3}, {0.1, 0.2, 1.3}}});
+  const MshView b(rounded);
+  CHECK_FALSE(b.pairwise(0));
+  CHECK_FALSE(is_straight(b.exact(0)));
+  CHECK(b.straight_by_filter() == 0);
+  // A node moved by a visible amount: the filter decides alone.
+  bzg::MshFile moved = dyadic;
+  moved.coordinates[4][2] += 0.125;
+  const MshView c(moved);
+  CHECK_FALSE(c.pairwise(0));
+  CHECK_FALSE(is_straight(c.exact(0)));
+  CHECK(c.straight_by_filter() == 1);
 }

@@ -61,7 +61,7 @@ TEST_CASE("Gmsh tetrahedra of orders 1-6 convert exactly to Bezier nets") {
     const auto n = static_cast<std::size_t>(block.type.num_nodes);
     for (std::size_t e = 0; e < std::min<std::size_t>(block.tags.size(), 8); ++e) {
       std::vector<RawPoint> nodes;
-      for (std::size_t k = 0; k < n; ++k) nodes.push_back(mesh.points[block.nodes[e * n + k]]);
+      for (std::size_t k = 0; k < n; ++k) nodes.push_back(mesh.point(block.nodes[e * n + k]));
       const ElementNet net = conversion.convert(nodes);
       for (std::size_t k = 0; k < n; ++k) {
         const Index4& a = conversion.lattice(k);
@@ -90,7 +90,7 @@ TEST_CASE("the four .msh variants read the same mesh") {
     std::filesystem::remove(path);
     REQUIRE(read.tetrahedra.size() == 1);
     CHECK(read.tetrahedra.front().tags == memory.tetrahedra.front().tags);
-    CHECK(read.points.size() == memory.points.size());
+    CHECK(read.coordinates.size() == memory.coordinates.size());
     CHECK(read.surface_triangles > 0);
     CHECK(verdicts(read) == expected);
   }
