@@ -22,8 +22,7 @@ using Clock = std::chrono::steady_clock;
 bzg::BezierTriangle sample_triangle(int n) {
   auto p = bzg::BezierTriangle::filled(n, bzg::Vec3{});
   bzg::for_each_triangle_index(n, [&](int i, int j) {
-    p.at(i, j) =
-        bzg::Vec3(bzg::rational(i, n), bzg::rational(j, n), bzg::rational(i * j + 1, n + 3));
+    p.at(i, j) = bzg::Vec3(bzg::rational(i, n), bzg::rational(j, n), bzg::rational(i * j + 1, n + 3));
   });
   return p;
 }
@@ -38,11 +37,8 @@ nlohmann::ordered_json measure(const std::string& name, const std::string& unit,
     ++iterations;
     seconds = std::chrono::duration<double>(Clock::now() - start).count();
   } while (seconds < 0.5);
-  return {{"name", name},
-          {"iterations", iterations},
-          {"seconds", seconds},
-          {"per_second", iterations / seconds},
-          {"unit", unit}};
+  return {{"name", name}, {"iterations", iterations}, {"seconds", seconds},
+          {"per_second", iterations / seconds}, {"unit", unit}};
 }
 
 }  // namespace

@@ -27,11 +27,9 @@ nlohmann::ordered_json run(const std::string& name, const std::string& path, uns
   const bzg::Validation v =
       bzg::validate_patches(nets, bzg::build_patch_mesh(nets, bzg::LensPolicy::AllowLenses),
                             bzg::ValidationOptions{6, threads, nullptr});
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::size_t invalid = 0, inconclusive = 0;
-  for (const bzg::InputProblem& p : v.problems)
-    (p.verdict == bzg::Validity::Invalid ? invalid : inconclusive)++;
+  for (const bzg::InputProblem& p : v.problems) (p.verdict == bzg::Validity::Invalid ? invalid : inconclusive)++;
   return {{"name", name},
           {"patches", nets.size()},
           {"threads", threads},
@@ -60,9 +58,7 @@ int main(int argc, char** argv) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const nlohmann::ordered_json report = {
-      {"suite", "validate"},
-      {"benchmarks", results},
-      {"peak_rss_mb", static_cast<double>(usage.ru_maxrss) / 1024}};
+      {"suite", "validate"}, {"benchmarks", results}, {"peak_rss_mb", static_cast<double>(usage.ru_maxrss) / 1024}};
   if (out_path.empty())
     std::cout << report.dump(2) << '\n';
   else
