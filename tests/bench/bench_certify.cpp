@@ -5,10 +5,13 @@
 // file is read), Gmsh's core routine jacobianBasedQuality::minMaxJacobianDeterminant
 // (gmsh_core.h, after the file is read), and whole processes: `bzg-certify --quiet FILE`
 // against bzg_gmsh_check (read with the Gmsh SDK, Gmsh's core check on every element). One
-// thread and all threads. JSON out (--out), the ratios against issue 14's targets on stderr.
+// thread and all threads; wall and CPU time (the steadier one on a shared machine). JSON out
+// (--out), the ratios against issue 14's targets on stderr.
 // Timings, never assertions: nothing here fails on a slow machine.
 #include <gmsh.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -44,13 +47,32 @@ struct Settings {
   std::string dir;
 };
 
-// The best (smallest) wall time of `repeat` runs of f.
-double best_of(int repeat, const std::function<void()>& f) {
-  double best = INFINITY;
+// Wall and CPU seconds (this process's threads plus waited-for children: on a shared,
+// loaded machine the CPU time is the steadier measure of the work done).
+struct Timing {
+  double wall = INFINITY, cpu = INFINITY;
+};
+
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  rusage children{};
+  getrusage(RUSAGE_CHILDREN, &children);
+  const auto tv = [](const timeval& v) {
+    return static_cast<double>(v.tv_sec) + 1e-6 * static_cast<double>(v.tv_usec);
+  };
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec) +
+         tv(children.ru_utime) + tv(children.ru_stime);
+}
+
+// The best (smallest) wall and CPU times of `repeat` runs of f, each minimized on its own.
+Timing best_of(int repeat, const std::function<void()>& f, Timing best = {}) {
   for (int r = 0; r < repeat; ++r) {
     const auto start = Clock::now();
+    const double cpu = cpu_seconds();
     f();
-    best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count());
+    best.cpu = std::min(best.cpu, cpu_seconds() - cpu);
+    best.wall = std::min(best.wall, std::chrono::duration<double>(Clock::now() - start).count());
   }
   return best;
 }
@@ -67,12 +89,24 @@ std::string load_average() {
   return one + " " + five + " " + fifteen;
 }
 
-nlohmann::ordered_json rate(double elements, double seconds) {
-  return {{"seconds", seconds}, {"elements_per_second", elements / seconds}};
+nlohmann::ordered_json rate(double elements, const Timing& t) {
+  return {{"seconds", t.wall}, {"elements_per_second", elements / t.wall}, {"cpu_seconds", t.cpu}};
 }
 
-nlohmann::ordered_json ratio(double value, double target) {
-  return {{"ratio", value}, {"target", target}, {"met", value >= target}};
+// ours and theirs: seconds for the same work; the ratio theirs / ours, by wall and CPU time.
+nlohmann::ordered_json ratio(const Timing& theirs, const Timing& ours, double target) {
+  const double wall = theirs.wall / ours.wall, cpu = theirs.cpu / ours.cpu;
+  return {{"ratio", wall},
+          {"ratio_cpu", cpu},
+          {"target", target},
+          {"met", wall >= target},
+          {"met_cpu", cpu >= target}};
+}
+
+// A speedup (wall time only: CPU time does not shrink with threads).
+nlohmann::ordered_json speedup(const Timing& one, const Timing& all, double target) {
+  const double wall = one.wall / all.wall;
+  return {{"ratio", wall}, {"target", target}, {"met", wall >= target}};
 }
 
 nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, double size) {
@@ -83,7 +117,7 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
   bzg::test::write_msh(path, 4.1, false);
 
   bzg::MshFile mesh;
-  const double read = best_of(s.repeat, [&] { mesh = bzg::read_msh(path); });
+  const Timing read = best_of(s.repeat, [&] { mesh = bzg::read_msh(path); });
   bzg::certify::MeshRegularity regularity;
   const auto regularity_on = [&](unsigned threads) {
     bzg::certify::MeshRegularityOptions options;
@@ -91,7 +125,7 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
     return best_of(s.repeat,
                    [&] { regularity = bzg::certify::certify_mesh_regularity(mesh, options); });
   };
-  const double regularity_1 = regularity_on(1), regularity_all = regularity_on(s.threads);
+  const Timing regularity_1 = regularity_on(1), regularity_all = regularity_on(s.threads);
   std::string injectivity;
   const auto full_on = [&](unsigned threads) {
     bzg::certify::MeshRegularityOptions options;
@@ -102,39 +136,39 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
       injectivity = bzg::certify::check_mesh(view, r.regular == r.elements, threads).injectivity;
     });
   };
-  const double full_1 = full_on(1), full_all = full_on(s.threads);
+  const Timing full_1 = full_on(1), full_all = full_on(s.threads);
 
   const auto tags = bzg::bench::volume_element_tags();  // the file is Gmsh's current model
   bzg::bench::GmshCoreResult gmsh;
-  const double gmsh_core = best_of(s.repeat, [&] { gmsh = bzg::bench::gmsh_core_check(tags); });
+  const Timing gmsh_core = best_of(s.repeat, [&] { gmsh = bzg::bench::gmsh_core_check(tags); });
 
   // The three processes interleaved, so that each sees the same load; best of each.
   int bzg_exit = 0, gmsh_exit = 0;
-  double process_1 = INFINITY, process_all = INFINITY, gmsh_process = INFINITY;
+  Timing process_1, process_all, gmsh_process;
   const auto bzg_command = [&](unsigned threads) {
     return std::string(BZG_CERTIFY_EXE) + " --quiet --threads " + std::to_string(threads) + " '" +
            path + "' > /dev/null";
   };
+  const std::string gmsh_command = std::string(BZG_GMSH_CHECK_EXE) + " '" + path + "' > /dev/null";
   for (int r = 0; r < s.repeat; ++r) {
-    process_1 = std::min(process_1, best_of(1, [&] { bzg_exit = run_command(bzg_command(1)); }));
-    gmsh_process = std::min(
-        gmsh_process, best_of(1, [&] {
-          gmsh_exit = run_command(std::string(BZG_GMSH_CHECK_EXE) + " '" + path + "' > /dev/null");
-        }));
-    process_all =
-        std::min(process_all, best_of(1, [&] { bzg_exit = run_command(bzg_command(s.threads)); }));
+    process_1 = best_of(
+        1, [&] { bzg_exit = run_command(bzg_command(1)); }, process_1);
+    gmsh_process = best_of(
+        1, [&] { gmsh_exit = run_command(gmsh_command); }, gmsh_process);
+    process_all = best_of(
+        1, [&] { bzg_exit = run_command(bzg_command(s.threads)); }, process_all);
   }
 
   const double n = static_cast<double>(regularity.elements);
   nlohmann::ordered_json ratios = {
-      {"full_process_1_thread_vs_gmsh_process", ratio(gmsh_process / process_1, 1)},
-      {"regularity_1_thread_vs_gmsh_core", ratio(gmsh_core / regularity_1, 2)},
-      {"regularity_speedup_all_threads", ratio(regularity_1 / regularity_all, 1.7)},
-      {"full_certificate_speedup_all_threads", ratio(full_1 / full_all, 1.7)},
-      {"process_speedup_all_threads", ratio(process_1 / process_all, 1.7)}};
+      {"full_process_1_thread_vs_gmsh_process", ratio(gmsh_process, process_1, 1)},
+      {"regularity_1_thread_vs_gmsh_core", ratio(gmsh_core, regularity_1, 2)},
+      {"regularity_speedup_all_threads", speedup(regularity_1, regularity_all, 1.7)},
+      {"full_certificate_speedup_all_threads", speedup(full_1, full_all, 1.7)},
+      {"process_speedup_all_threads", speedup(process_1, process_all, 1.7)}};
   if (shape == Shape::Sphere && order == 3)
     ratios["regularity_1_thread_vs_interval_peer"] =
-        ratio((n / regularity_1) / kPeerSphereOrder3, 1);
+        ratio(Timing{n / kPeerSphereOrder3, n / kPeerSphereOrder3}, regularity_1, 1);
   return {{"mesh", name},
           {"file", path},
           {"elements", regularity.elements},
@@ -160,10 +194,16 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
 void print_ratios(const nlohmann::ordered_json& results) {
   for (const auto& r : results) {
     std::cerr << r["mesh"].get<std::string>() << " (" << r["elements"] << " elements)\n";
-    for (const auto& [what, v] : r["ratios"].items())
-      std::cerr << "  " << what << ": " << v["ratio"].get<double>() << " (target "
-                << v["target"].get<double>() << ", " << (v["met"].get<bool>() ? "met" : "NOT met")
-                << ")\n";
+    for (const auto& [what, v] : r["ratios"].items()) {
+      std::cerr << "  " << what << ": " << v["ratio"].get<double>();
+      if (v.contains("ratio_cpu"))
+        std::cerr << " (CPU time " << v["ratio_cpu"].get<double>() << ")";
+      std::cerr << ", target " << v["target"].get<double>() << ": "
+                << (v["met"].get<bool>() ? "met" : "NOT met");
+      if (v.contains("met_cpu"))
+        std::cerr << " (CPU time: " << (v["met_cpu"].get<bool>() ? "met" : "NOT met") << ")";
+      std::cerr << "\n";
+    }
   }
 }
 
