@@ -42,8 +42,10 @@ bzg_render_test(kinds_filter ${check} "13 left out by --kinds" ${dir}/kinds_edge
   --order inner-edge,boundary-edge --lacks face+ --lacks face- --
   ${bzg} render ${dir}/render_kinds.msh -o ${dir}/kinds_edges.png --view 0,90 --size 320x240
   --kinds inner-edge,boundary-edge,other)
-# The curved layer of bzg curved-layer: both sides of every patch, blue and green.
-add_test(NAME render:layer_write COMMAND ${bzg} curved-layer ${fx}/octahedron_quadratic.bv -o ${dir}/layer)
+# The octahedron's layer as it stands (--no-subdivision, exit 1: no edge is coverable yet):
+# both sides of each of the 8 patches, blue and green, and no edge elements.
+add_test(NAME render:layer_write COMMAND sh -c "\"$0\" curved-layer --quiet --no-subdivision \"$1\" -o \"$2\"; test $? -eq 1"
+                                         ${bzg} ${fx}/octahedron_quadratic.bv ${dir}/layer)
 set_tests_properties(render:layer_write PROPERTIES FIXTURES_SETUP render_layer)
 add_test(NAME render:layer COMMAND ${check} "8 face +n, 8 face -n" ${dir}/layer.png 800 600 64
   --has face+ --has face- --lacks inner-edge --lacks failure --
