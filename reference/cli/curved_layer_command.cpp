@@ -126,6 +126,7 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
   ProgressCallback progress;
   if (!options.quiet) progress = [&err](const LoopProgress& p) { print_progress(p, err); };
   const LayerResult r = curved_layer_loop(nets, FaceElementOptions{mu.value, input_length_unit(nets)}, limits, progress);
+  if (progress) progress(r.last);  // the last line, also for a loop shorter than a second
   if (r.outcome == LoopOutcome::TriangleLimit || r.outcome == LoopOutcome::TimeLimit)
     return limit_reached(r, options, err);
   const bool empty = r.layer.face_elements.empty() && r.layer.edge_elements.empty();

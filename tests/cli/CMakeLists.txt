@@ -64,6 +64,9 @@ bzg_cli_test(layer_time_limit 3 "--time-limit" curved-layer --quiet --skip-valid
 # Progress goes to stderr unless --quiet.
 add_test(NAME cli:layer_progress
          COMMAND sh -c "$<TARGET_FILE:bzg> curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_progress 2>&1 >/dev/null | grep -q 'bzg curved-layer: validating 8 patches'")
+# The loop's own progress (at least its last line): round, triangles, queue, elements.
+add_test(NAME cli:layer_loop_progress
+         COMMAND sh -c "$<TARGET_FILE:bzg> curved-layer ${fx}/octahedron_quadratic.bv -o ${out_prefix}_loop_progress 2>&1 >/dev/null | grep -Eq 'bzg curved-layer: round [0-9]+, [0-9]+ triangles, queue 0, [0-9]+ elements, 0 overlapping pairs'")
 
 # validate: the input conditions of Sec. 3.2.
 bzg_cli_test(validate_octahedron 0 "octahedron_quadratic.bv: valid: 8 patches, 0 problems" validate --quiet ${fx}/octahedron_quadratic.bv)
