@@ -93,6 +93,7 @@ add_library(bzg_reference STATIC
   reference/guard/half_space.cpp
   reference/guard/guardability.cpp
   reference/guard/guard_region.cpp
+  reference/guard/primitive_direction.cpp
   reference/elements/element_kind.cpp
   reference/elements/face_element.cpp
   reference/elements/edge_sectors.cpp

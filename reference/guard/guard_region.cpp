@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/guard/guard_region.h"
 
+#include <algorithm>
+
 #include "reference/guard/guardability.h"
+#include "reference/guard/primitive_direction.h"
 
 namespace bzg {
 
@@ -22,9 +25,24 @@ Sides sides(const std::vector<Vec3>& vs, const Vec3& m) {
   return s;
 }
 
+// The first vector of each ray among vs, zero vectors dropped, in index order: appended to
+// `vectors` and (as primitive integer directions) to `dirs`.
+void add_rays(const std::vector<Vec3>& vs, std::vector<Vec3>& vectors,
+              std::vector<PrimitiveDirection>& dirs) {
+  const std::size_t first = dirs.size();
+  for (const Vec3& v : vs) {
+    PrimitiveDirection d = primitive_direction(v);
+    if (d == PrimitiveDirection{}) continue;
+    if (std::find(dirs.begin() + static_cast<std::ptrdiff_t>(first), dirs.end(), d) != dirs.end())
+      continue;
+    vectors.push_back(v);
+    dirs.push_back(std::move(d));
+  }
+}
+
 }  // namespace
 
-std::optional<TangentPlanes> tangent_planes(const BezierTriangle& p) {
+std::optional<TangentPlanes> tangent_planes_all_pairs(const BezierTriangle& p) {
   const std::vector<Vec3> blue = blue_vectors(p).points();
   const std::vector<Vec3> red = red_vectors(p).points();
   std::optional<Vec3> pp, mm, mp, pm;
@@ -37,6 +55,37 @@ std::optional<TangentPlanes> tangent_planes(const BezierTriangle& p) {
       if (!mm && sb.negative && sr.negative) mm = m;
       if (!mp && sb.negative && sr.positive) mp = m;
       if (!pm && sb.positive && sr.negative) pm = m;
+    }
+  }
+  if (!pp || !mm || !mp || !pm) return std::nullopt;
+  return TangentPlanes{*pp, *mm, *mp, *pm};
+}
+
+std::optional<TangentPlanes> tangent_planes(const BezierTriangle& p) {
+  // Same search as tangent_planes_all_pairs, with the same first pair per kind: a vector on
+  // the ray of an earlier one (or zero) spans only planes already tried with the same
+  // oriented normal up to a positive factor, and the side tests use primitive integer
+  // directions (positive multiples, the same signs). Blue rays are [0, nb), red [nb, end).
+  std::vector<Vec3> vectors;
+  std::vector<PrimitiveDirection> dirs;
+  add_rays(blue_vectors(p).points(), vectors, dirs);
+  const std::size_t nb = dirs.size();
+  add_rays(red_vectors(p).points(), vectors, dirs);
+  const std::size_t end = dirs.size();
+  const DirectionSet set(std::move(dirs));
+  std::optional<Vec3> pp, mm, mp, pm;
+  for (std::size_t b = 0; b < nb; ++b) {
+    for (std::size_t r = nb; r < end; ++r) {
+      if (pp && mm && mp && pm) return TangentPlanes{*pp, *mm, *mp, *pm};
+      if (set.parallel(b, r)) continue;
+      const DirectionSides sb = set.sides(b, r, 0, nb);
+      if (!((sb.positive && (!pp || !pm)) || (sb.negative && (!mm || !mp)))) continue;
+      const DirectionSides sr = set.sides(b, r, nb, end);
+      const auto m = [&] { return cross(vectors[b], vectors[r]); };
+      if (!pp && sb.positive && sr.positive) pp = m();
+      if (!mm && sb.negative && sr.negative) mm = m();
+      if (!mp && sb.negative && sr.positive) mp = m();
+      if (!pm && sb.positive && sr.negative) pm = m();
     }
   }
   if (!pp || !mm || !mp || !pm) return std::nullopt;

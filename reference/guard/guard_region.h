@@ -32,6 +32,10 @@ struct TangentPlanes {
 // guard region. Nothing if some kind has no pair (then the triangle is not guardable).
 std::optional<TangentPlanes> tangent_planes(const BezierTriangle& p);
 
+// The same search literally over all pairs with rational side tests: the slow version,
+// kept for comparison tests (it must give the same normals, coordinate for coordinate).
+std::optional<TangentPlanes> tangent_planes_all_pairs(const BezierTriangle& p);
+
 // The extreme plane of the family with normal m: the translate through the control point
 // with the largest m . p_ij, so no control point lies on its positive side (Sec. 4.2.2).
 HalfSpace extreme_plane(const BezierTriangle& p, const Vec3& m);

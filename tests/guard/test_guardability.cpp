@@ -5,6 +5,7 @@
 #include "generators/guard_generators.h"
 #include "reference/guard/guard_region.h"
 #include "reference/guard/guardability.h"
+#include "reference/guard/primitive_direction.h"
 
 using namespace bzg;
 
@@ -80,5 +81,63 @@ TEST_CASE("guardability does not depend on the side: reversal keeps it") {
     RC_ASSERT(is_guardable(t) == is_guardable(reverse(t)));
     RC_ASSERT(is_orthogonally_guardable(t) == is_orthogonally_guardable(reverse(t)));
     RC_ASSERT(is_strongly_guardable(t) == is_strongly_guardable(reverse(t)));
+  }));
+}
+
+namespace {
+
+// The same triangle with every control point moved by k / (2^45 + 1), |k| <= 3: coordinates
+// whose primitive integer directions exceed 2^40, so tangent_planes takes its GMP path.
+BezierTriangle with_large_coordinates(const BezierTriangle& t) {
+  const mpz_class den = (mpz_class(1) << 45) + 1;
+  const auto tiny = [&] {
+    Scalar q(mpz_class(*rc::gen::inRange(-3, 4)), den);
+    q.canonicalize();
+    return q;
+  };
+  std::vector<Vec3> points;
+  for (const Vec3& p : t.points()) points.push_back(p + Vec3(tiny(), tiny(), tiny()));
+  return BezierTriangle(t.degree(), points);
+}
+
+bool same_planes(const std::optional<TangentPlanes>& a, const std::optional<TangentPlanes>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  return !a || a->normals() == b->normals();
+}
+
+}  // namespace
+
+TEST_CASE("primitive_direction: the primitive integer vector on the ray") {
+  // 9 (2/3, -4/9, 0) = (6, -4, 0), whose coordinates have gcd 2.
+  CHECK(primitive_direction(Vec3(rational(2, 3), rational(-4, 9), Scalar(0))) ==
+        PrimitiveDirection{3, -2, 0});
+  CHECK(primitive_direction(Vec3(Scalar(0), Scalar(0), rational(-5, 7))) ==
+        PrimitiveDirection{0, 0, -1});
+  CHECK(primitive_direction(Vec3{}) == PrimitiveDirection{});
+}
+
+TEST_CASE("tangent_planes finds the normals of the search over all pairs, exactly") {
+  // The hand-made nets above, among them cones that admit no tangent plane of some kind.
+  for (const auto& t : {quadratic({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 1), Vec3(0, 1, 0),
+                                   Vec3(2, 0, 0), Vec3(0, 2, 0)}),
+                        quadratic({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 1), Vec3(0, -1, -1),
+                                   Vec3(1, -1, 0), Vec3(1, -2, -1)}),
+                        quadratic({Vec3(0, 0, -2), Vec3(4, -1, 2), Vec3(4, 0, -1), Vec3(2, 2, 2),
+                                   Vec3(3, 1, -2), Vec3(0, 4, 1)})})
+    for (int r = 0; r < 3; ++r)
+      CHECK(same_planes(tangent_planes(rotated(t, r)), tangent_planes_all_pairs(rotated(t, r))));
+  CHECK(rc::check("the fast search (rays, integer signs) = tangent_planes_all_pairs", [] {
+    const int kind = *rc::gen::inRange(0, 3);
+    BezierTriangle t =
+        kind == 0 ? *gen::graph_triangle(1, 6, kBumps) : *gen::curved_triangle(1, 6, kBumps);
+    if (kind == 2) t = with_large_coordinates(t);
+    const auto fast = tangent_planes(t);
+    RC_TAG(kind == 0   ? "graph (repeated rays)"
+           : kind == 1 ? "curved"
+                       : "large coordinates (GMP path)",
+           fast ? "four planes" : "none");
+    RC_ASSERT(same_planes(fast, tangent_planes_all_pairs(t)));
+    const BezierTriangle r = rotated(t, 1);
+    RC_ASSERT(same_planes(tangent_planes(r), tangent_planes_all_pairs(r)));
   }));
 }
