@@ -94,6 +94,7 @@ add_library(bzg_reference STATIC
   reference/guard/guardability.cpp
   reference/guard/guard_region.cpp
   reference/guard/primitive_direction.cpp
+  reference/guard/support_witness.cpp
   reference/elements/element_kind.cpp
   reference/elements/face_element.cpp
   reference/elements/edge_sectors.cpp

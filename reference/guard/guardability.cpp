@@ -2,6 +2,7 @@
 #include "reference/guard/guardability.h"
 
 #include "reference/guard/half_space.h"
+#include "reference/guard/support_witness.h"
 
 namespace bzg {
 
@@ -47,7 +48,15 @@ std::optional<GuardPlanes> guard_planes(const BezierTriangle& p) {
   return GuardPlanes{*n1, *n2};
 }
 
-bool is_guardable(const BezierTriangle& p) { return guard_planes(p).has_value(); }
+bool is_guardable(const BezierTriangle& p) {
+  // The same predicate as guard_planes(p).has_value(): an exactly checked quick witness
+  // answers yes; otherwise the exact search decides.
+  for (int sign : {1, -1}) {
+    const std::vector<Vec3> vs = blue_and_red(p, sign);
+    if (!quick_support_witness(vs) && !open_half_space_normal(vs)) return false;
+  }
+  return true;
+}
 
 std::optional<GuardPlanes> orthogonal_guard_planes(const BezierTriangle& p) {
   if (base_normal(p) == Vec3{}) return std::nullopt;
@@ -62,7 +71,16 @@ std::optional<GuardPlanes> orthogonal_guard_planes(const BezierTriangle& p) {
 }
 
 bool is_orthogonally_guardable(const BezierTriangle& p) {
-  return orthogonal_guard_planes(p).has_value();
+  // The same predicate as orthogonal_guard_planes(p).has_value(): a quick witness orthogonal
+  // to the base normal (exactly checked) answers yes; otherwise the exact 2D test decides.
+  const Vec3 n = base_normal(p);
+  if (n == Vec3{}) return false;
+  const BasePlane plane(p);
+  for (int sign : {1, -1}) {
+    const std::vector<Vec3> vs = blue_and_red(p, sign);
+    if (!quick_support_witness(vs, n) && !orthogonal_normal(plane, vs)) return false;
+  }
+  return true;
 }
 
 BezierTriangle rotated(const BezierTriangle& p, int r) {

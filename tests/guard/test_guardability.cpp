@@ -6,6 +6,7 @@
 #include "reference/guard/guard_region.h"
 #include "reference/guard/guardability.h"
 #include "reference/guard/primitive_direction.h"
+#include "reference/guard/support_witness.h"
 
 using namespace bzg;
 
@@ -140,4 +141,27 @@ TEST_CASE("tangent_planes finds the normals of the search over all pairs, exactl
     const BezierTriangle r = rotated(t, 1);
     RC_ASSERT(same_planes(tangent_planes(r), tangent_planes_all_pairs(r)));
   }));
+}
+
+TEST_CASE("quick witnesses: is_guardable and is_orthogonally_guardable = the exact searches") {
+  CHECK(rc::check("float-proposed, exactly checked witnesses change no answer", [] {
+    const int kind = *rc::gen::inRange(0, 3);
+    BezierTriangle t = kind == 0 ? *gen::graph_triangle(1, 6, kBumps) : *gen::curved_triangle(1, 6, kBumps);
+    if (kind == 2) t = with_large_coordinates(t);
+    const bool guardable = guard_planes(t).has_value();
+    const bool orthogonal = orthogonal_guard_planes(t).has_value();
+    RC_TAG(kind == 0 ? "graph" : kind == 1 ? "curved" : "large coordinates", guardable ? "guardable" : "not",
+           orthogonal ? "orthogonally" : "not orthogonally");
+    RC_ASSERT(is_guardable(t) == guardable);
+    RC_ASSERT(is_orthogonally_guardable(t) == orthogonal);
+  }));
+  // (1, 0, 0), (0, 1, 0), (-1, -1, 0) sum to 0: no open half-space holds all three; any two
+  // of them with (0, 0, 1) are linearly independent, so some m is positive on all three.
+  CHECK_FALSE(quick_support_witness({Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(-1, -1, 0)}).has_value());
+  CHECK(quick_support_witness({Vec3(1, 0, 0), Vec3(-1, -1, 0), Vec3(0, 0, 1)}).has_value());
+  // Witnesses orthogonal to n = (0, 0, 1): m . (0, 0, 1) > 0 is impossible then.
+  CHECK_FALSE(quick_support_witness({Vec3(0, 0, 1)}, Vec3(0, 0, 1)).has_value());
+  const auto m = quick_support_witness({Vec3(1, 0, 5), Vec3(1, 1, -5)}, Vec3(0, 0, 1));
+  REQUIRE(m.has_value());
+  CHECK(m->z == 0);
 }
