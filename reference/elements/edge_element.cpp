@@ -113,10 +113,18 @@ SectorCover cover_sector(const SectorWall& first, const SectorWall& second, cons
   // Each construction is kept only if its elements are interior-disjoint from both walls and
   // from each other (Sec. 4.6 on linear versions): the single element K on T, for instance,
   // crosses H' when T's tip lies inside H', which "p_tip in G_T" does not exclude.
+  // The walls were just found disjoint, so only pairs with a new element are tested.
+  const StraightTet walls[2] = {linear_version(first.element->net), linear_version(second.element->net)};
   const auto disjoint = [&](const SectorCover& c) {
-    std::vector<const BezierTet*> nets{&first.element->net, &second.element->net};
-    for (const EdgeElement& e : c.elements) nets.push_back(&e.net);
-    return !first_overlap(nets);
+    std::vector<StraightTet> made;
+    for (const EdgeElement& e : c.elements) made.push_back(linear_version(e.net));
+    for (std::size_t i = 0; i < made.size(); ++i) {
+      for (const StraightTet& w : walls)
+        if (!interiors_disjoint(w, made[i])) return false;
+      for (std::size_t j = 0; j < i; ++j)
+        if (!interiors_disjoint(made[j], made[i])) return false;
+    }
+    return true;
   };
   if (auto k = single_edge_element(first, second)) {
     SectorCover c{{make(std::move(*k), EdgeElementRole::SingleOnFirst)}, ""};

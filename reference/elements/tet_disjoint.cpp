@@ -8,9 +8,17 @@ namespace bzg {
 namespace {
 
 constexpr std::array<std::array<int, 2>, 6> kEdges{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
-constexpr std::array<std::array<int, 3>, 4> kFacets{{{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
 
-Vec3 corner(const StraightTet& t, int i) { return t[static_cast<std::size_t>(i)]; }
+// Facet {f0, f1, f2} (f0 < f1 < f2) as the pair of kEdges indices of (f0, f1) and (f0, f2):
+// its normal (c[f1] - c[f0]) x (c[f2] - c[f0]).
+constexpr std::array<std::array<std::size_t, 2>, 4> kFacetEdges{{{3, 4}, {1, 2}, {0, 2}, {0, 1}}};
+
+std::array<Vec3, 6> edge_vectors(const StraightTet& t) {
+  std::array<Vec3, 6> out;
+  for (std::size_t k = 0; k < 6; ++k)
+    out[k] = t[static_cast<std::size_t>(kEdges[k][1])] - t[static_cast<std::size_t>(kEdges[k][0])];
+  return out;
+}
 
 // The projections of both onto m touch in at most one value.
 bool separates(const StraightTet& a, const StraightTet& b, const Vec3& m) {
@@ -33,15 +41,16 @@ StraightTet linear_version(const BezierTet& h) {
 }
 
 bool interiors_disjoint(const StraightTet& a, const StraightTet& b) {
-  std::vector<Vec3> axes;
-  for (const StraightTet* t : {&a, &b})
-    for (const auto& f : kFacets)
-      axes.push_back(cross(corner(*t, f[1]) - corner(*t, f[0]), corner(*t, f[2]) - corner(*t, f[0])));
-  for (const auto& ea : kEdges)
-    for (const auto& eb : kEdges)
-      axes.push_back(cross(corner(a, ea[1]) - corner(a, ea[0]), corner(b, eb[1]) - corner(b, eb[0])));
-  for (const Vec3& m : axes)
-    if (m != Vec3{} && separates(a, b, m)) return true;
+  // The axes in the same order as before, each made only when the earlier ones failed (the
+  // answer is "some axis separates", so stopping at the first one changes nothing).
+  const std::array<Vec3, 6> ea = edge_vectors(a), eb = edge_vectors(b);
+  const auto tried = [&](const Vec3& m) { return m != Vec3{} && separates(a, b, m); };
+  for (const auto* e : {&ea, &eb})
+    for (const auto& f : kFacetEdges)
+      if (tried(cross((*e)[f[0]], (*e)[f[1]]))) return true;
+  for (const Vec3& u : ea)
+    for (const Vec3& w : eb)
+      if (tried(cross(u, w))) return true;
   return false;
 }
 
