@@ -3,6 +3,7 @@
 // al. 2013, 10.4). One step, written once, serves evaluation, blossoms and sub-patches.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "reference/core/param_domain.h"
@@ -14,12 +15,21 @@ namespace bzg {
 // q_ij = b0 p_ij + b1 p_(i+1)j + b2 p_i(j+1). Degree n -> n - 1; precondition n >= 1.
 template <class T>
 TriangleNet<T> casteljau_step(const TriangleNet<T>& net, const std::array<Scalar, 3>& b) {
+  // Zero weights are skipped and unit weights add without a product: the sum is the same
+  // exact rational (the splits and sub-triangles have many 0 and 1 weights).
+  const std::array<bool, 3> zero{b[0] == 0, b[1] == 0, b[2] == 0};
+  const std::array<bool, 3> one{b[0] == 1, b[1] == 1, b[2] == 1};
   auto out = TriangleNet<T>::filled(net.degree() - 1, T{});
   for_each_triangle_index(net.degree() - 1, [&](int i, int j) {
-    T q = b[0] * net.at(i, j);
-    q += b[1] * net.at(i + 1, j);
-    q += b[2] * net.at(i, j + 1);
-    out.at(i, j) = std::move(q);
+    const std::array<const T*, 3> p{&net.at(i, j), &net.at(i + 1, j), &net.at(i, j + 1)};
+    T& q = out.at(i, j);
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (zero[k]) continue;
+      if (one[k])
+        q += *p[k];
+      else
+        q += b[k] * *p[k];
+    }
   });
   return out;
 }
