@@ -4,6 +4,7 @@
 // grouped by kind; every element is regular for the certifier and for Gmsh's own Jacobian
 // check (AnalyseMeshQuality).
 #include <doctest/doctest.h>
+#include <rapidcheck.h>
 #include <gmsh.h>
 
 #include <filesystem>
@@ -144,4 +145,27 @@ TEST_CASE("curved-layer lists uncovered edges with their reason") {
   CHECK(w.out.find("uncovered edges        12") != std::string::npos);
   CHECK(w.out.find("face elements of the sector overlap") != std::string::npos);
   std::filesystem::remove(w.path);
+}
+
+TEST_CASE("lagrange_nodes (integer de Casteljau) = evaluate at every lattice point, exactly") {
+  CHECK(rc::check("the same canonical rationals as rational de Casteljau", [] {
+    const int n = *rc::gen::inRange(1, 7);
+    std::vector<Vec3> points;
+    const auto coordinate = [] {
+      // Denominators differ per point and coordinate, so the common scale D_c matters.
+      return rational(*rc::gen::inRange(-50, 51), *rc::gen::inRange(1, 40));
+    };
+    for (std::size_t i = 0; i < static_cast<std::size_t>((n + 1) * (n + 2) * (n + 3) / 6); ++i)
+      points.push_back(Vec3(coordinate(), coordinate(), coordinate()));
+    const BezierTet h(n, points);
+    std::vector<std::array<int, 3>> lattice;
+    for_each_tet_index(n, [&](int i, int j, int k) { lattice.push_back({i, j, k}); });
+    const std::vector<Vec3> nodes = lagrange_nodes(h, lattice);
+    RC_TAG(n);
+    RC_ASSERT(nodes.size() == lattice.size());
+    for (std::size_t t = 0; t < lattice.size(); ++t) {
+      const auto& a = lattice[t];
+      RC_ASSERT(nodes[t] == evaluate(h, rational(a[0], n), rational(a[1], n), rational(a[2], n)));
+    }
+  }));
 }
