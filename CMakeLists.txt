@@ -128,12 +128,15 @@ bzg_project_target(bzg_render)
 target_link_libraries(bzg_render PUBLIC bzg_io PRIVATE ${GMSH_LIBRARY} CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 
+# generate_sets.cpp includes the header-only generators (generators/, no RapidCheck) directly.
 add_executable(bzg
   reference/cli/bzg_main.cpp
   reference/cli/info_command.cpp
   reference/cli/curved_layer_command.cpp
   reference/cli/validate_command.cpp
-  reference/cli/mesh_command.cpp)
+  reference/cli/mesh_command.cpp
+  reference/cli/generate_command.cpp
+  reference/cli/generate_sets.cpp)
 bzg_project_target(bzg)
 target_compile_definitions(bzg PRIVATE BZG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bzg PRIVATE bzg_reference bzg_render CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -147,16 +150,30 @@ bzg_project_target(bzg_bench_validate)
 target_link_libraries(bzg_bench_validate PRIVATE bzg_reference nlohmann_json::nlohmann_json)
 target_compile_definitions(bzg_bench_validate PRIVATE BZG_FIXTURES="${PROJECT_SOURCE_DIR}/fixtures")
 
+# bzg::generators: header-only RapidCheck generators of exact Bezier triangle inputs for other
+# projects' tests (generators/patch_*.h; GMP's C++ interface and RapidCheck only). The older
+# generators/*.h that build on reference/ stay in the build tree (tests/CMakeLists.txt).
+find_package(rapidcheck REQUIRED)
+add_library(bzg_patch_generators INTERFACE)
+target_include_directories(bzg_patch_generators INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                          $<INSTALL_INTERFACE:include/bzg>)
+target_link_libraries(bzg_patch_generators INTERFACE bzg_gmp rapidcheck)
+set(bzg_generator_headers generators/exact_random.h generators/patch_net.h
+    generators/patch_shapes.h generators/patch_meshes.h generators/patch_models.h
+    generators/patch_invalid.h generators/bv_text.h generators/patch_generators.h)
+
 # Installation: the certifier as a package other tools link (find_package(bzg), bzg::certify).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set_target_properties(bzg_certify PROPERTIES EXPORT_NAME certify)
 set_target_properties(bzg_io PROPERTIES EXPORT_NAME io)
 set_target_properties(bzg_gmp PROPERTIES EXPORT_NAME gmp)
-install(TARGETS bzg_certify bzg_io bzg_gmp EXPORT bzgTargets
+set_target_properties(bzg_patch_generators PROPERTIES EXPORT_NAME generators)
+install(TARGETS bzg_certify bzg_io bzg_gmp bzg_patch_generators EXPORT bzgTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS bzg bzg-certify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY certify/ DESTINATION include/bzg/certify FILES_MATCHING PATTERN "*.h")
+install(FILES ${bzg_generator_headers} DESTINATION include/bzg/generators)
 install(EXPORT bzgTargets NAMESPACE bzg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bzg)
 configure_package_config_file(cmake/bzgConfig.cmake.in ${CMAKE_BINARY_DIR}/bzgConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bzg)

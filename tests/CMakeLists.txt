@@ -85,6 +85,11 @@ add_executable(bzg_bench_certify bench/bench_certify.cpp)
 bzg_project_target(bzg_bench_certify)
 target_link_libraries(bzg_bench_certify PRIVATE bzg_certify bzg_test_gmsh nlohmann_json::nlohmann_json)
 
+# The installed header-only generators (bzg::generators): their own properties, with the
+# reference's validator and guardability tests as the oracle.
+bzg_test_suite(test_generators generators/test_patch_generators.cpp)
+target_link_libraries(test_generators PRIVATE bzg_patch_generators)
+
 add_subdirectory(cli)
 add_subdirectory(render)
 

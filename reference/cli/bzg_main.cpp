@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The `bzg` command: info, validate, mesh (so far its validation gate), curved-layer, render.
+// The `bzg` command: info, validate, mesh (so far its validation gate), curved-layer, render,
+// generate.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include "certify/io/exit_code.h"
 #include "reference/cli/curved_layer_command.h"
+#include "reference/cli/generate_command.h"
 #include "reference/cli/info_command.h"
 #include "reference/cli/mesh_command.h"
 #include "reference/cli/validate_command.h"
@@ -86,6 +88,26 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   mesh_cmd->add_flag("-q,--quiet", mesh.quiet, "no progress on stderr");
 
+  bzg::GenerateOptions generate;
+  CLI::App* generate_cmd = app.add_subcommand(
+      "generate", "Write random and modelled inputs (Sec. 6.1) and invalid ones as exact .bv files "
+                  "plus manifest.json; the same seed gives the same bytes");
+  generate_cmd->add_option("KIND", generate.kind, std::string("what to make: ") + bzg::generate_kinds())
+      ->required();
+  generate_cmd->add_option("NAME", generate.model, "the model, for KIND model");
+  generate_cmd->add_option("--count", generate.count, "how many files")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  generate_cmd->add_option("--seed", generate.seed, "seed of the SplitMix64 stream")
+      ->capture_default_str();
+  generate_cmd->add_option("-o,--output", generate.output, "output directory (made if missing)")
+      ->required();
+  generate.threads = default_threads();
+  generate_cmd->add_option("--threads", generate.threads, "validation worker threads (the files do not depend on them)")
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
+  generate_cmd->add_flag("-q,--quiet", generate.quiet, "no progress on stderr");
+
   bzg::render::RenderOptions render;
   CLI::App* render_cmd = bzg::render::add_render_command(app, render);
 
@@ -96,7 +118,7 @@ int main(int argc, char** argv) {
   };
   if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
     std::cerr << "bzg: unknown command '" << argv[1]
-              << "' (commands: info, validate, mesh, curved-layer, render; see bzg --help)\n";
+              << "' (commands: info, validate, mesh, curved-layer, render, generate; see bzg --help)\n";
     return bzg::to_int(bzg::ExitCode::Usage);
   }
   try {
@@ -110,6 +132,8 @@ int main(int argc, char** argv) {
       return bzg::to_int(bzg::run_validate(validate, std::cout, std::cerr));
     if (layer_cmd->parsed()) return bzg::to_int(bzg::run_curved_layer(layer, std::cout, std::cerr));
     if (mesh_cmd->parsed()) return bzg::to_int(bzg::run_mesh(mesh, std::cout, std::cerr));
+    if (generate_cmd->parsed())
+      return bzg::to_int(bzg::run_generate(generate, std::cout, std::cerr));
     if (render_cmd->parsed())
       return bzg::to_int(bzg::render::run_render(render, argc, argv, std::cout, std::cerr));
   } catch (const std::bad_alloc&) {
