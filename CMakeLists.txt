@@ -182,6 +182,12 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/bzgConfigVersion.cmake
 install(FILES ${CMAKE_BINARY_DIR}/bzgConfig.cmake ${CMAKE_BINARY_DIR}/bzgConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bzg)
 
+# libFuzzer harnesses (./run fuzz): clang only, so off by default.
+option(BZG_FUZZ "build the libFuzzer harnesses in tests/fuzz (needs clang)" OFF)
+if(BZG_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

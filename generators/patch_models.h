@@ -3,8 +3,8 @@
 // exact coordinates:
 //   rounded-cube  6 biquadratic patches (kind 4) -> 12 triangles of degree 4 (Fig. 20)
 //   roof          6 bicubic patches (kind 4) over a 3 x 2 grid, a height field -> 12 of degree 6
-//   torus         16 bicubic patches, the tensor product of two polynomial circles (4 cubic
-//                 quarter arcs each) -> 32 of degree 6, closed
+//   torus         16 biquadratic patches, the tensor product of two closed polynomial curves
+//                 (4 quadratic quarter arcs each, parabolas near circles) -> 32 of degree 4
 //   interface     a curved sheet inside a closed surface, all three bounded by one loop of 4
 //                 curved edges, each edge on 3 patches (non-manifold; Fig. 21) -> 12 cubics
 #pragma once
@@ -76,19 +76,19 @@ inline std::vector<RawPatch> roof() {
   return out;
 }
 
-// Quarter q of the polynomial unit circle: the cubic arc (1, 0) (1, k) (k, 1) (0, 1), k =
-// 11/20 (the classical 4 (sqrt 2 - 1) / 3 = 0.5523 rounded), turned by q * 90 degrees exactly.
-inline std::array<std::array<mpq_class, 2>, 4> quarter_arc(int q) {
-  const mpq_class k = rational(11, 20);
-  std::array<std::array<mpq_class, 2>, 4> a{{{1, 0}, {1, k}, {k, 1}, {0, 1}}};
+// Quarter q of a closed polynomial curve near the unit circle: the quadratic arc (1, 0) (1, 1)
+// (0, 1) (a parabola; a circle would need rational weights), turned by q * 90 degrees exactly.
+// Quadratics rather than cubics keep the torus at degree 4 (validation is 10x faster).
+inline std::array<std::array<mpq_class, 2>, 3> quarter_arc(int q) {
+  std::array<std::array<mpq_class, 2>, 3> a{{{1, 0}, {1, 1}, {0, 1}}};
   for (int t = 0; t < q; ++t)
     for (auto& p : a) p = {-p[1], p[0]};
   return a;
 }
 
 // P(s, t) = ((R + r Y(t)) X(s), (R + r Y(t)) S(s), r Z(t)) with (X, S), (Y, Z) the polynomial
-// circles: a product f(s) g(t) has the products of the control points as tensor coefficients,
-// so each quarter-by-quarter piece is exactly a bicubic patch. R = 3, r = 1.
+// curves: a product f(s) g(t) has the products of the control points as tensor coefficients,
+// so each quarter-by-quarter piece is exactly a biquadratic patch. R = 3, r = 1.
 inline std::vector<RawPatch> torus() {
   const mpq_class R = 3, r = 1;
   std::vector<RawPatch> out;
@@ -101,7 +101,7 @@ inline std::vector<RawPatch> torus() {
           const mpq_class radius = R + r * c[0];
           grid.push_back(Point{radius * b[0], radius * b[1], r * c[1]});
         }
-      out.push_back(tensor_record(3, std::move(grid)));
+      out.push_back(tensor_record(2, std::move(grid)));
     }
   return out;
 }

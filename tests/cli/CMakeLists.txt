@@ -112,6 +112,38 @@ add_test(NAME cli:mesh_valid_writes_nothing
 add_test(NAME cli:mesh_progress
          COMMAND sh -c "$<TARGET_FILE:bzg> mesh ${fx}/octahedron_quadratic.bv -o ${mesh_prefix}_progress 2>&1 >/dev/null | grep -q 'bzg mesh: validating 8 patches'")
 
+# generate (issue 15): for one seed the same bytes; every file as its manifest says, checked
+# again by `bzg validate` (the generator already validated each one exactly).
+set(gen ${CMAKE_CURRENT_SOURCE_DIR}/check_generate.sh)
+set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+foreach(kind set-a invalid-irregular invalid-crossing invalid-touching invalid-self-intersecting
+             invalid-partial-edge invalid-text)
+  add_test(NAME cli:generate_${kind} COMMAND ${gen} $<TARGET_FILE:bzg> ${gen_dir}/${kind} 15 ${kind} --count 3)
+endforeach()
+add_test(NAME cli:generate_invalid-zero-angle COMMAND ${gen} $<TARGET_FILE:bzg> ${gen_dir}/zero-angle 15 invalid-zero-angle --count 1)
+add_test(NAME cli:generate_set-b COMMAND ${gen} $<TARGET_FILE:bzg> ${gen_dir}/set-b 15 set-b --count 1)
+foreach(model rounded-cube roof interface)
+  add_test(NAME cli:generate_model_${model} COMMAND ${gen} $<TARGET_FILE:bzg> ${gen_dir}/${model} 15 model ${model} --count 2)
+endforeach()
+# The torus (32 quartics) takes seconds per validation: one instance.
+add_test(NAME cli:generate_model_torus COMMAND ${gen} $<TARGET_FILE:bzg> ${gen_dir}/torus 15 model torus --count 1)
+# The models' shapes, derived from their construction: the rounded cube and the torus are closed
+# (12 and 32 triangles of degree 4: 6 and 16 biquadratic patches, 2 each), the interface has its 4 loop edges on
+# 3 patches each.
+add_test(NAME cli:generate_model_counts
+         COMMAND sh -c "set -e; d=$1/counts; rm -rf $d; for m in rounded-cube torus interface; do $2 generate model $m -o $d --quiet >/dev/null; done; $2 info $d/rounded-cube_0000.bv | grep -q 'closed                yes'; $2 info $d/torus_0000.bv | grep -q '32 Bezier triangles of degree 4'; $2 info $d/torus_0000.bv | grep -q 'closed                yes'; $2 info $d/interface_0000.bv | grep -q '16: 0 boundary, 12 manifold, 4 non-manifold'"
+                 sh ${gen_dir} $<TARGET_FILE:bzg>)
+# Set C (100 triangles) and Set D (968 triangles of degree 2-5): slow.
+add_test(NAME cli:generate_set-c COMMAND ${gen} $<TARGET_FILE:bzg> ${gen_dir}/set-c 15 set-c --count 1)
+add_test(NAME cli:generate_set-d COMMAND ${gen} $<TARGET_FILE:bzg> ${gen_dir}/set-d 15 set-d --count 1)
+set_tests_properties(cli:generate_set-c cli:generate_set-d PROPERTIES LABELS slow)
+bzg_cli_test(generate_unknown_kind 2 "unknown kind 'set-z'" generate set-z -o ${gen_dir}/bad)
+bzg_cli_test(generate_unknown_model 2 "unknown kind 'model teapot'" generate model teapot -o ${gen_dir}/bad)
+bzg_cli_test(generate_bad_count 2 "--count" generate set-a --count 0 -o ${gen_dir}/bad)
+bzg_cli_test(generate_no_output 2 "--output" generate set-a)
+bzg_cli_test(generate_unwritable 2 "cannot create the directory" generate set-a -o /proc/no/such/dir)
+bzg_cli_test(generate_summary 0 "2 files of set-a, seed 4, manifest.json" generate set-a --count 2 --seed 4 --quiet -o ${gen_dir}/summary)
+
 # Usage errors: exit 2.
 bzg_cli_test(no_subcommand 2 "subcommand" )
 bzg_cli_test(unknown_subcommand 2 "frobnicate" frobnicate)
@@ -166,6 +198,9 @@ set_tests_properties(cli:certify_report_json PROPERTIES FIXTURES_REQUIRED gmsh_m
 add_test(NAME cli:install_and_link_example
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli:install_and_link_example PROPERTIES LABELS slow)
+add_test(NAME cli:install_generators_example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_install_generators.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli:install_generators_example PROPERTIES LABELS slow)
 
 # bzg-certify on the exact format: mesh-level checks.
 bzg_certify_test(exact_cube 0 "injectivity    certified" ${fx}/meshes/cube_kuhn.bzg)
