@@ -73,10 +73,12 @@ inline TextDefect text_defect(const std::string& good, std::size_t which, std::s
     std::string s = join();
     return {name, s.substr(0, s.rfind('\n', s.size() - 2) + 1), "unexpected end of file"};
   }
-  if (name == "letters") return {name, replace_first_number("one"), "expected a number, found 'one'"};
+  if (name == "letters")
+    return {name, replace_first_number("one"), "expected a number, found 'one'"};
   if (name == "zero-denominator") return {name, replace_first_number("1/0"), "zero denominator"};
   if (name == "nan") return {name, replace_first_number("nan"), "NaN is not a coordinate"};
-  if (name == "infinity") return {name, replace_first_number("-inf"), "an infinity is not a coordinate"};
+  if (name == "infinity")
+    return {name, replace_first_number("-inf"), "an infinity is not a coordinate"};
   if (name == "degree-zero") {
     lines[0] = header_degree + " 0";
     return {name, join(), "must be at least 1"};

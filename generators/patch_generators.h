@@ -62,7 +62,8 @@ inline std::ostream& operator<<(std::ostream& os, const ClosedMesh& c) {
 inline rc::Gen<ClosedMesh> closed_mesh_gen(int max_degree_) {
   return rc::gen::exec([=] {
     RcSource s;
-    const int m = static_cast<int>(s.in_range(1, 3)), n = static_cast<int>(s.in_range(1, max_degree_ + 1));
+    const int m = static_cast<int>(s.in_range(1, 3)),
+              n = static_cast<int>(s.in_range(1, max_degree_ + 1));
     ClosedMesh c{closed_mesh(s, m, n, rational(1, 16 * n * m)), m, rational(1, 16 * n * m)};
     const Motion motion = random_motion(s, 4);
     for (Triangle& t : c.patches) t = motion.apply(t);

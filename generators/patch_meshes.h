@@ -40,9 +40,10 @@ inline std::ostream& operator<<(std::ostream& os, const Fan& f) {
 }
 
 inline const std::vector<mpq_class>& wing_slopes() {
-  static const std::vector<mpq_class> t{0,  rational(1, 8),  rational(1, 4),  rational(1, 2), 1,
-                                        2,  4,               8,               rational(-1, 8),
-                                        rational(-1, 4),     rational(-1, 2), -1, -2, -4, -8};
+  static const std::vector<mpq_class> t{
+      0, rational(1, 8),  rational(1, 4),  rational(1, 2),  1,  2,  4,
+      8, rational(-1, 8), rational(-1, 4), rational(-1, 2), -1, -2, -4,
+      -8};
   return t;
 }
 
@@ -74,11 +75,13 @@ Fan fan(S& s, int k, int n) {
                    (i == 0 || i == n ? Point{0, 0, 0} : offset(rational(1, 2))));
   const Motion motion = random_motion(s, 4);
   for (int w : f.wings) {
-    const Point apex = Point{rational(1, 2), 0, 0} + rational(s.in_range(2, 5), 4) * wing_direction(w);
+    const Point apex =
+        Point{rational(1, 2), 0, 0} + rational(s.in_range(2, 5), 4) * wing_direction(w);
     const std::array<Point, 3> corners{edge.front(), edge.back(), apex};
     Triangle t = Triangle::filled(n);
     for_each_index(n, [&](int i, int j) {
-      t.at(i, j) = j == 0 ? edge[static_cast<std::size_t>(i)] : lattice_point(corners, n, i, j) + offset(1);
+      t.at(i, j) =
+          j == 0 ? edge[static_cast<std::size_t>(i)] : lattice_point(corners, n, i, j) + offset(1);
     });
     if (s.in_range(0, 2) == 1) t = reversed(t);
     for (long r = s.in_range(0, 3); r > 0; --r) t = rotated_indices(t);
@@ -161,10 +164,12 @@ inline Triangle template_patch(const std::string& name) {
   Triangle t = Triangle::filled(3);
   for_each_index(3, [&](int i, int j) {
     mpq_class z = 0;
-    if (name == "bent") z = rational(i * (i - 1), 6);                            // z = x^2
-    if (name == "twisted") z = rational(i * j, 6) - rational(j, 6);              // z = y (x - 1/2)
-    if (name == "saddle") z = rational(i * (i - 1) - j * (j - 1), 6);            // z = x^2 - y^2
-    if (name == "s-shaped") z = std::array<mpq_class, 4>{0, rational(1, 2), rational(-1, 2), 0}[static_cast<std::size_t>(i)];
+    if (name == "bent") z = rational(i * (i - 1), 6);                  // z = x^2
+    if (name == "twisted") z = rational(i * j, 6) - rational(j, 6);    // z = y (x - 1/2)
+    if (name == "saddle") z = rational(i * (i - 1) - j * (j - 1), 6);  // z = x^2 - y^2
+    if (name == "s-shaped")
+      z = std::array<mpq_class, 4>{0, rational(1, 2), rational(-1, 2),
+                                   0}[static_cast<std::size_t>(i)];
     if (name == "bulged") z = i == 1 && j == 1 ? mpq_class(1) : mpq_class(0);  // only p_11 raised
     t.at(i, j) = Point{rational(i, 3), rational(j, 3), z};
   });

@@ -70,7 +70,8 @@ inline std::vector<RawPatch> roof() {
     for (int Q = 0; Q < 2; ++Q) {
       std::vector<Point> grid;
       for (int i = 3 * P; i <= 3 * P + 3; ++i)
-        for (int j = 3 * Q; j <= 3 * Q + 3; ++j) grid.push_back(Point{rational(i, 3), rational(j, 3), z(i, j)});
+        for (int j = 3 * Q; j <= 3 * Q + 3; ++j)
+          grid.push_back(Point{rational(i, 3), rational(j, 3), z(i, j)});
       out.push_back(tensor_record(3, std::move(grid)));
     }
   return out;
@@ -107,11 +108,11 @@ inline std::vector<RawPatch> torus() {
 }
 
 // Three surfaces over one plane fan: the loop v_0..v_3 = (+-1, +-1, 0) with cubic edges bulged
-// out by 1/8 of their midpoint in the plane z = 0, the centre (0, 0); each surface is 4 cubic triangles (centre,
-// v_q, v_q+1) with heights sigma (lambda_c + bonus at p_11), lambda_c the lattice barycentric
-// of the centre (0 on the loop, positive inside), sigma = 1 (top), 1/3 (the sheet), -1
-// (bottom). Over the same (x, y) parametrization the three heights differ wherever they are
-// not 0, i.e. off the loop: the surfaces meet exactly along the loop. Each surface has two
+// out by 1/8 of their midpoint in the plane z = 0, the centre (0, 0); each surface is 4 cubic
+// triangles (centre, v_q, v_q+1) with heights sigma (lambda_c + bonus at p_11), lambda_c the
+// lattice barycentric of the centre (0 on the loop, positive inside), sigma = 1 (top), 1/3 (the
+// sheet), -1 (bottom). Over the same (x, y) parametrization the three heights differ wherever they
+// are not 0, i.e. off the loop: the surfaces meet exactly along the loop. Each surface has two
 // triangles at every loop corner, so the three tangent planes there differ (no zero angle).
 inline std::vector<RawPatch> interface_model() {
   const std::array<Point, 4> v{Point{1, -1, 0}, Point{1, 1, 0}, Point{-1, 1, 0}, Point{-1, -1, 0}};

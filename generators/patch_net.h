@@ -20,7 +20,9 @@ namespace bzg::patchgen {
 
 using Point = RawPoint;
 
-constexpr std::size_t net_size(int n) { return static_cast<std::size_t>((n + 1) * (n + 2) / 2); }
+constexpr std::size_t net_size(int n) {
+  return static_cast<std::size_t>((n + 1) * (n + 2) / 2);
+}
 constexpr std::size_t net_index(int n, int i, int j) {
   return static_cast<std::size_t>(j * (n + 1) - j * (j - 1) / 2 + i);
 }
@@ -29,7 +31,9 @@ struct Triangle {
   int degree = 1;
   std::vector<Point> points;  // net_size(degree), row-ascending
 
-  static Triangle filled(int n) { return Triangle{n, std::vector<Point>(net_size(n), Point{0, 0, 0})}; }
+  static Triangle filled(int n) {
+    return Triangle{n, std::vector<Point>(net_size(n), Point{0, 0, 0})};
+  }
   const Point& at(int i, int j) const { return points[net_index(degree, i, j)]; }
   Point& at(int i, int j) { return points[net_index(degree, i, j)]; }
   friend bool operator==(const Triangle&, const Triangle&) = default;
@@ -54,7 +58,9 @@ inline Point operator+(const Point& a, const Point& b) {
 inline Point operator-(const Point& a, const Point& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
 }
-inline Point operator*(const mpq_class& s, const Point& a) { return {s * a[0], s * a[1], s * a[2]}; }
+inline Point operator*(const mpq_class& s, const Point& a) {
+  return {s * a[0], s * a[1], s * a[2]};
+}
 
 // The point of the flat triangle (c0, c1, c2) at barycentric (n - i - j, i, j) / n.
 inline Point lattice_point(const std::array<Point, 3>& c, int n, int i, int j) {

@@ -30,13 +30,13 @@
 //           plane z = 0, P_v = (w, H), so N = 0 exactly where C' = 0; z = v H fixes v and then
 //           C(u) fixes u when C is injective.
 //           forward: every d_i has x > 0 (and |y| up to 64 times x: turns of almost 180
-//           degrees, so most are not orthogonally guardable in two rotations). C' has x > 0 (regular,
-//           injective); the plane normals (1, 0, t) with t > -w_x / H support and with t < -w_x / H separate (Def. 3).
-//           u-turn (n >= 3): d_0 = (a, 0), d_(n-1) = -lambda d_0, the inner d_i have y > 0.
-//           C'(u) has y > 0 on (0, 1) and is d_0, d_(n-1) != 0 at the ends: regular; y grows,
-//           so C is injective. Two opposite blue vectors admit no supporting plane: not
-//           guardable.
-//           cusp: d_(n-1) solves C'(u0) = 0 at a rational u0 in (0, 1): N = 0 on u = u0.
+//           degrees, so most are not orthogonally guardable in two rotations). C' has x > 0
+//           (regular, injective); the plane normals (1, 0, t) with t > -w_x / H support and with t
+//           < -w_x / H separate (Def. 3). u-turn (n >= 3): d_0 = (a, 0), d_(n-1) = -lambda d_0, the
+//           inner d_i have y > 0. C'(u) has y > 0 on (0, 1) and is d_0, d_(n-1) != 0 at the ends:
+//           regular; y grows, so C is injective. Two opposite blue vectors admit no supporting
+//           plane: not guardable. cusp: d_(n-1) solves C'(u0) = 0 at a rational u0 in (0, 1): N = 0
+//           on u = u0.
 #pragma once
 
 #include <string>
@@ -64,7 +64,9 @@ inline const char* to_string(Mode m) {
 }
 
 // The lowest degree a mode exists in (degree 1 triangles are flat: always strongly guardable).
-inline int min_degree(Mode m) { return m == Mode::NotGuardable ? 3 : 1; }
+inline int min_degree(Mode m) {
+  return m == Mode::NotGuardable ? 3 : 1;
+}
 
 struct PatchCase {
   Triangle net;
@@ -125,8 +127,10 @@ std::vector<Point> hodograph(S& s, int n, Curve kind) {
       mpq_class b = 1;  // binom(n-1, i) u0^i (1-u0)^(n-1-i)
       for (int k = 0; k < i; ++k) b *= rational(n - 1 - k, k + 1) * u0;
       for (int k = i; k < n - 1; ++k) b *= 1 - u0;
-      if (i + 1 < n) sum = sum + b * d[static_cast<std::size_t>(i)];
-      else last = b;
+      if (i + 1 < n)
+        sum = sum + b * d[static_cast<std::size_t>(i)];
+      else
+        last = b;
     }
     d.back() = -(1 / last) * sum;
   }
@@ -141,7 +145,8 @@ Triangle extruded_patch(S& s, int n, Curve kind) {
   const Point up{rational(s.in_range(-8, 9), 8), rational(s.in_range(-8, 9), 8),
                  rational(s.in_range(4, 17), 8)};  // (w, H), H >= 1/2
   Triangle t = Triangle::filled(n);
-  for_each_index(n, [&](int i, int j) { t.at(i, j) = c[static_cast<std::size_t>(i)] + rational(j, n) * up; });
+  for_each_index(
+      n, [&](int i, int j) { t.at(i, j) = c[static_cast<std::size_t>(i)] + rational(j, n) * up; });
   return t;
 }
 
@@ -161,7 +166,8 @@ PatchCase local_patch(S& s, Mode mode, int n) {
     case Mode::StronglyGuardable:
       return {graph_patch(s, n, strong), mode, "graph"};
     case Mode::Guardable:
-      if (s.in_range(0, 2) == 0) return {graph_patch(s, n, wide), mode, "graph-wide"};
+      // Graphs are nearly always strongly guardable too; forward curves mostly are not.
+      if (s.in_range(0, 3) == 0) return {graph_patch(s, n, wide), mode, "graph-wide"};
       return {extruded_patch(s, n, Curve::Forward), mode, "forward"};
     case Mode::Regular: {
       const long pick = s.in_range(0, n >= 3 ? 4 : 3);

@@ -87,8 +87,13 @@ target_link_libraries(bzg_bench_certify PRIVATE bzg_certify bzg_test_gmsh nlohma
 
 # The installed header-only generators (bzg::generators): their own properties, with the
 # reference's validator and guardability tests as the oracle.
-bzg_test_suite(test_generators generators/test_patch_generators.cpp)
-target_link_libraries(test_generators PRIVATE bzg_patch_generators)
+# 40 cases a property (RapidCheck still prints its random seed): exact validation of curved
+# crossings takes about 0.3 s a case.
+add_executable(test_generators generators/test_patch_generators.cpp)
+bzg_project_target(test_generators)
+target_link_libraries(test_generators PRIVATE bzg_test_main bzg_reference bzg_patch_generators)
+doctest_discover_tests(test_generators TEST_PREFIX "test_generators:"
+                       PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=40")
 
 add_subdirectory(cli)
 add_subdirectory(render)

@@ -90,9 +90,11 @@ int main(int argc, char** argv) {
 
   bzg::GenerateOptions generate;
   CLI::App* generate_cmd = app.add_subcommand(
-      "generate", "Write random and modelled inputs (Sec. 6.1) and invalid ones as exact .bv files "
-                  "plus manifest.json; the same seed gives the same bytes");
-  generate_cmd->add_option("KIND", generate.kind, std::string("what to make: ") + bzg::generate_kinds())
+      "generate",
+      "Write random and modelled inputs (Sec. 6.1) and invalid ones as exact .bv files "
+      "plus manifest.json; the same seed gives the same bytes");
+  generate_cmd
+      ->add_option("KIND", generate.kind, std::string("what to make: ") + bzg::generate_kinds())
       ->required();
   generate_cmd->add_option("NAME", generate.model, "the model, for KIND model");
   generate_cmd->add_option("--count", generate.count, "how many files")
@@ -103,7 +105,9 @@ int main(int argc, char** argv) {
   generate_cmd->add_option("-o,--output", generate.output, "output directory (made if missing)")
       ->required();
   generate.threads = default_threads();
-  generate_cmd->add_option("--threads", generate.threads, "validation worker threads (the files do not depend on them)")
+  generate_cmd
+      ->add_option("--threads", generate.threads,
+                   "validation worker threads (the files do not depend on them)")
       ->check(CLI::Range(1u, 256u))
       ->capture_default_str();
   generate_cmd->add_flag("-q,--quiet", generate.quiet, "no progress on stderr");
@@ -117,8 +121,9 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
-    std::cerr << "bzg: unknown command '" << argv[1]
-              << "' (commands: info, validate, mesh, curved-layer, render, generate; see bzg --help)\n";
+    std::cerr
+        << "bzg: unknown command '" << argv[1]
+        << "' (commands: info, validate, mesh, curved-layer, render, generate; see bzg --help)\n";
     return bzg::to_int(bzg::ExitCode::Usage);
   }
   try {

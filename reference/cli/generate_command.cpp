@@ -31,12 +31,9 @@ std::string file_name(const GenerateOptions& o, int k) {
 }
 
 nlohmann::ordered_json entry_json(const std::string& file, const GeneratedInstance& g) {
-  nlohmann::ordered_json e{{"file", file},
-                           {"intended", g.intended},
-                           {"reason", g.reason},
-                           {"validator", g.validator},
-                           {"patches", g.patches},
-                           {"attempts", g.attempts}};
+  nlohmann::ordered_json e{{"file", file},         {"intended", g.intended},
+                           {"reason", g.reason},   {"validator", g.validator},
+                           {"patches", g.patches}, {"attempts", g.attempts}};
   if (!g.expected_message.empty()) e["expected_message"] = g.expected_message;
   return e;
 }
@@ -74,12 +71,14 @@ ExitCode run_generate(const GenerateOptions& o, std::ostream& out, std::ostream&
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < o.count; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    const GeneratedInstance g = generate_instance(*kind, o.seed, static_cast<std::uint64_t>(k), o.threads);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const GeneratedInstance g =
+        generate_instance(*kind, o.seed, static_cast<std::uint64_t>(k), o.threads);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!g.made) {
       remove_written(written);
-      err << "bzg generate: instance " << k << " of " << o.kind << " (seed " << o.seed
-          << "): no " << g.intended << " instance in " << g.attempts << " attempts (" << g.reason
+      err << "bzg generate: instance " << k << " of " << o.kind << " (seed " << o.seed << "): no "
+          << g.intended << " instance in " << g.attempts << " attempts (" << g.reason
           << "); nothing written\n";
       return ExitCode::CheckFailed;
     }
@@ -107,7 +106,8 @@ ExitCode run_generate(const GenerateOptions& o, std::ostream& out, std::ostream&
     err << "bzg generate: " << manifest_path.string() << ": cannot write\n";
     return ExitCode::Usage;
   }
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out << o.output << ": " << o.count << " files of " << manifest["kind"].get<std::string>()
       << ", seed " << o.seed << ", manifest.json\n";
   if (!o.quiet) err << "bzg generate: " << total << " s in all\n";

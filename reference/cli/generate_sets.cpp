@@ -28,7 +28,8 @@ std::optional<GenerateKind> parse_generate_kind(const std::string& kind, const s
     return GenerateKind{SetKind::Model, model, {}};
   }
   for (patchgen::Defect d : patchgen::all_defects())
-    if (kind == std::string("invalid-") + patchgen::to_string(d)) return GenerateKind{SetKind::Invalid, "", d};
+    if (kind == std::string("invalid-") + patchgen::to_string(d))
+      return GenerateKind{SetKind::Invalid, "", d};
   return std::nullopt;
 }
 
@@ -53,7 +54,8 @@ std::string summary(const Validation& v) {
   std::string s = to_string(v.verdict);
   std::vector<std::string> checks;
   for (const InputProblem& p : v.problems) {
-    const std::string c = std::string(to_string(p.check)) + (p.verdict == Validity::Inconclusive ? " (inconclusive)" : "");
+    const std::string c = std::string(to_string(p.check)) +
+                          (p.verdict == Validity::Inconclusive ? " (inconclusive)" : "");
     if (std::find(checks.begin(), checks.end(), c) == checks.end()) checks.push_back(c);
   }
   for (std::size_t i = 0; i < checks.size(); ++i) s += (i == 0 ? ": " : ", ") + checks[i];
@@ -85,7 +87,8 @@ bool boxes_overlap(const patchgen::Box& a, const patchgen::Box& b) {
 // Sets B and C: `count` Set A triangles, each rotated, scaled by 1/2..2 and placed in the box
 // [0, side]^3, a placement redrawn (at most 100 times) while it meets a placed triangle: the
 // exact check of the pair, only where their control boxes overlap.
-std::optional<std::vector<Triangle>> placed_set(SplitMix64& s, int count, long side, std::string& note) {
+std::optional<std::vector<Triangle>> placed_set(SplitMix64& s, int count, long side,
+                                                std::string& note) {
   std::vector<Triangle> placed;
   std::vector<patchgen::Box> boxes;
   int redraws = 0;
@@ -126,7 +129,8 @@ GeneratedInstance finish(GeneratedInstance g, const std::string& text, unsigned 
   return g;
 }
 
-GeneratedInstance valid_instance(const GenerateKind& kind, SplitMix64& s, std::uint64_t k, unsigned threads) {
+GeneratedInstance valid_instance(const GenerateKind& kind, SplitMix64& s, std::uint64_t k,
+                                 unsigned threads) {
   GeneratedInstance g;
   g.intended = "valid";
   if (kind.set == SetKind::A) {
@@ -175,8 +179,10 @@ GeneratedInstance invalid_instance(const GenerateKind& kind, SplitMix64& s, unsi
   const std::string expected = patchgen::expected_check(kind.defect);
   for (g.attempts = 1; g.attempts <= 20; ++g.attempts) {
     const patchgen::InvalidCase c = patchgen::invalid_case(s, kind.defect);
-    g.reason = std::string(patchgen::to_string(kind.defect)) + " (" + c.note + "): expect " + expected;
-    g.text = patchgen::bv_text(c.patches, std::string("invalid-") + patchgen::to_string(kind.defect));
+    g.reason =
+        std::string(patchgen::to_string(kind.defect)) + " (" + c.note + "): expect " + expected;
+    g.text =
+        patchgen::bv_text(c.patches, std::string("invalid-") + patchgen::to_string(kind.defect));
     const Checked checked = validate_text(g.text, threads);
     g.patches = checked.patches;
     g.validator = summary(checked.validation);
@@ -192,9 +198,12 @@ GeneratedInstance text_instance(SplitMix64& s) {
   g.intended = "unreadable";
   g.attempts = 1;
   const int n = static_cast<int>(s.in_range(1, 5));
-  const std::string good = patchgen::bv_text(std::vector<Triangle>{patchgen::patch(s, patchgen::Mode::Regular, n).net});
-  const auto which = static_cast<std::size_t>(s.in_range(0, static_cast<long>(patchgen::text_defect_names().size())));
-  const patchgen::TextDefect d = patchgen::text_defect(good, which, static_cast<std::size_t>(s.in_range(0, 1000)));
+  const std::string good =
+      patchgen::bv_text(std::vector<Triangle>{patchgen::patch(s, patchgen::Mode::Regular, n).net});
+  const auto which = static_cast<std::size_t>(
+      s.in_range(0, static_cast<long>(patchgen::text_defect_names().size())));
+  const patchgen::TextDefect d =
+      patchgen::text_defect(good, which, static_cast<std::size_t>(s.in_range(0, 1000)));
   g.text = d.text;
   g.reason = d.name;
   g.expected_message = d.expected;

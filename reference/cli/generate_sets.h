@@ -29,8 +29,8 @@ enum class SetKind { A, B, C, D, Model, Invalid, InvalidText };
 
 struct GenerateKind {
   SetKind set = SetKind::A;
-  std::string model;                                          // SetKind::Model
-  patchgen::Defect defect = patchgen::Defect::Irregular;      // SetKind::Invalid
+  std::string model;                                      // SetKind::Model
+  patchgen::Defect defect = patchgen::Defect::Irregular;  // SetKind::Invalid
 };
 
 // "set-a", ..., "model" with a model name, "invalid-crossing", ...; nullopt if unknown.

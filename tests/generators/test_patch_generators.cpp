@@ -75,7 +75,8 @@ TEST_CASE("generators: each mode holds and the patch is valid or irregular as in
 TEST_CASE("generators: fans of k patches on one edge are valid, the edge shared by all k") {
   CHECK(rc::check("fan valid", [] {
     const auto f = *patchgen::fan_gen(1, 5, 3);
-    RC_TAG("k " + std::to_string(f.patches.size()), "degree " + std::to_string(f.patches[0].degree));
+    RC_TAG("k " + std::to_string(f.patches.size()),
+           "degree " + std::to_string(f.patches[0].degree));
     const Validation v = validate(f.patches);
     if (v.verdict != Validity::Valid) RC_FAIL(problems_text(v));
     std::vector<BezierTriangle> nets;
@@ -110,10 +111,13 @@ TEST_CASE("generators: every invalid input is rejected for its intended reason")
       RC_TAG("degree " + std::to_string(c.patches[0].degree));
       const Validation v = validate(c.patches);
       RC_ASSERT(v.verdict != Validity::Valid);
-      const bool found = std::any_of(v.problems.begin(), v.problems.end(), [&](const InputProblem& p) {
-        return std::string(to_string(p.check)) == patchgen::expected_check(d);
-      });
-      if (!found) RC_FAIL("expected " + std::string(patchgen::expected_check(d)) + ", got\n" + problems_text(v));
+      const bool found =
+          std::any_of(v.problems.begin(), v.problems.end(), [&](const InputProblem& p) {
+            return std::string(to_string(p.check)) == patchgen::expected_check(d);
+          });
+      if (!found)
+        RC_FAIL("expected " + std::string(patchgen::expected_check(d)) + ", got\n" +
+                problems_text(v));
       RC_TAG(v.verdict == Validity::Invalid ? "proven invalid" : "inconclusive");
     }));
   }
@@ -136,15 +140,18 @@ TEST_CASE("generators: Cayley rotations are exact rotations") {
   }));
 }
 
-TEST_CASE("generators: .bv text reads back to the same exact patches; each text defect is refused") {
+TEST_CASE(
+    "generators: .bv text reads back to the same exact patches, and each text defect is refused") {
   CHECK(rc::check("round trip and defects", [] {
     const auto c = *patchgen::patch_case(Mode::Regular, 1, 4);
     const std::string text = patchgen::bv_text(std::vector<patchgen::Triangle>{c.net});
     const PatchFile f = parse_bv(text, "gen.bv");
     RC_ASSERT(f.records.size() == 1u);
     RC_ASSERT(f.records[0].points == c.net.points);
-    const auto which = static_cast<std::size_t>(*rc::gen::inRange<int>(0, static_cast<int>(patchgen::text_defect_names().size())));
-    const auto bad = patchgen::text_defect(text, which, static_cast<std::size_t>(*rc::gen::inRange(0, 100)));
+    const auto which = static_cast<std::size_t>(
+        *rc::gen::inRange<int>(0, static_cast<int>(patchgen::text_defect_names().size())));
+    const auto bad =
+        patchgen::text_defect(text, which, static_cast<std::size_t>(*rc::gen::inRange(0, 100)));
     RC_TAG(bad.name);
     try {
       parse_bv(bad.text, "bad.bv");
