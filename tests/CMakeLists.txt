@@ -95,6 +95,21 @@ target_link_libraries(test_generators PRIVATE bzg_test_main bzg_reference bzg_pa
 doctest_discover_tests(test_generators TEST_PREFIX "test_generators:"
                        PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=40")
 
+# The fuzz harnesses (tests/fuzz) replayed without libFuzzer on every fixture and on the
+# inputs the fuzzers found (fixtures/fuzz/): an uncaught exception or a crash fails.
+foreach(reader patch_file exact_mesh msh)
+  add_executable(fuzz_replay_${reader} fuzz/fuzz_${reader}.cpp fuzz/replay_main.cpp)
+  bzg_project_target(fuzz_replay_${reader})
+  target_link_libraries(fuzz_replay_${reader} PRIVATE bzg_io)
+endforeach()
+file(GLOB_RECURSE bzg_patch_fixtures ${PROJECT_SOURCE_DIR}/fixtures/*.bv ${PROJECT_SOURCE_DIR}/fixtures/*.bpt)
+file(GLOB_RECURSE bzg_mesh_fixtures ${PROJECT_SOURCE_DIR}/fixtures/*.bzg)
+file(GLOB_RECURSE bzg_msh_fixtures ${PROJECT_SOURCE_DIR}/fixtures/*.msh)
+file(GLOB bzg_fuzz_found ${PROJECT_SOURCE_DIR}/fixtures/fuzz/*)
+add_test(NAME fuzz_replay:patch_file COMMAND fuzz_replay_patch_file ${bzg_patch_fixtures} ${bzg_fuzz_found})
+add_test(NAME fuzz_replay:exact_mesh COMMAND fuzz_replay_exact_mesh ${bzg_mesh_fixtures} ${bzg_fuzz_found})
+add_test(NAME fuzz_replay:msh COMMAND fuzz_replay_msh ${bzg_msh_fixtures} ${bzg_fuzz_found})
+
 add_subdirectory(cli)
 add_subdirectory(render)
 
