@@ -66,6 +66,10 @@ ExitCode run_generate(const GenerateOptions& o, std::ostream& out, std::ostream&
         << (ec ? ": " + ec.message() : std::string()) << '\n';
     return ExitCode::Usage;
   }
+  // A manifest of an earlier run would describe files this run overwrites: only a finished
+  // run leaves one.
+  const fs::path manifest_path = fs::path(o.output) / "manifest.json";
+  fs::remove(manifest_path, ec);
   nlohmann::ordered_json files = nlohmann::ordered_json::array();
   std::vector<fs::path> written;
   const auto start = std::chrono::steady_clock::now();
@@ -100,7 +104,6 @@ ExitCode run_generate(const GenerateOptions& o, std::ostream& out, std::ostream&
                                         {"seed", o.seed},
                                         {"count", o.count},
                                         {"files", files}};
-  const fs::path manifest_path = fs::path(o.output) / "manifest.json";
   if (!write_file(manifest_path, manifest.dump(2) + "\n")) {
     remove_written(written);
     err << "bzg generate: " << manifest_path.string() << ": cannot write\n";

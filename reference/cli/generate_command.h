@@ -6,7 +6,8 @@
 // invalid one was rejected by the validator for its stated reason. The randomness is
 // SplitMix64 (generators/exact_random.h) and the numbers exact rationals, so the same seed
 // gives byte-identical files on every machine. Exit 0, 2 on usage or an unwritable DIR, 1 if
-// an instance could not be made within its attempts (then nothing of the run stays in DIR).
+// an instance could not be made within its attempts (then nothing of the run, and no
+// manifest, stays in DIR).
 #pragma once
 
 #include <cstdint>

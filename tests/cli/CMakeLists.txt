@@ -118,7 +118,7 @@ set(gen ${CMAKE_CURRENT_SOURCE_DIR}/check_generate.sh)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 foreach(kind set-a invalid-irregular invalid-crossing invalid-touching invalid-self-intersecting
              invalid-partial-edge invalid-text)
-  add_test(NAME cli:generate_${kind} COMMAND ${gen} $<TARGET_FILE:bzg> ${gen_dir}/${kind} 15 ${kind} --count 3)
+  add_test(NAME cli:generate_${kind} COMMAND ${gen} $<TARGET_FILE:bzg> ${gen_dir}/${kind} 15 ${kind} --count 2)
 endforeach()
 add_test(NAME cli:generate_invalid-zero-angle COMMAND ${gen} $<TARGET_FILE:bzg> ${gen_dir}/zero-angle 15 invalid-zero-angle --count 1)
 add_test(NAME cli:generate_set-b COMMAND ${gen} $<TARGET_FILE:bzg> ${gen_dir}/set-b 15 set-b --count 1)

@@ -17,8 +17,13 @@ mkdir -p "$work"
 "$bzg" generate "$@" --seed "$seed" -o "$work/two" --quiet --threads 1 >/dev/null || fail "second generate"
 diff -r "$work/one" "$work/two" >/dev/null || fail "the same seed gave different files"
 "$bzg" generate "$@" --seed 987654321 -o "$work/other" --quiet >/dev/null || fail "other seed"
-if diff -r -x manifest.json "$work/one" "$work/other" >/dev/null; then
-  fail "another seed gave the same files"
+# A model's instance 0 is the model as modelled, the same for every seed.
+skip=
+[ "$1" = model ] && skip="-x *_0000.bv"
+if [ "$(ls "$work/one" | wc -l)" -gt 2 ] || [ -z "$skip" ]; then
+  if diff -r -x manifest.json $skip "$work/one" "$work/other" >/dev/null; then
+    fail "another seed gave the same files"
+  fi
 fi
 manifest="$work/one/manifest.json"
 files=$(grep -c '"file":' "$manifest")
