@@ -4,6 +4,7 @@
 // grouped by kind; every element is regular for the certifier and for Gmsh's own Jacobian
 // check (AnalyseMeshQuality).
 #include <doctest/doctest.h>
+#include <unistd.h>
 #include <rapidcheck.h>
 #include <gmsh.h>
 
@@ -34,7 +35,7 @@ struct Written {
 Written run(const std::string& fixture) {
   const std::string input = std::string(BZG_FIXTURES) + "/" + fixture;
   const std::string prefix =
-      (std::filesystem::temp_directory_path() / ("bzg_test_layer_" + fixture)).string();
+      (std::filesystem::temp_directory_path() / ("bzg_test_layer_" + std::to_string(::getpid()) + "_" + fixture)).string();
   std::ostringstream out, err;
   CurvedLayerOptions command;
   command.input = input;
