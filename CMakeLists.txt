@@ -57,6 +57,7 @@ add_library(bzg_certify STATIC
   certify/checks/mesh_regularity.cpp
   certify/checks/facets.cpp
   certify/checks/overlaps.cpp
+  certify/checks/overlap_filter.cpp
   certify/checks/mesh_checks.cpp
   certify/checks/conformance.cpp
   certify/checks/aabb_tree.cpp

@@ -69,7 +69,8 @@ add_executable(test_certify
   certify/test_bad_input.cpp
   certify/test_boundary_embedding.cpp
   certify/test_irregularity_kind.cpp
-  certify/test_filters.cpp)
+  certify/test_filters.cpp
+  certify/test_overlap_filter.cpp)
 bzg_project_target(test_certify)
 target_include_directories(test_certify PRIVATE ${PROJECT_SOURCE_DIR})
 find_library(TETGEN_LIB tet REQUIRED)

@@ -145,6 +145,30 @@ bool interiors_disjoint(const Tet& a, const Tet& b) {
   return false;
 }
 
+namespace {
+
+constexpr std::array<std::array<std::size_t, 2>, 6> kEdges{
+    {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
+
+RawPoint face_normal(const Tet& t, std::size_t skip) {
+  std::array<std::size_t, 3> f{};
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < 4; ++i)
+    if (i != skip) f[k++] = i;
+  return cross(sub(t[f[1]], t[f[0]]), sub(t[f[2]], t[f[0]]));
+}
+
+}  // namespace
+
+// The same axes as interiors_disjoint (tet_face_normals, tet_edges) one at a time.
+bool separated_on_axis(const Tet& a, const Tet& b, int k) {
+  if (k < 4) return weakly_separated(a, b, face_normal(a, static_cast<std::size_t>(k)));
+  if (k < 8) return weakly_separated(a, b, face_normal(b, static_cast<std::size_t>(k - 4)));
+  const auto& ea = kEdges[static_cast<std::size_t>(k - 8) / 6];
+  const auto& eb = kEdges[static_cast<std::size_t>(k - 8) % 6];
+  return weakly_separated(a, b, cross(sub(a[ea[1]], a[ea[0]]), sub(b[eb[1]], b[eb[0]])));
+}
+
 Tet linear_version(const ElementNet& e) {
   const int n = e.degree;
   return {e.points[simplex3_index(n, 0, 0, 0)], e.points[simplex3_index(n, n, 0, 0)],
@@ -164,19 +188,21 @@ bool is_straight(const ElementNet& e) {
   return ok;
 }
 
-std::vector<OverlapPair> overlapping_pairs(const MeshView& mesh) {
+std::vector<OverlapPair> overlapping_pairs(const MeshView& mesh, OverlapStats* stats) {
   std::vector<std::size_t> ids;
   std::vector<Tet> tets;
+  std::vector<FilterTet> filters;
   std::vector<Box> boxes;
   for (std::size_t i = 0; i < mesh.size(); ++i) {
     if (!mesh.pairwise(i)) continue;
     ids.push_back(i);
     tets.push_back(linear_version(mesh.exact(i)));
+    filters.push_back(filter_tet(mesh, i));
     boxes.push_back(box_of(tets.back()));
   }
   std::vector<OverlapPair> out;
   for (const auto& [a, b] : candidate_pairs(boxes))
-    if (!interiors_disjoint(tets[a], tets[b]))
+    if (!interiors_disjoint(tets[a], tets[b], filters[a], filters[b], stats))
       out.push_back(OverlapPair{mesh.tag(ids[std::min(a, b)]), mesh.tag(ids[std::max(a, b)])});
   return out;
 }

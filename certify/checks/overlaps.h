@@ -12,11 +12,13 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "certify/checks/element.h"
 #include "certify/checks/boundary_check.h"
+#include "certify/bernstein/bounded_double.h"
 #include "certify/checks/facets.h"
 
 namespace bzg::certify {
@@ -24,7 +26,39 @@ namespace bzg::certify {
 using Tet = std::array<RawPoint, 4>;
 using Tri = std::array<RawPoint, 3>;
 
+// The exact test, kept for comparison tests: axes in the order of separating_axis below.
 bool interiors_disjoint(const Tet& a, const Tet& b);
+
+// The separating-axis candidates of a pair, k = 0..kAxes-1: k < 4 the normal of a's facet
+// opposite corner k, 4 <= k < 8 the same for b, then cross(edge ea of a, edge eb of b) with
+// k = 8 + 6 ea + eb, edges (0,1) (0,2) (0,3) (1,2) (1,3) (2,3).
+inline constexpr int kAxes = 44;
+bool separated_on_axis(const Tet& a, const Tet& b, int k);  // exact
+
+// A linear version for the floating-point filter: its corners rounded (bounded_double.h) and
+// an id per corner (equal ids <=> equal exact points, mesh_view.h). usable is false when a
+// coordinate is outside the filter's range; then only the exact test runs.
+struct FilterTet {
+  std::array<std::array<BoundedDouble, 3>, 4> corners;
+  std::array<std::uint32_t, 4> ids{};
+  bool usable = false;
+};
+// Ids from exact equality among the eight corners (for tests and callers without a view).
+std::pair<FilterTet, FilterTet> filter_tets(const Tet& a, const Tet& b);
+
+enum class AxisVerdict { separates, does_not_separate, undecided };
+// The filter on axis k (proofs_notes/disjointness_test.md, "The floating-point filter"):
+// separates / does_not_separate only when separated_on_axis(a, b, k) says so exactly.
+AxisVerdict filter_axis(const FilterTet& a, const FilterTet& b, int k);
+
+struct OverlapStats {
+  std::size_t pairs = 0;           // candidate pairs tested
+  std::size_t filter_decided = 0;  // pairs decided without exact arithmetic
+  std::size_t exact_axes = 0;      // axes the filter left to the exact test
+};
+// interiors_disjoint(a, b), decided by the filter where it can, exactly on the axes it leaves.
+bool interiors_disjoint(const Tet& a, const Tet& b, const FilterTet& fa, const FilterTet& fb,
+                        OverlapStats* stats = nullptr);
 
 // The corners of an element: p_000, p_N00, p_0N0, p_00N.
 Tet linear_version(const ElementNet& e);
@@ -36,8 +70,10 @@ struct OverlapPair {
 };
 
 class MeshView;
+// Element e's linear version for the filter: corners from mesh.bounded, ids from mesh.ids.
+FilterTet filter_tet(const MeshView& mesh, std::size_t e);
 // Pairs among the mesh's pairwise elements whose linear versions' interiors intersect.
-std::vector<OverlapPair> overlapping_pairs(const MeshView& mesh);
+std::vector<OverlapPair> overlapping_pairs(const MeshView& mesh, OverlapStats* stats = nullptr);
 
 // The set of points two triangles have in common lies within the simplex they share (their
 // common corners: nothing, a vertex, or an edge). Exact, by clipping.
