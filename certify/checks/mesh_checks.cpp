@@ -51,7 +51,7 @@ MeshCheckResult check_mesh(const MeshView& mesh, bool all_regular, unsigned thre
     return t;
   };
   r.facets = check_facets(mesh);
-  r.overlaps = overlapping_pairs(mesh);
+  r.overlaps = overlapping_pairs(mesh, &r.overlap_stats);
   for (std::size_t i = 0; i < mesh.size(); ++i) r.pairwise_elements += mesh.pairwise(i) ? 1 : 0;
   r.facet_seconds = lap();
   r.boundary = check_boundary(mesh, r.facets.boundary, threads);

@@ -17,6 +17,7 @@ struct MeshCheckResult {
   FacetCheck facets;
   std::vector<OverlapPair> overlaps;  // linear versions whose interiors intersect
   std::size_t pairwise_elements = 0;  // elements in the pairwise test
+  OverlapStats overlap_stats;         // how the pairwise test was decided
   BoundaryCheck boundary;
   // The injectivity certificate: "certified" (every hypothesis checked), or "not certified:
   // <first failed or unchecked hypothesis>".

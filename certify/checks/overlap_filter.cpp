@@ -64,6 +64,16 @@ BVec axis(const FilterTet& a, const FilterTet& b, int k, Classes& c) {
 // sixteen d_ij = m.(b_j - a_i) are all >= 0 (or all <= 0), with m != 0. The filter knows
 // d_ij = 0 for a_i, b_j in one class and otherwise only a certain sign or nothing.
 AxisVerdict filter_axis(const FilterTet& a, const FilterTet& b, int k) {
+  if (k >= 8) {
+    // The same edge in both (equal ids at its ends, either way round): m = e x (+-e) = 0,
+    // which the exact test never calls separating.
+    const auto& ea = kEdges[static_cast<std::size_t>(k - 8) / 6];
+    const auto& eb = kEdges[static_cast<std::size_t>(k - 8) % 6];
+    const auto ia = [&](int i) { return a.ids[static_cast<std::size_t>(ea[static_cast<std::size_t>(i)])]; };
+    const auto ib = [&](int i) { return b.ids[static_cast<std::size_t>(eb[static_cast<std::size_t>(i)])]; };
+    if ((ia(0) == ib(0) && ia(1) == ib(1)) || (ia(0) == ib(1) && ia(1) == ib(0)))
+      return AxisVerdict::does_not_separate;
+  }
   if (!a.usable || !b.usable) return AxisVerdict::undecided;
   Classes c;
   for (int i = 0; i < 4; ++i)

@@ -82,7 +82,9 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
       << "facets         " << r.checks.facet_errors << " (" << r.mesh.facets.interior
       << " interior, " << r.mesh.facets.boundary.size() << " boundary)\n"
       << "overlaps       " << r.checks.overlaps << " (" << r.mesh.pairwise_elements
-      << " straight or linear elements tested pairwise)\n"
+      << " straight or linear elements tested pairwise; " << r.mesh.overlap_stats.pairs
+      << " candidate pairs, " << r.mesh.overlap_stats.filter_decided << " decided by the filter, "
+      << r.mesh.overlap_stats.exact_axes << " axes tested exactly)\n"
       << "injectivity    " << r.mesh.injectivity << '\n'
       << "conformance    " << r.checks.conformance << '\n'
       << "time           " << r.seconds << " s (read " << r.stages.read << ", regularity "
@@ -175,6 +177,9 @@ void write_json(std::ostream& out, const CertifyReport& r) {
       {"interior_facets", r.mesh.facets.interior},
       {"boundary_facets", r.mesh.facets.boundary.size()},
       {"pairwise_checked", r.mesh.pairwise_elements},
+      {"overlap_pairs_tested", r.mesh.overlap_stats.pairs},
+      {"overlap_pairs_by_filter", r.mesh.overlap_stats.filter_decided},
+      {"overlap_axes_exact", r.mesh.overlap_stats.exact_axes},
       {"injectivity",
        {{"verdict", r.mesh.injectivity},
         {"boundary_closed", r.mesh.boundary.closed},

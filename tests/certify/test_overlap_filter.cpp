@@ -25,7 +25,7 @@ std::ostream& operator<<(std::ostream& os, const Tet& t) {
   return os << " )";
 }
 
-// A coordinate n / den with den = 1, 7, or a big odd denominator (2^90 + odd), n near den * [-2, 2].
+// A coordinate n / den in [-2, 2]: den = 8, 7 * 32 or a big odd one (2^90 + odd, n perturbed).
 rc::Gen<mpq_class> coordinate(const mpz_class& den) {
   return rc::gen::exec([den] {
     const long num = *rc::gen::inRange(-64, 65);
@@ -73,7 +73,7 @@ const char* name(Kind k) {
 // combinations of a's corners (reflections through a facet, points on a facet plane).
 rc::Gen<Pair> pair_gen() {
   return rc::gen::exec([] {
-    const mpz_class den = *rc::gen::element(mpz_class(1), mpz_class(7),
+    const mpz_class den = *rc::gen::element(mpz_class(8), mpz_class(7 * 32),
                                              (mpz_class(1) << 90) + 2 * *rc::gen::inRange(0, 1000) + 1);
     const Kind kind = *rc::gen::element(Kind::apart, Kind::shared_face, Kind::shared_edge,
                                         Kind::shared_vertex, Kind::touching, Kind::overlapping);
@@ -130,7 +130,7 @@ TEST_CASE("the overlap filter decides an axis only as the exact test does") {
   CHECK(rc::check("filter_axis agrees with separated_on_axis; the pair tests agree", [&] {
     const Pair p = *pair_gen();
     const auto [fa, fb] = filter_tets(p.a, p.b);
-    RC_ASSERT(fa.usable);
+    RC_CLASSIFY(!fa.usable || !fb.usable, "a coordinate outside the filter's range");
     bool decided = true;
     for (int k = 0; k < kAxes; ++k) {
       const AxisVerdict v = filter_axis(fa, fb, k);
@@ -158,15 +158,29 @@ TEST_CASE("the overlap filter decides an axis only as the exact test does") {
 }
 
 TEST_CASE("a pair the filter cannot decide is decided exactly") {
-  const Tet a{RawPoint{0, 0, 0}, RawPoint{1, 0, 0}, RawPoint{0, 1, 0}, RawPoint{0, 0, 1}};
+  // A rational rotation (Pythagorean 3-4-5 about x, then about z): every coordinate becomes a
+  // rounded input and every axis and difference has all components nonzero, so the filter's
+  // error bound is of the order of the points' size, not of the tiny lift below.
+  const auto rotate = [](const RawPoint& p) {
+    const mpq_class c = rational(3, 5), s = rational(4, 5);
+    const RawPoint q{p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]};
+    return RawPoint{c * q[0] - s * q[1], s * q[0] + c * q[1], q[2]};
+  };
+  Tet a{RawPoint{0, 0, 0}, RawPoint{1, 0, 0}, RawPoint{0, 1, 0}, RawPoint{0, 0, 1}};
   // b's first corner touches a's facet z = 0 inside it; b lies below. The only separating
   // plane is z = 0, and on it that corner's projection is 0 without being one of a's corners.
   const mpq_class q = rational(1, 4);
   Tet b{RawPoint{q, q, 0}, RawPoint{1, 1, -1}, RawPoint{-1, 1, -1}, RawPoint{1, -1, -1}};
-  for (const mpq_class lift : {mpq_class(0), mpq_class(mpz_class(1), mpz_class(1) << 200)}) {
-    b[0][2] = lift;  // then 2^-200 into a: the interiors meet
+  for (RawPoint& p : a) p = rotate(p);
+  const mpq_class tiny(mpz_class(1), mpz_class(1) << 58);  // in the filter's range
+  for (const mpq_class& lift : {mpq_class(0), tiny}) {
+    Tet bl = b;
+    bl[0][2] = lift;  // then 2^-58 into a: the interiors meet
+    for (RawPoint& p : bl) p = rotate(p);
     CAPTURE(lift);
-    const auto [fa, fb] = filter_tets(a, b);
+    const auto [fa, fb] = filter_tets(a, bl);
+    REQUIRE(fa.usable);
+    REQUIRE(fb.usable);
     int undecided = 0;
     for (int k = 0; k < kAxes; ++k) {
       const AxisVerdict v = filter_axis(fa, fb, k);
@@ -175,9 +189,9 @@ TEST_CASE("a pair the filter cannot decide is decided exactly") {
     }
     CHECK(undecided > 0);
     OverlapStats stats;
-    const bool disjoint = interiors_disjoint(a, b, fa, fb, &stats);
+    const bool disjoint = interiors_disjoint(a, bl, fa, fb, &stats);
     CHECK(disjoint == (lift == 0));  // derived by hand above, not by the program
-    CHECK(disjoint == interiors_disjoint(a, b));
+    CHECK(disjoint == interiors_disjoint(a, bl));
     CHECK(stats.filter_decided == 0);
     CHECK(stats.exact_axes > 0);
   }
