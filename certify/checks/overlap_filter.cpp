@@ -4,9 +4,9 @@
 #include <algorithm>
 
 #include "certify/bernstein/simplex.h"
+#include "certify/checks/embedding_filter.h"
 #include "certify/checks/mesh_view.h"
 #include "certify/checks/overlaps.h"
-#include "certify/checks/embedding_filter.h"
 
 namespace bzg::certify {
 
@@ -14,13 +14,15 @@ namespace {
 
 using BVec = std::array<BoundedDouble, 3>;
 
-constexpr std::array<std::array<int, 2>, 6> kEdges{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
-
-BVec sub(const BoundedPoint& a, const BoundedPoint& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+BVec sub(const BoundedPoint& a, const BoundedPoint& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 BVec cross(const BVec& a, const BVec& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-BoundedDouble dot(const BVec& a, const BVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+BoundedDouble dot(const BVec& a, const BVec& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 // Eight corners (a's 0..3, b's 4..7) in classes of points known to have one projection on the
 // axis: equal ids (the same exact point), and the corners the axis is built from (a facet's
@@ -50,12 +52,11 @@ BVec axis(const FilterTet& a, const FilterTet& b, int k, Classes& c) {
   };
   if (k < 4) return face(a, k, 0);
   if (k < 8) return face(b, k - 4, 4);
-  const auto& ea = kEdges[static_cast<std::size_t>(k - 8) / 6];
-  const auto& eb = kEdges[static_cast<std::size_t>(k - 8) % 6];
-  c.unite(ea[0], ea[1]);
-  c.unite(4 + eb[0], 4 + eb[1]);
-  return cross(sub(a.corners[static_cast<std::size_t>(ea[1])], a.corners[static_cast<std::size_t>(ea[0])]),
-               sub(b.corners[static_cast<std::size_t>(eb[1])], b.corners[static_cast<std::size_t>(eb[0])]));
+  const auto& ea = kTetEdges[static_cast<std::size_t>(k - 8) / 6];
+  const auto& eb = kTetEdges[static_cast<std::size_t>(k - 8) % 6];
+  c.unite(static_cast<int>(ea[0]), static_cast<int>(ea[1]));
+  c.unite(4 + static_cast<int>(eb[0]), 4 + static_cast<int>(eb[1]));
+  return cross(sub(a.corners[ea[1]], a.corners[ea[0]]), sub(b.corners[eb[1]], b.corners[eb[0]]));
 }
 
 }  // namespace
@@ -67,28 +68,32 @@ AxisVerdict filter_axis(const FilterTet& a, const FilterTet& b, int k) {
   if (k >= 8) {
     // The same edge in both (equal ids at its ends, either way round): m = e x (+-e) = 0,
     // which the exact test never calls separating.
-    const auto& ea = kEdges[static_cast<std::size_t>(k - 8) / 6];
-    const auto& eb = kEdges[static_cast<std::size_t>(k - 8) % 6];
-    const auto ia = [&](int i) { return a.ids[static_cast<std::size_t>(ea[static_cast<std::size_t>(i)])]; };
-    const auto ib = [&](int i) { return b.ids[static_cast<std::size_t>(eb[static_cast<std::size_t>(i)])]; };
-    if ((ia(0) == ib(0) && ia(1) == ib(1)) || (ia(0) == ib(1) && ia(1) == ib(0)))
-      return AxisVerdict::does_not_separate;
+    const auto& ea = kTetEdges[static_cast<std::size_t>(k - 8) / 6];
+    const auto& eb = kTetEdges[static_cast<std::size_t>(k - 8) % 6];
+    const std::array<std::uint32_t, 2> ia{a.ids[ea[0]], a.ids[ea[1]]};
+    const std::array<std::uint32_t, 2> ib{b.ids[eb[0]], b.ids[eb[1]]};
+    if (ia == ib || (ia[0] == ib[1] && ia[1] == ib[0])) return AxisVerdict::does_not_separate;
   }
   if (!a.usable || !b.usable) return AxisVerdict::undecided;
   Classes c;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)
-      if (a.ids[static_cast<std::size_t>(i)] == b.ids[static_cast<std::size_t>(j)]) c.unite(i, 4 + j);
+      if (a.ids[static_cast<std::size_t>(i)] == b.ids[static_cast<std::size_t>(j)])
+        c.unite(i, 4 + j);
   const BVec m = axis(a, b, k, c);
   bool positive = false, negative = false, unknown = false;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
       if (c.find(i) == c.find(4 + j)) continue;
-      const auto s = dot(m, sub(b.corners[static_cast<std::size_t>(j)], a.corners[static_cast<std::size_t>(i)]))
+      const auto s = dot(m, sub(b.corners[static_cast<std::size_t>(j)],
+                                a.corners[static_cast<std::size_t>(i)]))
                          .sign_if_certain();
-      if (!s) unknown = true;
-      else if (*s > 0) positive = true;
-      else negative = true;
+      if (!s)
+        unknown = true;
+      else if (*s > 0)
+        positive = true;
+      else
+        negative = true;
     }
   // A certain nonzero d_ij also proves m != 0.
   if (positive && negative) return AxisVerdict::does_not_separate;

@@ -147,9 +147,6 @@ bool interiors_disjoint(const Tet& a, const Tet& b) {
 
 namespace {
 
-constexpr std::array<std::array<std::size_t, 2>, 6> kEdges{
-    {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
-
 RawPoint face_normal(const Tet& t, std::size_t skip) {
   std::array<std::size_t, 3> f{};
   std::size_t k = 0;
@@ -164,8 +161,8 @@ RawPoint face_normal(const Tet& t, std::size_t skip) {
 bool separated_on_axis(const Tet& a, const Tet& b, int k) {
   if (k < 4) return weakly_separated(a, b, face_normal(a, static_cast<std::size_t>(k)));
   if (k < 8) return weakly_separated(a, b, face_normal(b, static_cast<std::size_t>(k - 4)));
-  const auto& ea = kEdges[static_cast<std::size_t>(k - 8) / 6];
-  const auto& eb = kEdges[static_cast<std::size_t>(k - 8) % 6];
+  const auto& ea = kTetEdges[static_cast<std::size_t>(k - 8) / 6];
+  const auto& eb = kTetEdges[static_cast<std::size_t>(k - 8) % 6];
   return weakly_separated(a, b, cross(sub(a[ea[1]], a[ea[0]]), sub(b[eb[1]], b[eb[0]])));
 }
 

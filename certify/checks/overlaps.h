@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "certify/checks/element.h"
-#include "certify/checks/boundary_check.h"
 #include "certify/bernstein/bounded_double.h"
+#include "certify/checks/boundary_check.h"
+#include "certify/checks/element.h"
 #include "certify/checks/facets.h"
 
 namespace bzg::certify {
@@ -33,6 +33,8 @@ bool interiors_disjoint(const Tet& a, const Tet& b);
 // opposite corner k, 4 <= k < 8 the same for b, then cross(edge ea of a, edge eb of b) with
 // k = 8 + 6 ea + eb, edges (0,1) (0,2) (0,3) (1,2) (1,3) (2,3).
 inline constexpr int kAxes = 44;
+inline constexpr std::array<std::array<std::size_t, 2>, 6> kTetEdges{
+    {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
 bool separated_on_axis(const Tet& a, const Tet& b, int k);  // exact
 
 // A linear version for the floating-point filter: its corners rounded (bounded_double.h) and

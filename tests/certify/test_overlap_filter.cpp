@@ -38,7 +38,9 @@ rc::Gen<mpq_class> coordinate(const mpz_class& den) {
 }
 
 rc::Gen<RawPoint> point(const mpz_class& den) {
-  return rc::gen::exec([den] { return RawPoint{*coordinate(den), *coordinate(den), *coordinate(den)}; });
+  return rc::gen::exec([den] {
+    return RawPoint{*coordinate(den), *coordinate(den), *coordinate(den)};
+  });
 }
 
 RawPoint affine(const Tet& t, const std::array<mpq_class, 4>& w) {
@@ -55,16 +57,24 @@ struct Pair {
   Tet a, b;
 };
 
-std::ostream& operator<<(std::ostream& os, const Pair& p) { return os << p.a << " / " << p.b; }
+std::ostream& operator<<(std::ostream& os, const Pair& p) {
+  return os << p.a << " / " << p.b;
+}
 
 const char* name(Kind k) {
   switch (k) {
-    case Kind::apart: return "apart";
-    case Kind::shared_face: return "shared face";
-    case Kind::shared_edge: return "shared edge";
-    case Kind::shared_vertex: return "shared vertex";
-    case Kind::touching: return "touching (a corner of b on a's facet plane)";
-    case Kind::overlapping: return "overlapping";
+    case Kind::apart:
+      return "apart";
+    case Kind::shared_face:
+      return "shared face";
+    case Kind::shared_edge:
+      return "shared edge";
+    case Kind::shared_vertex:
+      return "shared vertex";
+    case Kind::touching:
+      return "touching (a corner of b on a's facet plane)";
+    case Kind::overlapping:
+      return "overlapping";
   }
   return "";
 }
@@ -73,15 +83,16 @@ const char* name(Kind k) {
 // combinations of a's corners (reflections through a facet, points on a facet plane).
 rc::Gen<Pair> pair_gen() {
   return rc::gen::exec([] {
-    const mpz_class den = *rc::gen::element(mpz_class(8), mpz_class(7 * 32),
-                                             (mpz_class(1) << 90) + 2 * *rc::gen::inRange(0, 1000) + 1);
+    const mpz_class den = *rc::gen::element(
+        mpz_class(8), mpz_class(7 * 32), (mpz_class(1) << 90) + 2 * *rc::gen::inRange(0, 1000) + 1);
     const Kind kind = *rc::gen::element(Kind::apart, Kind::shared_face, Kind::shared_edge,
                                         Kind::shared_vertex, Kind::touching, Kind::overlapping);
     Pair p{kind, {}, {}};
     for (RawPoint& c : p.a) c = *point(den);
     const auto w = [] {
-      return std::array<mpq_class, 4>{rational(*rc::gen::inRange(-3, 4), 4), rational(*rc::gen::inRange(-3, 4), 4),
-                                      rational(*rc::gen::inRange(-3, 4), 4), rational(*rc::gen::inRange(-3, 4), 4)};
+      return std::array<mpq_class, 4>{
+          rational(*rc::gen::inRange(-3, 4), 4), rational(*rc::gen::inRange(-3, 4), 4),
+          rational(*rc::gen::inRange(-3, 4), 4), rational(*rc::gen::inRange(-3, 4), 4)};
     };
     const auto combination = [&](std::array<mpq_class, 4> c) {
       mpq_class s = c[0] + c[1] + c[2];
@@ -138,7 +149,7 @@ TEST_CASE("the overlap filter decides an axis only as the exact test does") {
       if (v == AxisVerdict::separates) RC_ASSERT(exact);
       if (v == AxisVerdict::does_not_separate) RC_ASSERT(!exact);
       decided = decided && v != AxisVerdict::undecided;
-      ++verdicts[v == AxisVerdict::separates ? "axis separates"
+      ++verdicts[v == AxisVerdict::separates           ? "axis separates"
                  : v == AxisVerdict::does_not_separate ? "axis does not separate"
                                                        : "axis undecided"];
     }
