@@ -117,6 +117,7 @@ struct LoopState {
   // A pair of linear versions both seen then and not found overlapping needs no new test.
   std::set<StraightTet, TetLess> tested;
   std::set<std::pair<StraightTet, StraightTet>, TetPairLess> overlapping;
+  bool timed_out = false;  // the time limit ran out inside a disjointness pass
   std::vector<UncoveredEdge> uncovered;            // this round's reasons
   LoopStats stats;
   LoopProgress progress;
@@ -269,11 +270,16 @@ std::vector<ElementOverlap> disjointness_pass(LoopState& s, const RoundMesh& r, 
   }
   std::vector<ElementOverlap> out;
   std::set<std::pair<StraightTet, StraightTet>, TetPairLess> found;
+  constexpr std::size_t kClockEvery = 256;  // pairs between looks at the time limit
+  std::size_t tested = 0;
   for (const auto& [i, j] : touching_box_pairs(boxes)) {
-    const auto pair = std::pair{tets[i], tets[j]};
-    if (seen[i] && seen[j] && !s.overlapping.count(pair)) continue;  // unchanged, and apart then
+    if (++tested % kClockEvery == 0 && out_of_time(s)) {
+      s.timed_out = true;
+      break;
+    }
+    if (seen[i] && seen[j] && !s.overlapping.count({tets[i], tets[j]})) continue;  // unchanged, apart then
     if (tet_contact(tets[i], tets[j]) != TetContact::Overlap) continue;
-    found.insert(pair);
+    found.insert({tets[i], tets[j]});
     out.push_back({i, j});
     if (!s.limits.subdivide) continue;
     std::vector<std::size_t> tris = involved(s, layer, owner, i);
@@ -364,6 +370,7 @@ LayerResult curved_layer_loop(const std::vector<BezierTriangle>& patches, const 
       // "if q is empty then for each pair of non-adjacent edges ..." (Sec. 4.6)
       if (out_of_time(s)) return finish(s, r, LoopOutcome::TimeLimit, std::move(layer), {});
       overlaps = disjointness_pass(s, r, layer, owner);
+      if (s.timed_out) return finish(s, r, LoopOutcome::TimeLimit, {}, {});
       report(s, progress, progress_interval, false);
       if (s.marked.empty()) {
         const bool whole = overlaps.empty() && layer.uncovered.empty() && layer.not_strongly_guardable.empty();
