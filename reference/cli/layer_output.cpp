@@ -21,7 +21,7 @@ std::array<std::array<mpq_class, 2>, 3> parameter_corners(const FaceElement& f) 
 }
 
 ExactElement exact_element(std::size_t tag, ElementKind kind, const BezierTet& net) {
-  ExactElement e{tag, exact_kind(kind), {}};
+  ExactElement e{tag, to_string(kind), {}};  // element_kind.h's names are the format's
   for (const Vec3& p : net.points()) e.points.push_back(RawPoint{p.x, p.y, p.z});
   return e;
 }
@@ -52,16 +52,6 @@ LayerMsh layer_msh(const CurvedLayer& layer, int degree) {
 std::string temporary_path(const std::string& path) {
   const std::filesystem::path p(path);
   return (p.parent_path() / (p.stem().string() + ".tmp-" + std::to_string(::getpid()) + p.extension().string())).string();
-}
-
-const char* exact_kind(ElementKind k) {
-  switch (k) {
-    case ElementKind::Face: return "face";
-    case ElementKind::InnerEdge: return "inner-edge";
-    case ElementKind::BoundaryEdge: return "boundary-edge";
-    case ElementKind::Straight: return "straight";
-  }
-  return "?";
 }
 
 ExactMesh exact_layer(const CurvedLayer& layer, int degree) {

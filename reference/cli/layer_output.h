@@ -21,9 +21,6 @@ namespace bzg {
 // for the Negative side those of reverse(sub-patch), whose corners are (c0, c2, c1).
 ExactMesh exact_layer(const CurvedLayer& layer, int degree);
 
-// The kind names the exact format uses (exact_mesh.h).
-const char* exact_kind(ElementKind k);
-
 // Removes PREFIX.bzg and PREFIX.msh (an old result must not pass for this run's), then writes
 // both; throws std::runtime_error and leaves neither behind on failure.
 void write_layer_files(const std::string& prefix, const CurvedLayer& layer, int degree);

@@ -27,7 +27,7 @@ ExactMesh exact_volume_mesh(const VolumeMesh& m, int degree) {
   ExactMesh out = exact_layer(m.mesh_layer, degree);
   std::size_t tag = out.elements.size() + 1;
   for (const BezierTet& h : m.straight.nets) {
-    ExactElement e{tag++, exact_kind(ElementKind::Straight), {}};
+    ExactElement e{tag++, to_string(ElementKind::Straight), {}};
     for (const Vec3& p : h.points()) e.points.push_back(RawPoint{p.x, p.y, p.z});
     out.elements.push_back(std::move(e));
   }

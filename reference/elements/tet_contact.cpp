@@ -177,15 +177,8 @@ ContactDecision shared_vertex(const SharedCorners& sc) {
 
 // The projections onto m are strictly apart.
 bool strictly_separates(const StraightTet& a, const StraightTet& b, const Vec3& m) {
-  Scalar a_min = dot(m, a[0]), a_max = a_min, b_min = dot(m, b[0]), b_max = b_min;
-  for (std::size_t i = 1; i < 4; ++i) {
-    const Scalar da = dot(m, a[i]), db = dot(m, b[i]);
-    if (da < a_min) a_min = da;
-    if (da > a_max) a_max = da;
-    if (db < b_min) b_min = db;
-    if (db > b_max) b_max = db;
-  }
-  return a_max < b_min || b_max < a_min;
+  const Projections p = project(a, b, m);
+  return p.a_max < p.b_min || p.b_max < p.a_min;
 }
 
 ContactDecision no_shared_corner(const StraightTet& a, const StraightTet& b) {

@@ -22,6 +22,13 @@ std::array<Vec3, 6> edge_vectors(const StraightTet& t) {
 
 // The projections of both onto m touch in at most one value.
 bool separates(const StraightTet& a, const StraightTet& b, const Vec3& m) {
+  const Projections p = project(a, b, m);
+  return p.a_max <= p.b_min || p.b_max <= p.a_min;
+}
+
+}  // namespace
+
+Projections project(const StraightTet& a, const StraightTet& b, const Vec3& m) {
   Scalar a_min = dot(m, a[0]), a_max = a_min, b_min = dot(m, b[0]), b_max = b_min;
   for (std::size_t i = 1; i < 4; ++i) {
     const Scalar da = dot(m, a[i]), db = dot(m, b[i]);
@@ -30,10 +37,8 @@ bool separates(const StraightTet& a, const StraightTet& b, const Vec3& m) {
     if (db < b_min) b_min = db;
     if (db > b_max) b_max = db;
   }
-  return a_max <= b_min || b_max <= a_min;
+  return {a_min, a_max, b_min, b_max};
 }
-
-}  // namespace
 
 StraightTet linear_version(const BezierTet& h) {
   const int n = h.degree();

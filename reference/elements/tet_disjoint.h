@@ -20,6 +20,13 @@ using StraightTet = std::array<Vec3, 4>;
 // The corners (p_000, p_n00, p_0n0, p_00n).
 StraightTet linear_version(const BezierTet& h);
 
+// The ranges of a's and b's corners projected onto m (dot products, exact): the one formula
+// behind the weak (here) and strict (tet_contact.h) separation tests.
+struct Projections {
+  Scalar a_min, a_max, b_min, b_max;
+};
+Projections project(const StraightTet& a, const StraightTet& b, const Vec3& m);
+
 // Precondition: both tetrahedra have positive volume.
 bool interiors_disjoint(const StraightTet& a, const StraightTet& b);
 
