@@ -110,6 +110,7 @@ add_library(bzg_reference STATIC
   reference/elements/tet_contact.cpp
   reference/elements/box_pairs.cpp
   reference/elements/curved_layer.cpp
+  reference/elements/input_edge_ends.cpp
   reference/elements/layer_loop.cpp
   reference/elements/lagrange_nodes.cpp
   reference/straight/free_boundary.cpp

@@ -34,4 +34,28 @@ inline double nearest_double(const Scalar& q) {
   return bits % 2 == 0 ? t : away;
 }
 
+// A dyadic lower bound on sqrt(q), within a factor 1 - 2^-20 of it, for q > 0: floor of
+// sqrt(floor(q 4^m)) over 2^m with m chosen so that the integer root has about 21 bits. Used
+// where an angle must be carried over exactly without trigonometry (Sec. 4.7): a bound from
+// below keeps every inequality it feeds on the safe side.
+inline Scalar sqrt_lower(const Scalar& q) {
+  const long e = static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) -
+                 static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2));  // log2 q, within 1
+  const long m = (42 - e) / 2;
+  mpz_class num = q.get_num(), den = q.get_den();
+  if (m >= 0) {
+    num <<= static_cast<mp_bitcnt_t>(2 * m);
+  } else {
+    den <<= static_cast<mp_bitcnt_t>(-2 * m);
+  }
+  const mpz_class root = sqrt(mpz_class(num / den));
+  Scalar r{root};
+  if (m >= 0) {
+    mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(m));
+  } else {
+    mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-m));
+  }
+  return r;
+}
+
 }  // namespace bzg

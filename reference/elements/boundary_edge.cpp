@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/elements/boundary_edge.h"
 
+#include <optional>
+
 #include "reference/elements/edge_sectors.h"
 #include "reference/guard/guardability.h"
 
@@ -25,15 +27,26 @@ bool constraint_directions(const PlaneFrame& f, const Vec3& n, const EndpointCon
     if (f.y(u) > 0) out.push_back(u);
     return !(f.y(u) == 0 && f.x(u) > 0);
   };
-  for (const auto& [c1, c2] : c.wedges) {
-    const Vec3 m = cross(c1, c2);  // the triangle's base normal, oriented c1 -> c2
+  // The half-line in which the wedge (c1, c2) at p meets the base plane, if any; nothing when
+  // the wedge lies in the base plane (its edges come in as chords).
+  const auto trace = [&](const std::array<Vec3, 2>& wedge) -> std::optional<Vec3> {
+    const auto& [c1, c2] = wedge;
+    const Vec3 m = cross(c1, c2);  // the wedge's plane normal, oriented c1 -> c2
     const Vec3 u = cross(n, m);    // the intersection line's direction
-    if (u == Vec3{}) continue;     // the same plane: its edges come in as chords
-    for (const Vec3& half : {u, -u})  // the half-line inside the wedge, if any
-      if (dot(cross(c1, half), m) >= 0 && dot(cross(half, c2), m) >= 0 && !consider(half)) return false;
-  }
+    if (u == Vec3{}) return std::nullopt;
+    for (const Vec3& half : {u, -u})
+      if (dot(cross(c1, half), m) >= 0 && dot(cross(half, c2), m) >= 0) return half;
+    return std::nullopt;
+  };
+  for (const auto& wedge : c.wedges)
+    if (const auto half = trace(wedge); half && !consider(*half)) return false;
   for (const Vec3& chord : c.chords)
     if (dot(chord, n) == 0 && !consider(chord)) return false;
+  const auto along_chord = [&](const Vec3& u) { return f.y(u) == 0 && f.x(u) > 0; };
+  for (const auto& cap : c.caps) {
+    if (const auto half = trace(cap); half && !along_chord(*half)) consider(*half);
+    if (dot(cap[1], n) == 0 && !along_chord(cap[1])) consider(cap[1]);  // a cap in the base plane
+  }
   return true;
 }
 
@@ -53,7 +66,30 @@ std::optional<Vec3> auxiliary_direction(const Vec3& p1, const Vec3& p2, const Ve
     const Vec3 half = 2 * d1 + (1 / norm_1(closest)) * closest;  // theta < phi / 2
     if (f.closer(half, best)) best = half;
   }
+  if (constraints.max_tan2 && tan_squared(best, f.d, w) > *constraints.max_tan2) {
+    // tan = s |w| / |d| <= sqrt(max_tan2) for s <= sqrt(max_tan2 |d|^2 / |w|^2).
+    best = f.d + sqrt_lower(*constraints.max_tan2 * dot(f.d, f.d) / dot(w, w)) * w;
+  }
   return best;
+}
+
+Scalar tan_squared(const Vec3& v, const Vec3& d, const Vec3& w) {
+  const Scalar vw = dot(v, w), vd = dot(v, d);
+  return vw * vw * dot(d, d) / (vd * vd * dot(w, w));
+}
+
+std::optional<Scalar> auxiliary_tan2(const BezierTriangle& patch, int edge, bool at_first,
+                                     const EndpointConstraints& constraints) {
+  const std::vector<Vec3> e = edge_control_points(patch, edge);
+  const Vec3& a = e.front();
+  const Vec3& b = e.back();
+  const Vec3 n = base_normal(patch);
+  const Vec3 w = cross(b - a, n);
+  const Vec3& p1 = at_first ? a : b;
+  const Vec3& p2 = at_first ? b : a;
+  const auto v = auxiliary_direction(p1, p2, n, w, constraints);
+  if (!v) return std::nullopt;
+  return tan_squared(*v, p2 - p1, w);
 }
 
 Vec3 auxiliary_cap(const BezierTriangle& patch, int edge, bool at_first) {

@@ -30,17 +30,41 @@ Vec3 auxiliary_cap(const BezierTriangle& patch, int edge, bool at_first);
 struct EndpointConstraints {
   std::vector<std::array<Vec3, 2>> wedges;
   std::vector<Vec3> chords;
+  // The pi / 3 cap wedges (chord, auxiliary_cap) of other boundary edges at p, in their
+  // patches' base planes. S keeps off them as off a triangle's wedge, except where such a wedge
+  // meets S's plane along e's own chord: that half-line lies in T, so the other edge's auxiliary
+  // triangle keeps off it by T's wedge in its own constraints, and S may keep e.
+  std::vector<std::array<Vec3, 2>> caps;
+  // tan^2 of the widest angle S may take at p, if bounded: on a refined mesh, the angles S
+  // takes at the two input vertices of the input boundary edge that e lies on. Near an input
+  // vertex v that another patch touches, the gap between e and that patch shrinks in proportion
+  // to the distance from v, so an S of fixed angle pi / 3 at a point of the input edge near v
+  // would reach it at every level of subdivision (found by testing; Lemma 12's "S converges to
+  // its defining edge" needs S's angle to be that at v). Carrying v's angle along the edge keeps
+  // every S inside v's half-wedge of Fig. 9, and the angle stays bounded below (Lemma 10).
+  std::optional<Scalar> max_tan2;
 };
+
+// tan^2 of the angle between d and v, for v in the plane spanned by d and w (w perpendicular
+// to d, v . d > 0): ((v.w)^2 |d|^2) / ((v.d)^2 |w|^2), exact.
+Scalar tan_squared(const Vec3& v, const Vec3& d, const Vec3& w);
 
 // The direction from p1 of S's straight edge at p1, in the base plane (normal n) on the side
 // w (in the plane, perpendicular to the chord, pointing away from T): an angle theta from the
 // chord d = p2 - p1 with theta < phi / 2 for the smallest angle phi (measured from d towards
 // w) to a constraint, via 2 d1 + d2 with d1, d2 normalised in the 1-norm (Sec. 4.7), and
 // theta <= pi / 3 via the cap direction d1 + w / (2 |w|_1) (angle at most atan(sqrt(3) / 2)
-// < pi / 3 whatever the 1-norm does to lengths). Nothing if a constraint lies along d
-// (phi = 0).
+// < pi / 3 whatever the 1-norm does to lengths), and tan^2 theta <= max_tan2 when that is set
+// (d + s w with s a lower bound of the exact root, sqrt_lower). Nothing if a constraint lies
+// along d (phi = 0).
 std::optional<Vec3> auxiliary_direction(const Vec3& p1, const Vec3& p2, const Vec3& n, const Vec3& w,
                                         const EndpointConstraints& constraints);
+
+// tan^2 of the angle S takes at the first (at_first) or second endpoint of boundary edge
+// `edge` of `patch` under `constraints`, as auxiliary_triangle would choose it; nothing when no
+// angle can be chosen there.
+std::optional<Scalar> auxiliary_tan2(const BezierTriangle& patch, int edge, bool at_first,
+                                     const EndpointConstraints& constraints);
 
 // S for local edge `edge` of `patch`, which runs e from a to b: corners (b, a, apex), so S's
 // edge 0 runs e backwards as a consistently oriented neighbour across e would, and S's base

@@ -28,15 +28,34 @@ SectorCover cover_inner_edge(const std::vector<BezierTriangle>& nets, const Mesh
   return cover_fan(*fan, wall, options);
 }
 
+// tan^2 of the smallest angle S takes at the input vertices where e's input edge ends, if any.
+std::optional<Scalar> input_end_bound(const std::vector<BezierTriangle>& nets, const PatchMesh& mesh,
+                                      const std::vector<EdgeEnd>& ends) {
+  std::optional<Scalar> bound;
+  for (const EdgeEnd& x : ends) {
+    const EdgeUse& u = mesh.edges[x.edge].uses.front();
+    const bool at_first = mesh.patch_vertices[u.patch][static_cast<std::size_t>(u.local_edge)] == x.vertex;
+    const auto t2 = auxiliary_tan2(nets[u.patch], u.local_edge, at_first,
+                                   endpoint_constraints(nets, mesh, u.patch, u.local_edge, x.vertex));
+    if (t2 && (!bound || *t2 < *bound)) bound = t2;
+  }
+  return bound;
+}
+
 // Algorithm 4 on a boundary edge, with the endpoint constraints of the triangles around it.
-SectorCover cover_boundary_edge(const std::vector<BezierTriangle>& nets, const PatchMesh& mesh, const MeshEdge& e,
-                                const FaceLookup& faces, const FaceElementOptions& options) {
-  const EdgeUse& u = e.uses.front();
+SectorCover cover_boundary_edge(const std::vector<BezierTriangle>& nets, const PatchMesh& mesh, std::size_t edge,
+                                const FaceLookup& faces, const FaceElementOptions& options,
+                                const InputEdgeEnds& input_ends) {
+  const EdgeUse& u = mesh.edges[edge].uses.front();
   const auto& corners = mesh.patch_vertices[u.patch];
   const std::size_t a = corners[static_cast<std::size_t>(u.local_edge)];
   const std::size_t b = corners[static_cast<std::size_t>((u.local_edge + 1) % 3)];
-  const std::array<EndpointConstraints, 2> ends{endpoint_constraints(nets, mesh, u.patch, u.local_edge, a),
-                                                endpoint_constraints(nets, mesh, u.patch, u.local_edge, b)};
+  std::array<EndpointConstraints, 2> ends{endpoint_constraints(nets, mesh, u.patch, u.local_edge, a),
+                                          endpoint_constraints(nets, mesh, u.patch, u.local_edge, b)};
+  if (input_ends) {
+    const auto bound = input_end_bound(nets, mesh, input_ends(edge));
+    for (EndpointConstraints& c : ends) c.max_tan2 = bound;
+  }
   return boundary_edge_elements(nets[u.patch], u.local_edge, faces(u.patch, Side::Positive),
                                 faces(u.patch, Side::Negative), ends, options);
 }
@@ -53,9 +72,10 @@ std::optional<FacePair> face_pair(std::size_t patch, const ParamTriangle& domain
 }
 
 SectorCover cover_edge(const std::vector<BezierTriangle>& nets, const PatchMesh& mesh, std::size_t edge,
-                       const FaceLookup& faces, const FaceElementOptions& options) {
+                       const FaceLookup& faces, const FaceElementOptions& options,
+                       const InputEdgeEnds& input_ends) {
   const MeshEdge& e = mesh.edges[edge];
-  SectorCover c = e.kind() == EdgeKind::Boundary ? cover_boundary_edge(nets, mesh, e, faces, options)
+  SectorCover c = e.kind() == EdgeKind::Boundary ? cover_boundary_edge(nets, mesh, edge, faces, options, input_ends)
                                                  : cover_inner_edge(nets, e, faces, options);
   if (!c.covered()) return c;
   // Sec. 4.6 within the whole fan R_e: Algorithm 3 checked each sector against its own walls;
@@ -97,9 +117,7 @@ EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patc
         // two auxiliary triangles of patches that share only p can cross at every level (the
         // premise of Sec. 5.3's "do not overlap with those of adjacent boundary edges").
         if (q != patch && mesh.edges[mesh.patch_edges[q][static_cast<std::size_t>(qe)]].kind() == EdgeKind::Boundary) {
-          const Vec3 cap = auxiliary_cap(patches[q], qe, qe == k);
-          c.wedges.push_back({mesh.vertices[other] - at, cap});
-          c.chords.push_back(cap);
+          c.caps.push_back({mesh.vertices[other] - at, auxiliary_cap(patches[q], qe, qe == k)});
         }
       }
     }

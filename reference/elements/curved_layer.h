@@ -56,13 +56,25 @@ std::optional<FacePair> face_pair(std::size_t patch, const ParamTriangle& domain
 // The face element on side s of triangle t (an index into the nets of the patch mesh).
 using FaceLookup = std::function<const FaceElement&(std::size_t, Side)>;
 
+// On a refined mesh (Algorithm 1 subdivides), where the input edge of a boundary edge ends:
+// the boundary edges at its two input vertices, each with that vertex (one edge twice when it
+// is still the whole input edge). Algorithm 4 bounds S's angles along the input edge by those
+// at its ends (EndpointConstraints::max_tan2).
+struct EdgeEnd {
+  std::size_t edge = 0, vertex = 0;  // indices into PatchMesh::edges and ::vertices
+};
+using InputEdgeEnds = std::function<std::vector<EdgeEnd>(std::size_t edge)>;
+
 // Algorithm 1's "if e is not coverable ... construct edge elements for e" for edge `edge` of
 // mesh = build_patch_mesh(nets, ...): Algorithm 3 on every sector of an inner edge, Algorithm 4
 // on a boundary edge, kept only if the linear versions of the whole fan R_e (the incident
 // triangles' face elements on both sides and the new elements) are pairwise interior-disjoint.
 // Precondition: faces(t, s) exists for every triangle t incident to the edge.
+// With input_ends (a refined mesh), a boundary edge's S keeps the angles of its input edge's
+// ends.
 SectorCover cover_edge(const std::vector<BezierTriangle>& nets, const PatchMesh& mesh, std::size_t edge,
-                       const FaceLookup& faces, const FaceElementOptions& options);
+                       const FaceLookup& faces, const FaceElementOptions& options,
+                       const InputEdgeEnds& input_ends = {});
 
 // Precondition: mesh = build_patch_mesh(patches, ...). Edge elements for the edges listed in
 // `edges` only, or for all edges when it is empty.

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "reference/elements/box_pairs.h"
+#include "reference/elements/input_edge_ends.h"
 #include "reference/elements/tet_contact.h"
 #include "reference/elements/tet_disjoint.h"
 #include "reference/patches/refinement.h"
@@ -35,7 +36,8 @@ class StageTimer {
 };
 
 // What an edge's elements depend on: its incident triangles and, for a boundary edge, every
-// triangle at its endpoints (Algorithm 4's angles, endpoint_constraints). Equal keys in two
+// triangle at its endpoints and at its input edge's ends (Algorithm 4's angles,
+// endpoint_constraints and max_tan2). Equal keys in two
 // rounds mean the same fan, so its elements are kept (update(q) does not queue it).
 struct EdgeKey {
   std::vector<std::pair<TriangleKey, int>> uses;
@@ -48,13 +50,20 @@ struct EdgeKey {
 };
 
 EdgeKey edge_key(const PatchMesh& mesh, std::size_t e, const std::vector<TriangleKey>& keys,
-                 const std::vector<std::vector<std::size_t>>& at_vertex) {
+                 const std::vector<std::vector<std::size_t>>& at_vertex, const std::vector<EdgeEnd>& ends) {
   EdgeKey k;
   const MeshEdge& edge = mesh.edges[e];
   for (const EdgeUse& u : edge.uses) k.uses.emplace_back(keys[u.patch], u.local_edge);
   std::sort(k.uses.begin(), k.uses.end());
   if (edge.kind() == EdgeKind::Boundary) {
-    for (std::size_t v : edge.vertices)
+    std::vector<std::size_t> around(edge.vertices.begin(), edge.vertices.end());
+    for (const EdgeEnd& x : ends) {
+      around.push_back(x.vertex);
+      for (std::size_t v : mesh.edges[x.edge].vertices) around.push_back(v);
+    }
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    for (std::size_t v : around)
       for (std::size_t t : at_vertex[v]) k.star.push_back(keys[t]);
     std::sort(k.star.begin(), k.star.end());
   }
@@ -88,6 +97,7 @@ struct TetPairLess {
 struct RoundMesh {
   std::vector<BezierTriangle> nets;
   std::vector<TriangleKey> keys;
+  std::vector<std::vector<EdgeEnd>> input_ends;  // per edge, input_edge_ends
   std::vector<EdgeKey> edge_keys;
 };
 
@@ -99,7 +109,9 @@ RoundMesh round_mesh(const RefinablePatchMesh& rmesh) {
   }
   const PatchMesh& mesh = rmesh.mesh();
   const auto at_vertex = triangles_at_vertices(mesh);
-  for (std::size_t e = 0; e < mesh.edges.size(); ++e) r.edge_keys.push_back(edge_key(mesh, e, r.keys, at_vertex));
+  r.input_ends = input_edge_ends(rmesh);
+  for (std::size_t e = 0; e < mesh.edges.size(); ++e)
+    r.edge_keys.push_back(edge_key(mesh, e, r.keys, at_vertex, r.input_ends[e]));
   return r;
 }
 
@@ -194,7 +206,8 @@ void process_edge(LoopState& s, const RoundMesh& r, std::size_t e) {
   SectorCover c;
   {
     StageTimer timer(s.stats.seconds_edges);
-    c = cover_edge(r.nets, s.rmesh.mesh(), e, lookup, s.options);
+    c = cover_edge(r.nets, s.rmesh.mesh(), e, lookup, s.options,
+                   [&](std::size_t edge) { return r.input_ends[edge]; });
   }
   // "if e is not coverable then subdivide the T_i with tallest face element"
   if (!c.covered()) {

@@ -211,13 +211,12 @@ TEST_CASE("property: a closed curved octahedron gives a certified layer") {
   CHECK(b.subdivided > 0);
 }
 
-// Known failure, left for the next session (issue 11 stays open): with
-// RC_PARAMS="seed=9891163686279492868" a case does not complete within test_limits() (the loop
-// keeps subdividing for overlaps near the shared vertex). Run it with
-//   RC_PARAMS="seed=9891163686279492868" build/bin/test_elements --no-skip -tc="property: two triangles*"
-// It is skipped so that ./run test stays green; the fixed case vertex_near.bv above runs.
-TEST_CASE("property: two triangles sharing only a vertex, the second just above the first, give a certified layer" *
-          doctest::skip()) {
+// Found by this property (seed 9891163686279492868): the second triangle's plane holds one of
+// the first's boundary edges, and away from the shared vertex an S of angle pi / 3 on the
+// second's hovering edge crossed that edge at every level; S now keeps the input vertex's
+// angle along the input edge (EndpointConstraints::max_tan2), and a cap wedge that meets S's
+// plane along S's own chord no longer blocks S.
+TEST_CASE("property: two triangles sharing only a vertex, the second just above the first, give a certified layer") {
   test::limit_rapidcheck_cases(6);
   Branches b;
   CHECK(rc::check("complete and certified", [&] {
