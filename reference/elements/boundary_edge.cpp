@@ -52,25 +52,42 @@ bool constraint_directions(const PlaneFrame& f, const Vec3& n, const EndpointCon
 
 }  // namespace
 
-std::optional<Vec3> auxiliary_direction(const Vec3& p1, const Vec3& p2, const Vec3& n, const Vec3& w,
-                                        const EndpointConstraints& constraints) {
+namespace {
+
+// S's direction at p1, and whether a constraint (not the pi / 3 cap alone) chose it.
+struct Direction {
+  Vec3 v;
+  bool constrained = false;
+};
+
+std::optional<Direction> choose_direction(const Vec3& p1, const Vec3& p2, const Vec3& n, const Vec3& w,
+                                          const EndpointConstraints& constraints) {
   const PlaneFrame f{p2 - p1, w};
   std::vector<Vec3> candidates;
   if (!constraint_directions(f, n, constraints, candidates)) return std::nullopt;
   const Vec3 d1 = (1 / norm_1(f.d)) * f.d;
-  Vec3 best = d1 + (1 / (2 * norm_1(w))) * w;  // the pi / 3 cap
+  Direction best{d1 + (1 / (2 * norm_1(w))) * w};  // the pi / 3 cap
   if (!candidates.empty()) {
     Vec3 closest = candidates.front();
     for (const Vec3& u : candidates)
       if (f.closer(u, closest)) closest = u;
     const Vec3 half = 2 * d1 + (1 / norm_1(closest)) * closest;  // theta < phi / 2
-    if (f.closer(half, best)) best = half;
+    if (f.closer(half, best.v)) best = {half, true};
   }
-  if (constraints.max_tan2 && tan_squared(best, f.d, w) > *constraints.max_tan2) {
+  if (constraints.max_tan2 && tan_squared(best.v, f.d, w) > *constraints.max_tan2) {
     // tan = s |w| / |d| <= sqrt(max_tan2) for s <= sqrt(max_tan2 |d|^2 / |w|^2).
-    best = f.d + sqrt_lower(*constraints.max_tan2 * dot(f.d, f.d) / dot(w, w)) * w;
+    best = {f.d + sqrt_lower(*constraints.max_tan2 * dot(f.d, f.d) / dot(w, w)) * w, true};
   }
   return best;
+}
+
+}  // namespace
+
+std::optional<Vec3> auxiliary_direction(const Vec3& p1, const Vec3& p2, const Vec3& n, const Vec3& w,
+                                        const EndpointConstraints& constraints) {
+  const auto d = choose_direction(p1, p2, n, w, constraints);
+  if (!d) return std::nullopt;
+  return d->v;
 }
 
 Scalar tan_squared(const Vec3& v, const Vec3& d, const Vec3& w) {
@@ -87,9 +104,9 @@ std::optional<Scalar> auxiliary_tan2(const BezierTriangle& patch, int edge, bool
   const Vec3 w = cross(b - a, n);
   const Vec3& p1 = at_first ? a : b;
   const Vec3& p2 = at_first ? b : a;
-  const auto v = auxiliary_direction(p1, p2, n, w, constraints);
-  if (!v) return std::nullopt;
-  return tan_squared(*v, p2 - p1, w);
+  const auto d = choose_direction(p1, p2, n, w, constraints);
+  if (!d || !d->constrained) return std::nullopt;
+  return tan_squared(d->v, p2 - p1, w);
 }
 
 Vec3 auxiliary_cap(const BezierTriangle& patch, int edge, bool at_first) {

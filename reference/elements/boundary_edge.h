@@ -61,8 +61,9 @@ std::optional<Vec3> auxiliary_direction(const Vec3& p1, const Vec3& p2, const Ve
                                         const EndpointConstraints& constraints);
 
 // tan^2 of the angle S takes at the first (at_first) or second endpoint of boundary edge
-// `edge` of `patch` under `constraints`, as auxiliary_triangle would choose it; nothing when no
-// angle can be chosen there.
+// `edge` of `patch` under `constraints`, as auxiliary_triangle would choose it; nothing when
+// the pi / 3 cap alone decides there (nothing to carry along the edge) or no angle can be
+// chosen.
 std::optional<Scalar> auxiliary_tan2(const BezierTriangle& patch, int edge, bool at_first,
                                      const EndpointConstraints& constraints);
 
