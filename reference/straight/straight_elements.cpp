@@ -110,6 +110,11 @@ BezierTriangle inward_facet_net(const StraightTet& c, const BezierTet& h, int m)
 // element's fourth corner strictly above the base (positive volume).
 bool lemma7_premises(const StraightTet& c, const BezierTet& h, int m) {
   const BezierTriangle base = inward_facet_net(c, h, m);
+  // Orthogonal guardability implies guardability (its witness is one); for a planar base,
+  // whose blue and red vectors lie in the base plane, the two are the same predicate, and the
+  // orthogonal one is a 2D test (Sec. 4.1.1) where the general one searches in 3D.
+  for (int r = 0; r < 3; ++r)
+    if (is_orthogonally_guardable(rotated(base, r))) return true;
   for (int r = 0; r < 3; ++r)
     if (is_guardable(rotated(base, r))) return true;
   return false;
