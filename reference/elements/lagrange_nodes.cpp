@@ -28,32 +28,44 @@ IntegerNet integer_net(const BezierTet& h) {
   return out;
 }
 
-// H at the lattice point a / n, exactly: de Casteljau with the integer weights
-// w = (n - a0 - a1 - a2, a0, a1, a2) = n b on the integer net gives n^n D_c H_c(a / n), one
-// exact division then gives the same canonical rational as evaluate(h, a0/n, a1/n, a2/n)
-// (every step is linear), without a gcd per operation.
+// n^n times the Bernstein basis of control point (i, j, k) at the lattice point a / n:
+// multinomial(n; b) prod_t w_t^(b_t) with b = (n - i - j - k, i, j, k) and the integer weights
+// w = (n - a0 - a1 - a2, a0, a1, a2) = n times a / n's barycentric coordinates. At most
+// n^n (the basis sums to 1), so it fits an unsigned long for every degree a mesh file holds.
+unsigned long scaled_basis(int n, const std::array<int, 3>& a, int i, int j, int k) {
+  const std::array<int, 4> b{n - i - j - k, i, j, k};
+  const std::array<unsigned long, 4> w{static_cast<unsigned long>(n - a[0] - a[1] - a[2]),
+                                       static_cast<unsigned long>(a[0]), static_cast<unsigned long>(a[1]),
+                                       static_cast<unsigned long>(a[2])};
+  unsigned long value = 1, multinomial = 1;
+  int placed = 0;
+  for (std::size_t t = 0; t < 4; ++t)
+    for (int e = 1; e <= b[t]; ++e) {
+      ++placed;
+      multinomial = multinomial * static_cast<unsigned long>(placed) / static_cast<unsigned long>(e);
+      value *= w[t];
+    }
+  return value * multinomial;
+}
+
+// H at the lattice point a / n, exactly: n^n D_c H_c(a / n) is the integer combination
+// sum_b scaled_basis(a, b) D_c P_b,c of the integer net, and one exact division then gives the
+// same canonical rational as evaluate(h, a0/n, a1/n, a2/n), without a gcd per operation and
+// with one multiply-add per control point (de Casteljau at each node costs n^3 times more).
 Vec3 lattice_point(const IntegerNet& g, const std::array<int, 3>& a) {
   const int n = g.net.degree();
-  const std::array<long, 4> w{n - a[0] - a[1] - a[2], a[0], a[1], a[2]};
-  TetNet<IntPoint> net = g.net;
+  IntPoint sum{};
   mpz_class power = 1;
-  for (int d = n - 1; d >= 0; --d) {
-    auto next = TetNet<IntPoint>::filled(d, IntPoint{});
-    for_each_tet_index(d, [&](int i, int j, int k) {
-      const std::array<const IntPoint*, 4> p{&net.at(i, j, k), &net.at(i + 1, j, k), &net.at(i, j + 1, k),
-                                             &net.at(i, j, k + 1)};
-      IntPoint& q = next.at(i, j, k);
-      for (std::size_t t = 0; t < 4; ++t) {
-        if (w[t] == 0) continue;
-        for (std::size_t c = 0; c < 3; ++c) q[c] += w[t] * (*p[t])[c];
-      }
-    });
-    net = std::move(next);
-    power *= n;
-  }
+  for (int d = 0; d < n; ++d) power *= n;
+  for_each_tet_index(n, [&](int i, int j, int k) {
+    const unsigned long weight = scaled_basis(n, a, i, j, k);
+    if (weight == 0) return;
+    const IntPoint& p = g.net.at(i, j, k);
+    for (std::size_t c = 0; c < 3; ++c) mpz_addmul_ui(sum[c].get_mpz_t(), p[c].get_mpz_t(), weight);
+  });
   std::array<Scalar, 3> out;
   for (std::size_t c = 0; c < 3; ++c) {
-    out[c] = Scalar(net.at(0, 0, 0)[c], g.scale[c] * power);
+    out[c] = Scalar(sum[c], g.scale[c] * power);
     out[c].canonicalize();
   }
   return Vec3(out[0], out[1], out[2]);

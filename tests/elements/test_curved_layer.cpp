@@ -150,7 +150,7 @@ TEST_CASE("curved-layer lists uncovered edges with their reason") {
   std::filesystem::remove(w.path);
 }
 
-TEST_CASE("lagrange_nodes (integer de Casteljau) = evaluate at every lattice point, exactly") {
+TEST_CASE("lagrange_nodes (integer Bernstein sums) = evaluate at every lattice point, exactly") {
   CHECK(rc::check("the same canonical rationals as rational de Casteljau", [] {
     const int n = *rc::gen::inRange(1, 7);
     std::vector<Vec3> points;
