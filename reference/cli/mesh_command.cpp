@@ -124,6 +124,14 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
   vo.bbox_margin = options.bbox_margin;
   vo.interior_only = options.interior_only;
   vo.tetgen_switches = options.tetgen_switches;
+  vo.threads = options.threads;
+  const auto started = std::chrono::steady_clock::now();
+  if (!options.quiet)
+    vo.straight_progress = [&err, started](std::size_t done, std::size_t total) {
+      err << "bzg mesh: straight elements (Algorithm 5), " << done << " of " << total << ", " << std::fixed
+          << std::setprecision(1) << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()
+          << " s" << std::defaultfloat << std::endl;
+    };
   ProgressCallback progress;
   if (!options.quiet)
     progress = [&err](const LoopProgress& p) {

@@ -104,6 +104,16 @@ BezierTriangle inward_facet_net(const StraightTet& c, const BezierTet& h, int m)
   return t;
 }
 
+// Every control point of t on its corners' plane, exactly.
+bool is_planar(const BezierTriangle& t) {
+  const int n = t.degree();
+  const Vec3& c0 = t.at(0, 0);
+  const Vec3 normal = cross(t.at(n, 0) - c0, t.at(0, n) - c0);
+  for (const Vec3& p : t.points())
+    if (dot(normal, p - c0) != 0) return false;
+  return true;
+}
+
 // Lemma 7's premises where the element is made: its base (the facet holding every
 // restriction) is a planar triangle, guardable in some index rotation (Lemma 6, Fig. 10), and
 // every other control point is on the affine lattice (layers k > 0 uniform), with the
@@ -115,6 +125,7 @@ bool lemma7_premises(const StraightTet& c, const BezierTet& h, int m) {
   // orthogonal one is a 2D test (Sec. 4.1.1) where the general one searches in 3D.
   for (int r = 0; r < 3; ++r)
     if (is_orthogonally_guardable(rotated(base, r))) return true;
+  if (is_planar(base)) return false;
   for (int r = 0; r < 3; ++r)
     if (is_guardable(rotated(base, r))) return true;
   return false;
@@ -160,7 +171,8 @@ BezierTet control_net(const StraightTet& c, const FreeBoundary& free) {
 
 }  // namespace
 
-StraightElements straight_elements(std::vector<StraightTet> tets, const FreeBoundary& free) {
+StraightElements straight_elements(std::vector<StraightTet> tets, const FreeBoundary& free, unsigned threads,
+                                    const Progress& progress) {
   StraightElements out;
   // 2:6 splits, until no facet between straight elements has two restricted edges. Both
   // elements on such a facet are split at the same exact centroid, so they stay conforming.
@@ -193,22 +205,36 @@ StraightElements straight_elements(std::vector<StraightTet> tets, const FreeBoun
     for (const StraightTet& piece : cone_split(t, centroid, {0, 1, 2, 3})) pieces.push_back(piece);
     ++out.element_splits;
   }
-  for (const StraightTet& t : pieces) {
+  // Control points and Lemma 7's check, per piece independently (threads write only their own
+  // slots, so the result does not depend on the number of threads).
+  struct Made {
+    BezierTet net;
+    bool restricted = false, base_missing = false, lemma7_fails = false;
+  };
+  std::vector<Made> made(pieces.size());
+  parallel_for(pieces.size(), threads, progress, [&](std::size_t i) {
+    const StraightTet& t = pieces[i];
     const Restrictions r = restrictions(t, free);
     const auto base = base_facet(r);
-    if (!base) out.problems.push_back("a piece of a 1:4 split is still restricted on more than one facet");
-    BezierTet h = control_net(t, free);
-    bool any = false;
-    for (bool e : r.edges) any = any || e;
-    for (bool f : r.facets) any = any || f;
-    out.restricted += any;
-    if (any && base && !lemma7_premises(t, h, *base)) {
+    Made& m = made[i];
+    m.base_missing = !base;
+    m.net = control_net(t, free);
+    for (bool e : r.edges) m.restricted = m.restricted || e;
+    for (bool f : r.facets) m.restricted = m.restricted || f;
+    m.lemma7_fails = m.restricted && base && !lemma7_premises(t, m.net, *base);
+  });
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    Made& m = made[i];
+    const StraightTet& t = pieces[i];
+    if (m.base_missing) out.problems.push_back("a piece of a 1:4 split is still restricted on more than one facet");
+    out.restricted += m.restricted;
+    if (m.lemma7_fails) {
       ++out.lemma7_unproven;
       out.problems.push_back("Lemma 7: the base of a restricted straight element at (" + std::to_string(t[0].x.get_d()) +
                              ", " + std::to_string(t[0].y.get_d()) + ", " + std::to_string(t[0].z.get_d()) +
                              ") is not guardable");
     }
-    out.nets.push_back(std::move(h));
+    out.nets.push_back(std::move(m.net));
   }
   return out;
 }

@@ -24,6 +24,7 @@
 
 #include "reference/elements/tet_disjoint.h"
 #include "reference/straight/free_boundary.h"
+#include "reference/validate/parallel.h"
 
 namespace bzg {
 
@@ -37,7 +38,9 @@ struct StraightElements {
 };
 
 // Precondition: tets are positively oriented and conforming, and their boundary contains the
-// free facets (tetgen_domain.h checked both).
-StraightElements straight_elements(std::vector<StraightTet> tets, const FreeBoundary& free);
+// free facets (tetgen_domain.h checked both). The control nets are made on `threads` threads;
+// progress (done, total) once a second while they are.
+StraightElements straight_elements(std::vector<StraightTet> tets, const FreeBoundary& free, unsigned threads = 1,
+                                   const Progress& progress = {});
 
 }  // namespace bzg

@@ -129,7 +129,7 @@ VolumeMesh mesh_volume(const std::vector<BezierTriangle>& patches, const VolumeM
   m.seconds_tetgen = seconds_since(t0);
   if (!m.problems.empty()) return m;
   t0 = std::chrono::steady_clock::now();
-  m.straight = straight_elements(m.domain.tets, free);
+  m.straight = straight_elements(m.domain.tets, free, options.threads, options.straight_progress);
   m.seconds_straight = seconds_since(t0);
   for (const std::string& p : m.straight.problems) m.problems.push_back(p);
   return m;

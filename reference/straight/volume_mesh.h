@@ -23,6 +23,8 @@ struct VolumeMeshOptions {
   // the patches and the straight part it encloses.
   bool interior_only = false;
   std::string tetgen_switches = "pYMQ";  // tetgen_domain.h
+  unsigned threads = 1;                  // for the straight elements' control nets
+  Progress straight_progress;            // (done, total) of those, once a second
 };
 
 struct VolumeMesh {

@@ -305,6 +305,20 @@ add_test(NAME cli:certify_layer_octahedron_conformance
          COMMAND ${expect} 1 "conformance    ok"
                  $<TARGET_FILE:bzg-certify> --quiet ${out_prefix}_octahedron.bzg --patches ${fx}/octahedron_quadratic.bv)
 set_tests_properties(cli:certify_layer_octahedron_conformance PROPERTIES DEPENDS cli:layer_octahedron)
+# Issue 11's "done when": on every valid fixture, bzg curved-layer writes a layer in which
+# bzg-certify --patches finds every element regular, facets conforming, no overlapping pair and
+# conformance ok (the teapot body's takes minutes: COST makes ctest start it first).
+set(layer_check ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_certified.sh)
+foreach(f bicubic biquadratic_kind4 corner_only cubic_triangle flat_square flat_square_same_way mixed_degrees
+          octahedron_quadratic polyhedron_quad three_on_an_edge two_quadratic vertex_near)
+  add_test(NAME cli:layer_certified_${f}
+           COMMAND ${layer_check} $<TARGET_FILE:bzg> $<TARGET_FILE:bzg-certify> ${fx}/${f}.bv
+                   ${out_prefix}_certified_${f})
+endforeach()
+add_test(NAME cli:layer_certified_teapot_body
+         COMMAND ${layer_check} $<TARGET_FILE:bzg> $<TARGET_FILE:bzg-certify> ${fx}/teapot_body.bpt
+                 ${out_prefix}_certified_teapot_body)
+set_tests_properties(cli:layer_certified_teapot_body PROPERTIES COST 10000 TIMEOUT 1200)
 # The whole layer of two patches (face and edge elements): closed planar free boundary, so the
 # full certificate holds.
 add_test(NAME cli:certify_layer_two_quadratic
