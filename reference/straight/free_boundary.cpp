@@ -56,6 +56,20 @@ LatticeKey lattice_key(const std::array<Vec3, 4>& corners, const std::array<int,
   return k;
 }
 
+bool Vec3Less::operator()(const Vec3& a, const Vec3& b) const { return lex_less(a, b); }
+
+std::array<bool, 4> free_corners(const std::array<Vec3, 4>& corners, const FreeBoundary& free) {
+  std::array<bool, 4> out{};
+  for (std::size_t a = 0; a < 4; ++a) out[a] = free.vertices.count(corners[a]) > 0;
+  return out;
+}
+
+bool may_be_prescribed(const std::array<bool, 4>& free_corner, const std::array<int, 4>& w) {
+  for (std::size_t a = 0; a < 4; ++a)
+    if (w[a] > 0 && !free_corner[a]) return false;
+  return true;
+}
+
 FacetKey facet_key(std::array<Vec3, 3> c) {
   std::sort(c.begin(), c.end(), [](const Vec3& a, const Vec3& b) { return lex_less(a, b); });
   return c;
@@ -95,6 +109,7 @@ FreeBoundary free_boundary(const std::vector<const BezierTet*>& elements) {
     const int m = list.front().facet;
     const auto c = linear_version(h);
     fb.facets.push_back({outward_facet(c, m), list.front().element});
+    for (const Vec3& v : fb.facets.back().corners) fb.vertices.insert(v);
     fb.keys.insert(key);
     if (!flat(h, c, m)) ++fb.not_flat;
     for_each_tet_index(h.degree(), [&](int i, int j, int k) {

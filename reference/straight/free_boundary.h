@@ -42,13 +42,24 @@ struct FreeFacet {
   std::size_t element = 0;      // index into the layer elements given
 };
 
+struct Vec3Less {
+  bool operator()(const Vec3& a, const Vec3& b) const;
+};
+
 struct FreeBoundary {
   int degree = 1;
   std::vector<FreeFacet> facets;
   FacetSet keys;                        // of the facets
+  std::set<Vec3, Vec3Less> vertices;    // the facets' corners: a prescribed point's key holds only these
   std::map<LatticeKey, Vec3> prescribed;    // control points on free facets, edges and corners included
   std::size_t not_flat = 0;                 // facets not planar with straight edges (Lemma 6: 0)
 };
+
+// Which of a tetrahedron's corners are vertices of the free boundary. A lattice point can be
+// prescribed only if every corner with a positive weight is one (prescribed keys are made of
+// free facets' corners), which saves the map lookups of points inside the domain.
+std::array<bool, 4> free_corners(const std::array<Vec3, 4>& corners, const FreeBoundary& free);
+bool may_be_prescribed(const std::array<bool, 4>& free_corner, const std::array<int, 4>& w);
 
 // Facet m of a tetrahedron's corners (the one opposite corner m), oriented outward for a
 // positively oriented tetrahedron (Sec. 3.1's corner order p_000, p_n00, p_0n0, p_00n).

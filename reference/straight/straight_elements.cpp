@@ -20,8 +20,10 @@ Vec3 affine_point(const StraightTet& c, const std::array<int, 4>& w, int n) {
 }
 
 // Does the free boundary prescribe, between corners a and b, a point off the affine lattice?
-bool restricted_edge(const StraightTet& c, int a, int b, const FreeBoundary& free) {
+bool restricted_edge(const StraightTet& c, int a, int b, const FreeBoundary& free,
+                     const std::array<bool, 4>& free_corner) {
   const int n = free.degree;
+  if (!free_corner[static_cast<std::size_t>(a)] || !free_corner[static_cast<std::size_t>(b)]) return false;
   for (int t = 1; t < n; ++t) {
     std::array<int, 4> w{};
     w[static_cast<std::size_t>(a)] = n - t;
@@ -33,7 +35,9 @@ bool restricted_edge(const StraightTet& c, int a, int b, const FreeBoundary& fre
 }
 
 // Facet m (opposite corner m) is a free facet with a point off the affine lattice.
-bool restricted_facet(const StraightTet& c, int m, const FreeBoundary& free) {
+bool restricted_facet(const StraightTet& c, int m, const FreeBoundary& free, const std::array<bool, 4>& free_corner) {
+  for (int a = 0; a < 4; ++a)
+    if (a != m && !free_corner[static_cast<std::size_t>(a)]) return false;
   if (!free.keys.count(facet_key(outward_facet(c, m)))) return false;
   const int n = free.degree;
   bool off = false;
@@ -53,8 +57,9 @@ struct Restrictions {
 
 Restrictions restrictions(const StraightTet& c, const FreeBoundary& free) {
   Restrictions r;
-  for (std::size_t e = 0; e < 6; ++e) r.edges[e] = restricted_edge(c, kEdges[e][0], kEdges[e][1], free);
-  for (int m = 0; m < 4; ++m) r.facets[static_cast<std::size_t>(m)] = restricted_facet(c, m, free);
+  const std::array<bool, 4> fc = free_corners(c, free);
+  for (std::size_t e = 0; e < 6; ++e) r.edges[e] = restricted_edge(c, kEdges[e][0], kEdges[e][1], free, fc);
+  for (int m = 0; m < 4; ++m) r.facets[static_cast<std::size_t>(m)] = restricted_facet(c, m, free, fc);
   return r;
 }
 
@@ -161,10 +166,15 @@ std::vector<int> others(int m) {
 BezierTet control_net(const StraightTet& c, const FreeBoundary& free) {
   const int n = free.degree;
   auto h = BezierTet::filled(n, Vec3{});
+  const std::array<bool, 4> fc = free_corners(c, free);
   for_each_tet_index(n, [&](int i, int j, int k) {
     const std::array<int, 4> w{n - i - j - k, i, j, k};
-    auto it = free.prescribed.find(lattice_key(c, w));
-    h.at(i, j, k) = it != free.prescribed.end() ? it->second : affine_point(c, w, n);
+    if (may_be_prescribed(fc, w))
+      if (auto it = free.prescribed.find(lattice_key(c, w)); it != free.prescribed.end()) {
+        h.at(i, j, k) = it->second;
+        return;
+      }
+    h.at(i, j, k) = affine_point(c, w, n);
   });
   return h;
 }
