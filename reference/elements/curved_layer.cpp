@@ -28,15 +28,17 @@ SectorCover cover_inner_edge(const std::vector<BezierTriangle>& nets, const Mesh
   return cover_fan(*fan, wall, options);
 }
 
-// tan^2 of the smallest angle S takes at the input vertices where e's input edge ends, if any.
+// tan^2 of the smallest angle that other input patches make S take at the input vertices
+// where e's input edge ends, if any.
 std::optional<Scalar> input_end_bound(const std::vector<BezierTriangle>& nets, const PatchMesh& mesh,
-                                      const std::vector<EdgeEnd>& ends) {
+                                      const Refinement& refinement, std::size_t edge) {
   std::optional<Scalar> bound;
-  for (const EdgeEnd& x : ends) {
+  for (const EdgeEnd& x : refinement.input_ends[edge]) {
     const EdgeUse& u = mesh.edges[x.edge].uses.front();
     const bool at_first = mesh.patch_vertices[u.patch][static_cast<std::size_t>(u.local_edge)] == x.vertex;
-    const auto t2 = auxiliary_tan2(nets[u.patch], u.local_edge, at_first,
-                                   endpoint_constraints(nets, mesh, u.patch, u.local_edge, x.vertex));
+    const auto t2 = auxiliary_tan2(
+        nets[u.patch], u.local_edge, at_first,
+        endpoint_constraints(nets, mesh, u.patch, u.local_edge, x.vertex, &refinement.parent, true));
     if (t2 && (!bound || *t2 < *bound)) bound = t2;
   }
   return bound;
@@ -45,15 +47,16 @@ std::optional<Scalar> input_end_bound(const std::vector<BezierTriangle>& nets, c
 // Algorithm 4 on a boundary edge, with the endpoint constraints of the triangles around it.
 SectorCover cover_boundary_edge(const std::vector<BezierTriangle>& nets, const PatchMesh& mesh, std::size_t edge,
                                 const FaceLookup& faces, const FaceElementOptions& options,
-                                const InputEdgeEnds& input_ends) {
+                                const Refinement* refinement) {
   const EdgeUse& u = mesh.edges[edge].uses.front();
   const auto& corners = mesh.patch_vertices[u.patch];
   const std::size_t a = corners[static_cast<std::size_t>(u.local_edge)];
   const std::size_t b = corners[static_cast<std::size_t>((u.local_edge + 1) % 3)];
-  std::array<EndpointConstraints, 2> ends{endpoint_constraints(nets, mesh, u.patch, u.local_edge, a),
-                                          endpoint_constraints(nets, mesh, u.patch, u.local_edge, b)};
-  if (input_ends) {
-    const auto bound = input_end_bound(nets, mesh, input_ends(edge));
+  const std::vector<std::size_t>* parent = refinement ? &refinement->parent : nullptr;
+  std::array<EndpointConstraints, 2> ends{endpoint_constraints(nets, mesh, u.patch, u.local_edge, a, parent),
+                                          endpoint_constraints(nets, mesh, u.patch, u.local_edge, b, parent)};
+  if (refinement) {
+    const auto bound = input_end_bound(nets, mesh, *refinement, edge);
     for (EndpointConstraints& c : ends) c.max_tan2 = bound;
   }
   return boundary_edge_elements(nets[u.patch], u.local_edge, faces(u.patch, Side::Positive),
@@ -73,9 +76,9 @@ std::optional<FacePair> face_pair(std::size_t patch, const ParamTriangle& domain
 
 SectorCover cover_edge(const std::vector<BezierTriangle>& nets, const PatchMesh& mesh, std::size_t edge,
                        const FaceLookup& faces, const FaceElementOptions& options,
-                       const InputEdgeEnds& input_ends) {
+                       const Refinement* refinement) {
   const MeshEdge& e = mesh.edges[edge];
-  SectorCover c = e.kind() == EdgeKind::Boundary ? cover_boundary_edge(nets, mesh, edge, faces, options, input_ends)
+  SectorCover c = e.kind() == EdgeKind::Boundary ? cover_boundary_edge(nets, mesh, edge, faces, options, refinement)
                                                  : cover_inner_edge(nets, e, faces, options);
   if (!c.covered()) return c;
   // Sec. 4.6 within the whole fan R_e: Algorithm 3 checked each sector against its own walls;
@@ -97,10 +100,13 @@ Scalar input_length_unit(const std::vector<BezierTriangle>& patches) {
 }
 
 EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
-                                         std::size_t patch, int edge, std::size_t v) {
+                                         std::size_t patch, int edge, std::size_t v,
+                                         const std::vector<std::size_t>* parent, bool other_inputs_only) {
   EndpointConstraints c;
   const Vec3& at = mesh.vertices[v];
+  const auto other_input = [&](std::size_t q) { return !parent || (*parent)[q] != (*parent)[patch]; };
   for (std::size_t q = 0; q < patches.size(); ++q) {
+    if (other_inputs_only && !other_input(q)) continue;
     const auto& corners = mesh.patch_vertices[q];
     for (int k = 0; k < 3; ++k) {
       if (corners[static_cast<std::size_t>(k)] != v) continue;
@@ -116,7 +122,8 @@ EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patc
         // plane, within the pi / 3 cap of its chord: S must keep off that whole wedge too, or
         // two auxiliary triangles of patches that share only p can cross at every level (the
         // premise of Sec. 5.3's "do not overlap with those of adjacent boundary edges").
-        if (q != patch && mesh.edges[mesh.patch_edges[q][static_cast<std::size_t>(qe)]].kind() == EdgeKind::Boundary) {
+        if (q != patch && other_input(q) &&
+            mesh.edges[mesh.patch_edges[q][static_cast<std::size_t>(qe)]].kind() == EdgeKind::Boundary) {
           c.caps.push_back({mesh.vertices[other] - at, auxiliary_cap(patches[q], qe, qe == k)});
         }
       }

@@ -36,8 +36,12 @@ struct CurvedLayer {
 // The endpoint constraints of Algorithm 4's angles at vertex v for boundary edge `edge` of
 // patch `patch`: the corner wedges (chords to the other two corners) of the other patches at
 // v, and the chords from v of every patch edge at v except `edge` itself.
+// With `parent` (the input patch of each triangle), cap wedges come only from other input
+// patches' boundary edges, and with other_inputs_only so do all constraints.
 EndpointConstraints endpoint_constraints(const std::vector<BezierTriangle>& patches, const PatchMesh& mesh,
-                                         std::size_t patch, int edge, std::size_t v);
+                                         std::size_t patch, int edge, std::size_t v,
+                                         const std::vector<std::size_t>* parent = nullptr,
+                                         bool other_inputs_only = false);
 
 // The L of FaceElementOptions for an input: the 1-norm of its bounding-box diagonal (1 if that
 // is 0), so that the layer does not depend on the unit of length.
@@ -58,23 +62,30 @@ using FaceLookup = std::function<const FaceElement&(std::size_t, Side)>;
 
 // On a refined mesh (Algorithm 1 subdivides), where the input edge of a boundary edge ends:
 // the boundary edges at its two input vertices, each with that vertex (one edge twice when it
-// is still the whole input edge). Algorithm 4 bounds S's angles along the input edge by those
-// at its ends (EndpointConstraints::max_tan2).
+// is still the whole input edge).
 struct EdgeEnd {
   std::size_t edge = 0, vertex = 0;  // indices into PatchMesh::edges and ::vertices
 };
-using InputEdgeEnds = std::function<std::vector<EdgeEnd>(std::size_t edge)>;
+
+// What Algorithm 4 needs to know of a refined mesh: the input patch of every triangle and, per
+// edge, where its input edge ends (input_edge_ends; empty for inner edges). S's angles along an
+// input edge are bounded by those at its ends that other input patches decide
+// (EndpointConstraints::max_tan2), and only other input patches' boundary edges contribute cap
+// wedges: sub-triangles of one input patch meet its neighbours along the paper's rule already.
+struct Refinement {
+  std::vector<std::size_t> parent;
+  std::vector<std::vector<EdgeEnd>> input_ends;
+};
 
 // Algorithm 1's "if e is not coverable ... construct edge elements for e" for edge `edge` of
 // mesh = build_patch_mesh(nets, ...): Algorithm 3 on every sector of an inner edge, Algorithm 4
 // on a boundary edge, kept only if the linear versions of the whole fan R_e (the incident
 // triangles' face elements on both sides and the new elements) are pairwise interior-disjoint.
 // Precondition: faces(t, s) exists for every triangle t incident to the edge.
-// With input_ends (a refined mesh), a boundary edge's S keeps the angles of its input edge's
-// ends.
+// With a refinement, a boundary edge's S keeps the angles of its input edge's ends.
 SectorCover cover_edge(const std::vector<BezierTriangle>& nets, const PatchMesh& mesh, std::size_t edge,
                        const FaceLookup& faces, const FaceElementOptions& options,
-                       const InputEdgeEnds& input_ends = {});
+                       const Refinement* refinement = nullptr);
 
 // Precondition: mesh = build_patch_mesh(patches, ...). Edge elements for the edges listed in
 // `edges` only, or for all edges when it is empty.

@@ -46,4 +46,11 @@ std::vector<std::vector<EdgeEnd>> input_edge_ends(const RefinablePatchMesh& rmes
   return out;
 }
 
+Refinement refinement_of(const RefinablePatchMesh& rmesh) {
+  Refinement r;
+  for (const SubPatch& s : rmesh.triangles()) r.parent.push_back(s.parent);
+  r.input_ends = input_edge_ends(rmesh);
+  return r;
+}
+
 }  // namespace bzg

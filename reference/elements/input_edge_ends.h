@@ -17,4 +17,7 @@ namespace bzg {
 // ends. Exact: parameter corners are rationals, no 3-D comparison.
 std::vector<std::vector<EdgeEnd>> input_edge_ends(const RefinablePatchMesh& rmesh);
 
+// The Refinement of rmesh: every triangle's input patch and input_edge_ends.
+Refinement refinement_of(const RefinablePatchMesh& rmesh);
+
 }  // namespace bzg

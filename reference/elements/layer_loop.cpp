@@ -97,7 +97,7 @@ struct TetPairLess {
 struct RoundMesh {
   std::vector<BezierTriangle> nets;
   std::vector<TriangleKey> keys;
-  std::vector<std::vector<EdgeEnd>> input_ends;  // per edge, input_edge_ends
+  Refinement refinement;  // input patches and input_edge_ends
   std::vector<EdgeKey> edge_keys;
 };
 
@@ -109,9 +109,9 @@ RoundMesh round_mesh(const RefinablePatchMesh& rmesh) {
   }
   const PatchMesh& mesh = rmesh.mesh();
   const auto at_vertex = triangles_at_vertices(mesh);
-  r.input_ends = input_edge_ends(rmesh);
+  r.refinement = refinement_of(rmesh);
   for (std::size_t e = 0; e < mesh.edges.size(); ++e)
-    r.edge_keys.push_back(edge_key(mesh, e, r.keys, at_vertex, r.input_ends[e]));
+    r.edge_keys.push_back(edge_key(mesh, e, r.keys, at_vertex, r.refinement.input_ends[e]));
   return r;
 }
 
@@ -206,8 +206,7 @@ void process_edge(LoopState& s, const RoundMesh& r, std::size_t e) {
   SectorCover c;
   {
     StageTimer timer(s.stats.seconds_edges);
-    c = cover_edge(r.nets, s.rmesh.mesh(), e, lookup, s.options,
-                   [&](std::size_t edge) { return r.input_ends[edge]; });
+    c = cover_edge(r.nets, s.rmesh.mesh(), e, lookup, s.options, &r.refinement);
   }
   // "if e is not coverable then subdivide the T_i with tallest face element"
   if (!c.covered()) {
