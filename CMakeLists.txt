@@ -159,7 +159,11 @@ add_library(bzg_commands STATIC
   reference/cli/mesh_output.cpp
   reference/cli/mesh_certificate.cpp
   reference/cli/generate_command.cpp
-  reference/cli/generate_sets.cpp)
+  reference/cli/generate_sets.cpp
+  reference/cli/check_mesher_command.cpp
+  reference/cli/check_mesher_cases.cpp
+  reference/cli/check_mesher_certify.cpp
+  reference/cli/check_mesher_run.cpp)
 bzg_project_target(bzg_commands)
 # bzg runs the independent certifier on what it made; the certifier never links reference/.
 target_link_libraries(bzg_commands PUBLIC bzg_reference PRIVATE bzg_certify nlohmann_json::nlohmann_json)

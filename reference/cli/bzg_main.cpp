@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The `bzg` command: info, validate, mesh, curved-layer, render, generate.
+// The `bzg` command: info, validate, mesh, curved-layer, render, generate, check-mesher.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "certify/io/exit_code.h"
+#include "reference/cli/check_mesher_command.h"
 #include "reference/cli/curved_layer_command.h"
 #include "reference/cli/generate_command.h"
 #include "reference/cli/info_command.h"
@@ -152,6 +153,39 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   generate_cmd->add_flag("-q,--quiet", generate.quiet, "no progress on stderr");
 
+  bzg::CheckMesherOptions check;
+  CLI::App* check_cmd = app.add_subcommand(
+      "check-mesher",
+      "Cross-check another mesher: generated inputs (as bzg generate), its outputs certified "
+      "exactly; invalid inputs must be refused");
+  check_cmd
+      ->add_option("--command", check.command,
+                   "the mesher, run by /bin/sh: {input} is the .bv, {output} the file to write "
+                   "(or {output_prefix}: it writes PREFIX.bzg or PREFIX.msh); the placeholders "
+                   "become single-quoted paths")
+      ->required();
+  check_cmd
+      ->add_option("--set", check.set,
+                   "inputs: a, b, c, d (Sec. 6.1) or invalid (every invalid-* kind)")
+      ->capture_default_str();
+  check_cmd->add_option("--count", check.count, "instances (of each kind, for invalid)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  check_cmd->add_option("--seed", check.seed, "seed of the generator (as bzg generate --seed)")
+      ->capture_default_str();
+  check_cmd->add_option("--timeout", check.timeout, "wall-clock seconds per run; then it is killed")
+      ->check(kPositive)
+      ->capture_default_str();
+  check_cmd->add_option("--format", check.format, "what {output} is: bzg (exact) or msh")
+      ->capture_default_str();
+  check_cmd->add_option("--report", check.report, "write the JSON report to this file");
+  check_cmd->add_option("--keep", check.keep, "keep inputs, outputs and logs in this directory");
+  check.threads = default_threads();
+  check_cmd->add_option("--threads", check.threads, "generator and certifier worker threads")
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
+  check_cmd->add_flag("-q,--quiet", check.quiet, "no progress on stderr");
+
   bzg::render::RenderOptions render;
   CLI::App* render_cmd = bzg::render::add_render_command(app, render);
 
@@ -163,7 +197,7 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
     std::cerr
         << "bzg: unknown command '" << argv[1]
-        << "' (commands: info, validate, mesh, curved-layer, render, generate; see bzg --help)\n";
+        << "' (commands: info, validate, mesh, curved-layer, render, generate, check-mesher; see bzg --help)\n";
     return bzg::to_int(bzg::ExitCode::Usage);
   }
   try {
@@ -179,6 +213,8 @@ int main(int argc, char** argv) {
     if (mesh_cmd->parsed()) return bzg::to_int(bzg::run_mesh(mesh, std::cout, std::cerr));
     if (generate_cmd->parsed())
       return bzg::to_int(bzg::run_generate(generate, std::cout, std::cerr));
+    if (check_cmd->parsed())
+      return bzg::to_int(bzg::run_check_mesher(check, std::cout, std::cerr));
     if (render_cmd->parsed())
       return bzg::to_int(bzg::render::run_render(render, argc, argv, std::cout, std::cerr));
   } catch (const std::bad_alloc&) {
