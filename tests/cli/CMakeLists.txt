@@ -194,6 +194,68 @@ bzg_cli_test(generate_no_output 2 "--output" generate set-a)
 bzg_cli_test(generate_unwritable 2 "cannot create the directory" generate set-a -o /proc/no/such/dir)
 bzg_cli_test(generate_summary 0 "2 files of set-a, seed 4, manifest.json" generate set-a --count 2 --seed 4 --quiet -o ${gen_dir}/summary)
 
+# check-mesher (issue 15): another mesher cross-checked on generated inputs. Seed 5's first two
+# Set A instances mesh in seconds (seed 1's first takes most of a minute).
+set(cm_out ${CMAKE_CURRENT_BINARY_DIR}/check_mesher)
+set(cm_mesh "$<TARGET_FILE:bzg> mesh --quiet --threads 2 {input} -o {output_prefix}")
+set(cm_broken ${CMAKE_CURRENT_SOURCE_DIR}/broken_mesher.sh)
+bzg_cli_test(check_mesher_bzg_mesh 0 "totals: 2 cases: 2 pass, 0 fail, 0 refused, 0 timed out: every case passed"
+             check-mesher --quiet --set a --count 2 --seed 5 --command "${cm_mesh}")
+# The rounded .msh alone ({output}, --format msh): certified without conformance.
+bzg_cli_test(check_mesher_msh 0 "conformance not-checked (.msh)"
+             check-mesher --quiet --set a --seed 5 --format msh
+             --command "${CMAKE_CURRENT_SOURCE_DIR}/msh_mesher.sh $<TARGET_FILE:bzg> {input} {output}")
+# Broken meshers (broken_mesher.sh): one corner moved onto its neighbour makes exactly that
+# element irregular; an element dropped next to the patch leaves a mesh the certifier accepts
+# (a cavity is legal) but with the patch inside on one side only there.
+bzg_cli_test(check_mesher_moved_node 1 ", 1 irregular, 0 inconclusive,"
+             check-mesher --quiet --set a --seed 5
+             --command "${cm_broken} move-node $<TARGET_FILE:bzg> {input} {output_prefix}")
+bzg_cli_test(check_mesher_moved_node_reason 1 "; first problem: element"
+             check-mesher --quiet --set a --seed 5
+             --command "${cm_broken} move-node $<TARGET_FILE:bzg> {input} {output_prefix}")
+bzg_cli_test(check_mesher_dropped_element 1 "CERTIFIED by the certifier, but the input is not consistently inside the mesh: patch 0 has an element on one side only"
+             check-mesher --quiet --set a --seed 5
+             --command "${cm_broken} drop-element $<TARGET_FILE:bzg> {input} {output_prefix}")
+# Invalid inputs: 7 kinds (6 defects and invalid-text) x --count 1, each refused by bzg mesh;
+# a "mesher" that writes a mesh whatever the input fails every one.
+bzg_cli_test(check_mesher_invalid_refused 0 "totals: 7 cases: 0 pass, 0 fail, 7 refused, 0 timed out"
+             check-mesher --quiet --set invalid --command "${cm_mesh}" --report ${cm_out}_invalid.json)
+add_test(NAME cli:check_mesher_invalid_report
+         COMMAND sh -c "grep -q '\"refused\": 7' \"$1\" && grep -q '\"outcome\": \"refused\"' \"$1\" && ! grep -q '\"outcome\": \"fail\"' \"$1\"" sh ${cm_out}_invalid.json)
+set_tests_properties(cli:check_mesher_invalid_report PROPERTIES DEPENDS cli:check_mesher_invalid_refused)
+set(cm_always "${cm_broken} always-write ${fx}/meshes/cube_kuhn.bzg {input} {output_prefix}")
+bzg_cli_test(check_mesher_invalid_written 1 "totals: 7 cases: 0 pass, 7 fail, 0 refused, 0 timed out: FAILED"
+             check-mesher --quiet --set invalid --command "${cm_always}")
+bzg_cli_test(check_mesher_invalid_written_reason 1 "exit 0 on an invalid input (invalid-crossing), wrote invalid-crossing_0000.out.bzg"
+             check-mesher --quiet --set invalid --command "${cm_always}")
+# A valid input: a non-zero exit (with the mesher's last line) and a missing output both fail.
+bzg_cli_test(check_mesher_exit_code 1 "exit 3: gave up"
+             check-mesher --quiet --set a --command "echo gave up >&2 && exit 3 # {input} {output}")
+bzg_cli_test(check_mesher_no_output 1 "exit 0 but no output written"
+             check-mesher --quiet --set a --command "true {input} {output}")
+# Past --timeout the whole process group is killed: the run ends long before the sleep would
+# (the test's own TIMEOUT fails it otherwise).
+bzg_cli_test(check_mesher_timeout 1 "0 pass, 0 fail, 0 refused, 1 timed out"
+             check-mesher --quiet --set a --timeout 1 --command "sh -c 'sleep 60 && true' # {input} {output}")
+set_tests_properties(cli:check_mesher_timeout PROPERTIES TIMEOUT 30)
+# The temporary directory is removed; --keep DIR keeps the input and the mesher's log.
+add_test(NAME cli:check_mesher_temp_removed
+         COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && TMPDIR=\"$1\" \"$2\" check-mesher --quiet --set a --command 'exit 1 # {input} {output}' >/dev/null; test $? -eq 1 && test -z \"$(ls -A \"$1\")\""
+                 sh ${cm_out}_tmp $<TARGET_FILE:bzg>)
+add_test(NAME cli:check_mesher_keep
+         COMMAND sh -c "rm -rf \"$1\" && \"$2\" check-mesher --quiet --set a --keep \"$1\" --command 'echo kept; exit 1 # {input} {output}' >/dev/null; test $? -eq 1 && test -s \"$1/set-a_0000.bv\" && grep -qx kept \"$1/set-a_0000.log\""
+                 sh ${cm_out}_keep $<TARGET_FILE:bzg>)
+# Usage: exit 2, one line.
+bzg_cli_test(check_mesher_no_command 2 "--command" check-mesher --set a)
+bzg_cli_test(check_mesher_no_input 2 "--command needs the placeholder {input}" check-mesher --command "true {output}")
+bzg_cli_test(check_mesher_no_output_placeholder 2 "--command needs the placeholder {output} or {output_prefix}" check-mesher --command "true {input}")
+bzg_cli_test(check_mesher_bad_set 2 "--set must be a, b, c, d or invalid, got 'e'" check-mesher --set e --command "true {input} {output}")
+bzg_cli_test(check_mesher_bad_count 2 "--count" check-mesher --count 0 --command "true {input} {output}")
+bzg_cli_test(check_mesher_bad_timeout 2 "--timeout" check-mesher --timeout 0 --command "true {input} {output}")
+bzg_cli_test(check_mesher_bad_format 2 "--format must be bzg or msh, got 'vtu'" check-mesher --format vtu --command "true {input} {output}")
+bzg_cli_test(check_mesher_unwritable_report 2 "cannot write the report" check-mesher --report /nonexistent/dir/r.json --command "true {input} {output}")
+
 # Usage errors: exit 2.
 bzg_cli_test(no_subcommand 2 "subcommand" )
 bzg_cli_test(unknown_subcommand 2 "frobnicate" frobnicate)
