@@ -239,6 +239,10 @@ bzg_cli_test(check_mesher_no_output 1 "exit 0 but no output written"
 bzg_cli_test(check_mesher_timeout 1 "0 pass, 0 fail, 0 refused, 1 timed out"
              check-mesher --quiet --set a --timeout 1 --command "sh -c 'sleep 60 && true' # {input} {output}")
 set_tests_properties(cli:check_mesher_timeout PROPERTIES TIMEOUT 30)
+# ... and nothing it started runs on (the sleep's own command line starts with "sleep").
+add_test(NAME cli:check_mesher_timeout_kills
+         COMMAND sh -c "\"$1\" check-mesher --quiet --set a --timeout 1 --command \"sh -c 'sleep 61.25 && true' # {input} {output}\" >/dev/null; test $? -eq 1 && sleep 0.2 && ! pgrep -f '^sleep 61[.]25'"
+                 sh $<TARGET_FILE:bzg>)
 # The temporary directory is removed; --keep DIR keeps the input and the mesher's log.
 add_test(NAME cli:check_mesher_temp_removed
          COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && TMPDIR=\"$1\" \"$2\" check-mesher --quiet --set a --command 'exit 1 # {input} {output}' >/dev/null; test $? -eq 1 && test -z \"$(ls -A \"$1\")\""
