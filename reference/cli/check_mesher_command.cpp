@@ -109,6 +109,13 @@ void judge_valid(CaseResult& c, const ShellRun& r, const std::string& input, con
   c.reason = cert.summary;
 }
 
+// A refusal is a normal exit with a code of 1..125: 126 and 127 are the shell's own "cannot
+// execute" and "not found" (a misspelt --command must not pass every invalid case), and a
+// signal (or the shell's 128 + N for one) is a crash, not a refusal.
+bool is_refusal(const ShellRun& r) {
+  return r.exited && r.exit_code > 0 && r.exit_code < 126;
+}
+
 void judge_invalid(CaseResult& c, const ShellRun& r, const std::string& log) {
   const std::string file = fs::path(c.output).filename().string();
   if (r.exited && r.exit_code == 0) {
@@ -116,6 +123,11 @@ void judge_invalid(CaseResult& c, const ShellRun& r, const std::string& log) {
                (c.output.empty() ? std::string(", no output") : ", wrote " + file);
   } else if (!c.output.empty()) {
     c.reason = c.exit + " but wrote " + file + " for an invalid input (" + c.kind + ")";
+  } else if (!is_refusal(r)) {
+    c.reason = with_last_line(c.exit +
+                                  " is not a refusal (a crash, or the shell could not run "
+                                  "the command)",
+                              log);
   } else {
     c.outcome = CaseOutcome::Refused;
     c.reason = with_last_line(c.exit + ", nothing written", log);

@@ -16,8 +16,9 @@
 // Outcomes. A valid input: pass if CMD exited 0 and the output is CERTIFIED, else fail (the
 // reason: the exit code and CMD's last line, a missing output, or the certifier's verdict and
 // first problem). An invalid input (--set invalid: every invalid-* kind, each wrong for one
-// stated reason, --count of each): refused (a pass) if CMD exited non-zero and wrote no
-// output, fail if it wrote one or exited 0. Past --timeout: timed out (CMD's process group is
+// stated reason, --count of each): refused (a pass) if CMD exited with a code of 1..125 and
+// wrote no output; fail if it wrote one, exited 0, crashed (a signal, or 128 + N) or the shell
+// could not run it (126, 127). Past --timeout: timed out (CMD's process group is
 // killed). Exit 0 if every case passed or was refused, 1 if any failed or timed out, 2 usage.
 #pragma once
 

@@ -229,6 +229,11 @@ bzg_cli_test(check_mesher_invalid_written 1 "totals: 7 cases: 0 pass, 7 fail, 0 
              check-mesher --quiet --set invalid --command "${cm_always}")
 bzg_cli_test(check_mesher_invalid_written_reason 1 "exit 0 on an invalid input (invalid-crossing), wrote invalid-crossing_0000.out.bzg"
              check-mesher --quiet --set invalid --command "${cm_always}")
+# Not refusals: a command the shell cannot find (exit 127), a crash (a signal).
+bzg_cli_test(check_mesher_invalid_not_found 1 "exit 127 is not a refusal (a crash, or the shell could not run the command)"
+             check-mesher --quiet --set invalid --command "no_such_mesher_xyz {input} {output}")
+bzg_cli_test(check_mesher_invalid_crash 1 "killed by signal 11 is not a refusal"
+             check-mesher --quiet --set invalid --command "kill -SEGV $$ # {input} {output}")
 # A valid input: a non-zero exit (with the mesher's last line) and a missing output both fail.
 bzg_cli_test(check_mesher_exit_code 1 "exit 3: gave up"
              check-mesher --quiet --set a --command "echo gave up >&2 && exit 3 # {input} {output}")
