@@ -255,6 +255,12 @@ add_test(NAME cli:check_mesher_temp_removed
 add_test(NAME cli:check_mesher_keep
          COMMAND sh -c "rm -rf \"$1\" && \"$2\" check-mesher --quiet --set a --keep \"$1\" --command 'echo kept; exit 1 # {input} {output}' >/dev/null; test $? -eq 1 && test -s \"$1/set-a_0000.bv\" && grep -qx kept \"$1/set-a_0000.log\""
                  sh ${cm_out}_keep $<TARGET_FILE:bzg>)
+# The inputs are bzg generate's: instance k of seed S, byte for byte (Set B: 10 cubics).
+foreach(set a b)
+  add_test(NAME cli:check_mesher_inputs_set_${set}
+           COMMAND sh -c "set -e; rm -rf \"$1\"; \"$2\" generate set-$3 --count 2 --seed 3 --quiet -o \"$1/gen\" >/dev/null; \"$2\" check-mesher --quiet --set $3 --count 2 --seed 3 --keep \"$1/keep\" --command 'exit 1 # {input} {output}' >/dev/null || test $? -eq 1; for k in 0000 0001; do cmp \"$1/gen/set-$3_$k.bv\" \"$1/keep/set-$3_$k.bv\"; done"
+                   sh ${cm_out}_inputs_${set} $<TARGET_FILE:bzg> ${set})
+endforeach()
 # Usage: exit 2, one line.
 bzg_cli_test(check_mesher_no_command 2 "--command" check-mesher --set a)
 bzg_cli_test(check_mesher_no_input 2 "--command needs the placeholder {input}" check-mesher --command "true {output}")
