@@ -261,6 +261,11 @@ foreach(set a b)
            COMMAND sh -c "set -e; rm -rf \"$1\"; \"$2\" generate set-$3 --count 2 --seed 3 --quiet -o \"$1/gen\" >/dev/null; \"$2\" check-mesher --quiet --set $3 --count 2 --seed 3 --keep \"$1/keep\" --command 'exit 1 # {input} {output}' >/dev/null || test $? -eq 1; for k in 0000 0001; do cmp \"$1/gen/set-$3_$k.bv\" \"$1/keep/set-$3_$k.bv\"; done"
                    sh ${cm_out}_inputs_${set} $<TARGET_FILE:bzg> ${set})
 endforeach()
+# The placeholders become quoted paths: a --keep DIR with a space and a quote in its name still
+# reaches the command as one word, an existing file (unquoted it would be several: exit 5).
+bzg_cli_test(check_mesher_quoting 1 "exit 4"
+             check-mesher --quiet --set a --keep "${cm_out}_keep it's"
+             --command "set -- {input} && test $# -eq 1 && test -s \"$1\" && exit 4 || exit 5 # {output}")
 # Usage: exit 2, one line.
 bzg_cli_test(check_mesher_no_command 2 "--command" check-mesher --set a)
 bzg_cli_test(check_mesher_no_input 2 "--command needs the placeholder {input}" check-mesher --command "true {output}")
