@@ -266,6 +266,8 @@ endforeach()
 bzg_cli_test(check_mesher_quoting 1 "exit 4"
              check-mesher --quiet --set a --keep "${cm_out}_keep it's"
              --command "set -- {input} && test $# -eq 1 && test -s \"$1\" && exit 4 || exit 5 # {output}")
+bzg_cli_test(check_mesher_help 0 "{output_prefix}" check-mesher --help)
+bzg_cli_test(check_mesher_listed 0 "check-mesher" --help)
 # Usage: exit 2, one line.
 bzg_cli_test(check_mesher_no_command 2 "--command" check-mesher --set a)
 bzg_cli_test(check_mesher_no_input 2 "--command needs the placeholder {input}" check-mesher --command "true {output}")
