@@ -50,22 +50,28 @@ struct EdgeKey {
 };
 
 EdgeKey edge_key(const PatchMesh& mesh, std::size_t e, const std::vector<TriangleKey>& keys,
-                 const std::vector<std::vector<std::size_t>>& at_vertex, const std::vector<EdgeEnd>& ends) {
+                 const std::vector<std::vector<std::size_t>>& at_vertex, const Refinement& refinement) {
   EdgeKey k;
   const MeshEdge& edge = mesh.edges[e];
   for (const EdgeUse& u : edge.uses) k.uses.emplace_back(keys[u.patch], u.local_edge);
   std::sort(k.uses.begin(), k.uses.end());
   if (edge.kind() == EdgeKind::Boundary) {
-    std::vector<std::size_t> around(edge.vertices.begin(), edge.vertices.end());
-    for (const EdgeEnd& x : ends) {
-      around.push_back(x.vertex);
-      for (std::size_t v : mesh.edges[x.edge].vertices) around.push_back(v);
-    }
-    std::sort(around.begin(), around.end());
-    around.erase(std::unique(around.begin(), around.end()), around.end());
-    for (std::size_t v : around)
+    for (std::size_t v : edge.vertices)
       for (std::size_t t : at_vertex[v]) k.star.push_back(keys[t]);
+    // max_tan2: other input patches' triangles at the input edge's ends, and the end
+    // sub-edge's own triangle when there are any (input_end_bound).
+    const std::size_t parent = refinement.parent[edge.uses.front().patch];
+    for (const EdgeEnd& x : refinement.input_ends[e]) {
+      bool others = false;
+      for (std::size_t t : at_vertex[x.vertex])
+        if (refinement.parent[t] != parent) {
+          k.star.push_back(keys[t]);
+          others = true;
+        }
+      if (others) k.star.push_back(keys[mesh.edges[x.edge].uses.front().patch]);
+    }
     std::sort(k.star.begin(), k.star.end());
+    k.star.erase(std::unique(k.star.begin(), k.star.end()), k.star.end());
   }
   return k;
 }
@@ -111,7 +117,7 @@ RoundMesh round_mesh(const RefinablePatchMesh& rmesh) {
   const auto at_vertex = triangles_at_vertices(mesh);
   r.refinement = refinement_of(rmesh);
   for (std::size_t e = 0; e < mesh.edges.size(); ++e)
-    r.edge_keys.push_back(edge_key(mesh, e, r.keys, at_vertex, r.refinement.input_ends[e]));
+    r.edge_keys.push_back(edge_key(mesh, e, r.keys, at_vertex, r.refinement));
   return r;
 }
 
