@@ -394,7 +394,8 @@ set_tests_properties(cli:certify_layer_octahedron_conformance PROPERTIES DEPENDS
 # conformance ok (the teapot body's takes minutes: COST makes ctest start it first).
 set(layer_check ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_certified.sh)
 foreach(f bicubic biquadratic_kind4 corner_only cubic_triangle flat_square flat_square_same_way mixed_degrees
-          octahedron_quadratic polyhedron_quad three_on_an_edge two_quadratic vertex_near)
+          octahedron_quadratic polyhedron_quad three_on_an_edge two_quadratic vertex_near vertex_plane_below
+          vertex_vertical)
   add_test(NAME cli:layer_certified_${f}
            COMMAND ${layer_check} $<TARGET_FILE:bzg> $<TARGET_FILE:bzg-certify> ${fx}/${f}.bv
                    ${out_prefix}_certified_${f})
