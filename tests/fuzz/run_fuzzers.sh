@@ -26,6 +26,9 @@ for name in patch_file exact_mesh msh; do
   [ "$name" = msh ] && leaks=0
   echo "== fuzz_$name: $seconds s" >&2
   log="$dir/fuzz_$name.log"
+  # -detect_leaks=0 stops libFuzzer's per-input check; LeakSanitizer's own check at exit needs
+  # ASAN_OPTIONS as well.
+  ASAN_OPTIONS="detect_leaks=$leaks:$ASAN_OPTIONS" \
   "$dir/bin/fuzz_$name" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -max_len=16384 -detect_leaks=$leaks \
     -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1
   rc=$?
