@@ -10,7 +10,9 @@ namespace bzg {
 namespace {
 
 // The corners of the unit parameter triangle, (0, 0), (1, 0), (0, 1) (param_domain.h).
-ParamPoint unit_corner(int c) { return unit_param_triangle()[static_cast<std::size_t>(c)]; }
+ParamPoint unit_corner(int c) {
+  return unit_param_triangle()[static_cast<std::size_t>(c)];
+}
 
 // The local edge j of the unit triangle that holds both a and b, if any.
 std::optional<int> unit_edge_of(const ParamPoint& a, const ParamPoint& b) {
@@ -38,7 +40,8 @@ std::vector<std::vector<EdgeEnd>> input_edge_ends(const RefinablePatchMesh& rmes
     input_edge[e] = key;
     for (std::size_t c : corner)
       for (int end : {*j, (*j + 1) % 3})
-        if (s.domain[c] == unit_corner(end)) ends[key].push_back({e, mesh.patch_vertices[u.patch][c]});
+        if (s.domain[c] == unit_corner(end))
+          ends[key].push_back({e, mesh.patch_vertices[u.patch][c]});
   }
   std::vector<std::vector<EdgeEnd>> out(mesh.edges.size());
   for (std::size_t e = 0; e < mesh.edges.size(); ++e)
