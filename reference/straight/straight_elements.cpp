@@ -13,11 +13,43 @@ namespace {
 
 constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
+// The affine lattice point sum_a w_a c_a / n, exactly (the restriction tests compare with it).
 Vec3 affine_point(const StraightTet& c, const std::array<int, 4>& w, int n) {
   Vec3 p;
   for (std::size_t a = 0; a < 4; ++a) p = p + Scalar(w[a]) * c[a];
   return rational(1, n) * p;
 }
+
+// The same points on integers: coordinate k of corner a times D_k (the lcm of the corners'
+// denominators in k), so a lattice point is one integer combination and one canonical
+// rational per coordinate instead of a gcd after every operation.
+class AffineLattice {
+ public:
+  AffineLattice(const StraightTet& c, int n) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      den_[k] = 1;
+      for (const Vec3& p : c) mpz_lcm(den_[k].get_mpz_t(), den_[k].get_mpz_t(), coord(p, k).get_den_mpz_t());
+      for (std::size_t a = 0; a < 4; ++a) num_[a][k] = coord(c[a], k).get_num() * (den_[k] / coord(c[a], k).get_den());
+      den_[k] *= n;
+    }
+  }
+  Vec3 at(const std::array<int, 4>& w) const {
+    std::array<Scalar, 3> out;
+    for (std::size_t k = 0; k < 3; ++k) {
+      mpz_class sum;
+      for (std::size_t a = 0; a < 4; ++a)
+        if (w[a] > 0) mpz_addmul_ui(sum.get_mpz_t(), num_[a][k].get_mpz_t(), static_cast<unsigned long>(w[a]));
+      out[k] = Scalar(sum, den_[k]);
+      out[k].canonicalize();
+    }
+    return Vec3(out[0], out[1], out[2]);
+  }
+
+ private:
+  static const Scalar& coord(const Vec3& p, std::size_t k) { return k == 0 ? p.x : k == 1 ? p.y : p.z; }
+  std::array<std::array<mpz_class, 3>, 4> num_;
+  std::array<mpz_class, 3> den_;
+};
 
 // Does the free boundary prescribe, between corners a and b, a point off the affine lattice?
 bool restricted_edge(const StraightTet& c, int a, int b, const FreeBoundary& free,
@@ -167,6 +199,7 @@ BezierTet control_net(const StraightTet& c, const FreeBoundary& free) {
   const int n = free.degree;
   auto h = BezierTet::filled(n, Vec3{});
   const std::array<bool, 4> fc = free_corners(c, free);
+  const AffineLattice lattice(c, n);
   for_each_tet_index(n, [&](int i, int j, int k) {
     const std::array<int, 4> w{n - i - j - k, i, j, k};
     if (may_be_prescribed(fc, w))
@@ -174,7 +207,7 @@ BezierTet control_net(const StraightTet& c, const FreeBoundary& free) {
         h.at(i, j, k) = it->second;
         return;
       }
-    h.at(i, j, k) = affine_point(c, w, n);
+    h.at(i, j, k) = lattice.at(w);
   });
   return h;
 }
