@@ -82,6 +82,7 @@ target_link_libraries(bzg-certify PRIVATE bzg_certify CLI11::CLI11 nlohmann_json
 # bzg_core: the exact Bezier core of reference/ (Sec. 3.1-3.2).
 add_library(bzg_core STATIC
   reference/core/vec3.cpp
+  reference/core/dot_filter.cpp
   reference/core/param_domain.cpp
   reference/core/bezier_triangle.cpp
   reference/core/bezier_tet.cpp

@@ -40,6 +40,7 @@ bzg_test_suite(test_patches
 # Guardability and face elements; the certifier is the oracle.
 bzg_test_suite(test_elements
   guard/test_half_space.cpp
+  guard/test_dot_filter.cpp
   guard/test_guardability.cpp
   elements/test_face_element.cpp
   elements/test_edge_elements.cpp

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/guard/support_witness.h"
 
+#include "reference/core/dot_filter.h"
+
 #include <array>
 #include <cmath>
 
@@ -55,8 +57,9 @@ std::optional<Vec3> quick_support_witness(const std::vector<Vec3>& vs, const Vec
     if (!std::isfinite(x)) return std::nullopt;
   Vec3 m{Scalar(c[0]), Scalar(c[1]), Scalar(c[2])};  // exact values of the doubles
   if (!(plane_normal == Vec3{})) m -= (dot(m, plane_normal) / dot(plane_normal, plane_normal)) * plane_normal;
+  const auto md = filter_doubles(m);
   for (const Vec3& v : vs)
-    if (dot(m, v) <= 0) return std::nullopt;
+    if (!dot_positive(m, md, v)) return std::nullopt;
   return m;
 }
 

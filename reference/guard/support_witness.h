@@ -3,8 +3,9 @@
 // Def. 3 and 4): a candidate normal found in floating point (the perceptron on the rounded,
 // 1-normalised vectors), then checked exactly, m . v > 0 for every v in rationals. The
 // doubles only propose; a candidate that fails the exact check means nothing, and the caller
-// then decides exactly (open_half_space_normal, open_half_plane_normal). So no error bound
-// is involved: every returned witness is exact.
+// then decides exactly (open_half_space_normal, open_half_plane_normal). The check m . v > 0
+// goes through the filter of dot_filter.h (written error bound, exact when it cannot decide),
+// so every returned witness is exact.
 #pragma once
 
 #include <optional>
