@@ -50,9 +50,20 @@ bool constraint_directions(const PlaneFrame& f, const Vec3& n, const EndpointCon
   return true;
 }
 
-}  // namespace
+// Edge `edge` of `patch` running from a to b, the patch's base normal n, and w = (b - a) x n:
+// in the base plane, perpendicular to the chord, away from the patch's third corner.
+struct EdgeFrame {
+  std::vector<Vec3> points;  // e's control points, a first
+  Vec3 a, b, n, w;
+};
 
-namespace {
+EdgeFrame edge_frame(const BezierTriangle& patch, int edge) {
+  EdgeFrame f{edge_control_points(patch, edge), {}, {}, base_normal(patch), {}};
+  f.a = f.points.front();
+  f.b = f.points.back();
+  f.w = cross(f.b - f.a, f.n);
+  return f;
+}
 
 // S's direction at p1, and whether a constraint (not the pi / 3 cap alone) chose it.
 struct Direction {
@@ -97,35 +108,26 @@ Scalar tan_squared(const Vec3& v, const Vec3& d, const Vec3& w) {
 
 std::optional<Scalar> auxiliary_tan2(const BezierTriangle& patch, int edge, bool at_first,
                                      const EndpointConstraints& constraints) {
-  const std::vector<Vec3> e = edge_control_points(patch, edge);
-  const Vec3& a = e.front();
-  const Vec3& b = e.back();
-  const Vec3 n = base_normal(patch);
-  const Vec3 w = cross(b - a, n);
-  const Vec3& p1 = at_first ? a : b;
-  const Vec3& p2 = at_first ? b : a;
-  const auto d = choose_direction(p1, p2, n, w, constraints);
+  const EdgeFrame f = edge_frame(patch, edge);
+  const Vec3& p1 = at_first ? f.a : f.b;
+  const Vec3& p2 = at_first ? f.b : f.a;
+  const auto d = choose_direction(p1, p2, f.n, f.w, constraints);
   if (!d || !d->constrained) return std::nullopt;
-  return tan_squared(d->v, p2 - p1, w);
+  return tan_squared(d->v, p2 - p1, f.w);
 }
 
 Vec3 auxiliary_cap(const BezierTriangle& patch, int edge, bool at_first) {
-  const std::vector<Vec3> e = edge_control_points(patch, edge);
-  const Vec3& a = e.front();
-  const Vec3& b = e.back();
-  const Vec3 w = cross(b - a, base_normal(patch));
-  const Vec3 d = at_first ? b - a : a - b;
-  return (1 / norm_1(d)) * d + (1 / (2 * norm_1(w))) * w;
+  const EdgeFrame f = edge_frame(patch, edge);
+  const Vec3 d = at_first ? f.b - f.a : f.a - f.b;
+  return (1 / norm_1(d)) * d + (1 / (2 * norm_1(f.w))) * f.w;
 }
 
 std::optional<BezierTriangle> auxiliary_triangle(const BezierTriangle& patch, int edge,
                                                  const std::array<EndpointConstraints, 2>& at_ends,
                                                  std::string* why) {
-  const std::vector<Vec3> e = edge_control_points(patch, edge);
-  const Vec3& a = e.front();
-  const Vec3& b = e.back();
-  const Vec3 n = base_normal(patch);
-  const Vec3 w = cross(b - a, n);  // in the base plane, away from the patch's third corner
+  const EdgeFrame f = edge_frame(patch, edge);
+  const std::vector<Vec3>& e = f.points;
+  const Vec3 &a = f.a, &b = f.b, &n = f.n, &w = f.w;
   const auto v1 = auxiliary_direction(a, b, n, w, at_ends[0]);
   const auto v2 = auxiliary_direction(b, a, n, w, at_ends[1]);
   if (!v1 || !v2) {

@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 
+#include "reference/elements/planar_facet.h"
 #include "reference/guard/guardability.h"
 
 namespace bzg {
@@ -139,16 +140,6 @@ BezierTriangle inward_facet_net(const StraightTet& c, const BezierTet& h, int m)
     t.at(a, b) = h.at(w[1], w[2], w[3]);
   });
   return t;
-}
-
-// Every control point of t on its corners' plane, exactly.
-bool is_planar(const BezierTriangle& t) {
-  const int n = t.degree();
-  const Vec3& c0 = t.at(0, 0);
-  const Vec3 normal = cross(t.at(n, 0) - c0, t.at(0, n) - c0);
-  for (const Vec3& p : t.points())
-    if (dot(normal, p - c0) != 0) return false;
-  return true;
 }
 
 // Lemma 7's premises where the element is made: its base (the facet holding every
