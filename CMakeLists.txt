@@ -112,6 +112,7 @@ add_library(bzg_reference STATIC
   reference/elements/box_pairs.cpp
   reference/elements/curved_layer.cpp
   reference/elements/input_edge_ends.cpp
+  reference/elements/tangent_corners.cpp
   reference/elements/layer_loop.cpp
   reference/elements/lagrange_nodes.cpp
   reference/straight/free_boundary.cpp

@@ -47,7 +47,8 @@ bzg_test_suite(test_elements
   elements/test_curved_layer.cpp
   elements/test_conformance.cpp
   elements/test_layer_loop.cpp
-  elements/test_termination.cpp)
+  elements/test_termination.cpp
+  elements/test_tangent_corners.cpp)
 target_link_libraries(test_elements PRIVATE bzg_commands bzg_certify bzg_test_gmsh)
 
 # The contact of straight tetrahedra and the box search of the disjointness pass (Sec. 4.6).

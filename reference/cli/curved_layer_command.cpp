@@ -109,8 +109,9 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
   const PatchFile& file = *input;
   const InputPatches in = input_patches(file);
   const std::vector<BezierTriangle> nets = patch_nets(in);
+  PatchMesh patch_mesh;
   try {
-    (void)build_patch_mesh(nets, LensPolicy::AllowLenses);
+    patch_mesh = build_patch_mesh(nets, LensPolicy::AllowLenses);
   } catch (const AdjacencyError& e) {
     err << "bzg curved-layer: " << options.input << ": " << e.what() << '\n';
     return ExitCode::CheckFailed;
@@ -119,6 +120,7 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
     if (const auto stop = validation_gate(
             file, in, {"curved-layer", options.max_depth, options.threads, options.quiet}, out, err))
       return *stop;
+  if (const auto stop = termination_gate(file, in, nets, patch_mesh, "curved-layer", err)) return *stop;
   LoopLimits limits;
   limits.max_triangles = options.max_triangles;
   if (options.time_limit) limits.time_limit = std::chrono::duration<double>(*options.time_limit);

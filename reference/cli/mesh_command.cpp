@@ -103,8 +103,9 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
   const PatchFile& file = *input;
   const InputPatches in = input_patches(file);
   const std::vector<BezierTriangle> nets = patch_nets(in);
+  PatchMesh patch_mesh;
   try {
-    const PatchMesh patch_mesh = build_patch_mesh(nets, LensPolicy::AllowLenses);
+    patch_mesh = build_patch_mesh(nets, LensPolicy::AllowLenses);
     if (options.interior_only && !is_closed(patch_mesh)) {
       err << "bzg mesh: " << options.input << ": --interior-only needs a closed input, this one has "
           << count_edges(patch_mesh).boundary << " boundary edges; nothing written\n";
@@ -117,6 +118,7 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
   if (!options.skip_validation)
     if (const auto stop = validation_gate(file, in, {"mesh", options.max_depth, options.threads, options.quiet}, out, err))
       return *stop;
+  if (const auto stop = termination_gate(file, in, nets, patch_mesh, "mesh", err)) return *stop;
   VolumeMeshOptions vo;
   vo.face = FaceElementOptions{mu.value, input_length_unit(nets)};
   vo.limits.max_triangles = options.max_triangles;

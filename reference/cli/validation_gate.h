@@ -12,6 +12,7 @@
 #include "certify/io/exit_code.h"
 #include "certify/io/patch_file.h"
 #include "reference/patches/input_patches.h"
+#include "reference/patches/patch_mesh.h"
 
 namespace bzg {
 
@@ -25,5 +26,13 @@ struct GateOptions {
 // Nothing when the input is valid; otherwise the exit code, with the messages written.
 std::optional<ExitCode> validation_gate(const PatchFile& file, const InputPatches& in, const GateOptions& options,
                                         std::ostream& out, std::ostream& err);
+
+// The input Algorithm 1's loop is not known to finish on (tangent_corners.h: patches tangent
+// at a shared corner within reach of a boundary edge's auxiliary triangle): one line on `err`
+// naming the patches and the corner, exit 1. Runs with --skip-validation too: the loop would
+// only run to a limit.
+std::optional<ExitCode> termination_gate(const PatchFile& file, const InputPatches& in,
+                                         const std::vector<BezierTriangle>& nets, const PatchMesh& mesh,
+                                         const std::string& command, std::ostream& err);
 
 }  // namespace bzg

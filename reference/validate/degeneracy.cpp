@@ -77,17 +77,11 @@ Vec3 corner_normal(const BezierTriangle& t, int c) {
   return cross(r.at(1, 0) - r.at(0, 0), r.at(0, 1) - r.at(0, 0));
 }
 
-namespace {
-
-// The directions in which the two local edges through corner c leave it: edge c runs from
-// the corner, edge c + 2 (mod 3) runs into it.
 std::array<std::pair<int, Vec3>, 2> corner_tangents(const BezierTriangle& t, int c) {
   const auto out = edge_control_points(t, c);
   const auto in = edge_control_points(t, (c + 2) % 3);
   return {std::pair{c, out[1] - out[0]}, std::pair{(c + 2) % 3, in[in.size() - 2] - in.back()}};
 }
-
-}  // namespace
 
 std::optional<std::pair<int, int>> common_tangent_at_corner(const BezierTriangle& p, int cp,
                                                             const BezierTriangle& q, int cq) {
@@ -97,16 +91,11 @@ std::optional<std::pair<int, int>> common_tangent_at_corner(const BezierTriangle
   return std::nullopt;
 }
 
-namespace {
-
-// x (in the plane of a and b) lies in the closed cone {alpha a + beta b : alpha, beta >= 0},
-// a x b != 0: with x = alpha a + beta b, a x x = beta (a x b) and x x b = alpha (a x b).
+// With x = alpha a + beta b: a x x = beta (a x b) and x x b = alpha (a x b).
 bool in_sector(const Vec3& x, const Vec3& a, const Vec3& b) {
   const Vec3 n = cross(a, b);
   return dot(cross(a, x), n) >= 0 && dot(cross(x, b), n) >= 0;
 }
-
-}  // namespace
 
 bool zero_angle_at_corner(const BezierTriangle& p, int cp, const BezierTriangle& q, int cq) {
   if (!(cross(corner_normal(p, cp), corner_normal(q, cq)) == Vec3{})) return false;

@@ -6,6 +6,7 @@
 // shared edge run the same way by both, the zero angle is N_P = +lambda N_Q.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <utility>
 
@@ -32,6 +33,14 @@ EdgeDegeneracy check_edge_degeneracy(const BezierTriangle& p, int ep, const Bezi
 
 // N at corner c, up to a positive factor (n^2): exact, from the two edge tangents there.
 Vec3 corner_normal(const BezierTriangle& t, int c);
+
+// The directions in which the two local edges through corner c leave it, with the local
+// edge: edge c runs from the corner, edge c + 2 (mod 3) runs into it.
+std::array<std::pair<int, Vec3>, 2> corner_tangents(const BezierTriangle& t, int c);
+
+// x (in the plane of a and b) lies in the closed cone {alpha a + beta b : alpha, beta >= 0},
+// a x b != 0 (exact).
+bool in_sector(const Vec3& x, const Vec3& a, const Vec3& b);
 
 // At a corner shared without an edge there is no edge to relate the two orientations, so the
 // test is orientation-free: a zero angle iff the tangent planes coincide (corner normals

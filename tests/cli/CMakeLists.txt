@@ -400,7 +400,7 @@ set_tests_properties(cli:certify_layer_octahedron_conformance PROPERTIES DEPENDS
 set(layer_check ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_certified.sh)
 foreach(f bicubic biquadratic_kind4 corner_only cubic_triangle flat_square flat_square_same_way mixed_degrees
           octahedron_quadratic polyhedron_quad three_on_an_edge two_quadratic vertex_near vertex_plane_below
-          vertex_vertical)
+          vertex_vertical tangent_vertex_beyond)
   add_test(NAME cli:layer_certified_${f}
            COMMAND ${layer_check} $<TARGET_FILE:bzg> $<TARGET_FILE:bzg-certify> ${fx}/${f}.bv
                    ${out_prefix}_certified_${f})
@@ -409,6 +409,17 @@ add_test(NAME cli:layer_certified_teapot_body
          COMMAND ${layer_check} $<TARGET_FILE:bzg> $<TARGET_FILE:bzg-certify> ${fx}/teapot_body.bpt
                  ${out_prefix}_certified_teapot_body)
 set_tests_properties(cli:layer_certified_teapot_body PROPERTIES COST 10000 TIMEOUT 1200)
+# Patches tangent at a shared corner within reach of a boundary edge's S: Algorithm 1 is not
+# known to terminate (tangent_corners.h); both commands refuse up front, with or without
+# validation, and write nothing.
+foreach(cmd curved-layer mesh)
+  bzg_cli_test(${cmd}_tangent_corner_refused 1
+               "tangent_vertex.bv: patch 1 (record 1 at line 5) and patch 0 (record 0 at line 1) touch only at corner (0, 0, 0), tangent there"
+               ${cmd} --quiet ${fx}/unsupported/tangent_vertex.bv -o ${out_prefix}_tangent_${cmd})
+  add_test(NAME cli:${cmd}_tangent_corner_writes_nothing
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_nothing_written.sh 1 $<TARGET_FILE:bzg> ${cmd} --quiet
+                   --skip-validation ${fx}/unsupported/tangent_vertex.bv -o ${out_prefix}_tangent_nothing_${cmd})
+endforeach()
 # The whole layer of two patches (face and edge elements): closed planar free boundary, so the
 # full certificate holds.
 add_test(NAME cli:certify_layer_two_quadratic
