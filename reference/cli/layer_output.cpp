@@ -38,7 +38,7 @@ LayerMsh layer_msh(const CurvedLayer& layer, int degree) {
                 {"BoundaryEdge auxiliary", {}}};
   const auto add = [&](const BezierTet& net, std::size_t group) {
     out.groups[group].elements.push_back(out.elements.size());
-    out.elements.push_back(rounded(lagrange_nodes(net, lattice)));
+    out.elements.push_back(rounded_lagrange_nodes(net, lattice));
   };
   for (const FaceElement& f : layer.face_elements) add(f.net, f.side == Side::Positive ? 0 : 1);
   for (const EdgeElement& e : layer.edge_elements)

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -158,7 +159,6 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
     return ExitCode::CheckFailed;
   }
   if (!options.quiet) err << "bzg mesh: " << m.straight.nets.size() << " straight elements; writing and certifying" << std::endl;
-  const ExactMesh exact = exact_volume_mesh(m, in.degree);
   const std::string bzg_tmp = temporary_path(paths.bzg), msh_tmp = temporary_path(paths.msh),
                     vtu_tmp = temporary_path(paths.vtu), report_tmp = temporary_path(paths.report);
   const std::vector<std::string> temporaries{bzg_tmp, msh_tmp, vtu_tmp, report_tmp};
@@ -166,9 +166,19 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
   RoundedCertificate rounded;
   double certify_seconds = 0;
   try {
-    write_exact_mesh(bzg_tmp, exact);
-    write_volume_msh(msh_tmp, m, in.degree);
-    write_volume_vtu(vtu_tmp, m, in.degree);
+    // The exact file (mostly text conversion of large rationals) is written beside the .msh
+    // and .vtu, on a thread of its own, when there are several; future::get rethrows its
+    // exception here.
+    const auto exact_file = [&] {
+      ExactMesh e = exact_volume_mesh(m, in.degree);
+      write_exact_mesh(bzg_tmp, e);
+      return e;
+    };
+    std::future<ExactMesh> pending;
+    if (options.threads > 1) pending = std::async(std::launch::async, exact_file);
+    write_volume_msh(msh_tmp, m, in.degree, options.threads);
+    write_volume_vtu(vtu_tmp, m, in.degree, options.threads);
+    const ExactMesh exact = pending.valid() ? pending.get() : exact_file();
     if (options.certify) {
       const auto t0 = std::chrono::steady_clock::now();
       certificate = certify_exact_mesh(exact, file, options.threads);

@@ -9,6 +9,7 @@
 #include "certify/io/vtu_writer.h"
 #include "reference/cli/layer_output.h"
 #include "reference/elements/lagrange_nodes.h"
+#include "reference/validate/parallel.h"
 
 namespace bzg {
 
@@ -34,27 +35,48 @@ ExactMesh exact_volume_mesh(const VolumeMesh& m, int degree) {
   return out;
 }
 
-void write_volume_msh(const std::string& path, const VolumeMesh& m, int degree) {
+namespace {
+
+// Every element of the mesh in tag order, with its .msh group name and input patch (-1 off
+// the patches).
+struct TaggedNet {
+  const BezierTet* net = nullptr;
+  std::string kind;
+  long long patch = -1;
+};
+
+std::vector<TaggedNet> tagged_nets(const VolumeMesh& m) {
+  std::vector<TaggedNet> out;
+  for (const FaceElement& f : m.mesh_layer.face_elements)
+    out.push_back({&f.net, kind_group(f), static_cast<long long>(f.patch)});
+  for (const EdgeElement& e : m.mesh_layer.edge_elements) out.push_back({&e.net, kind_group(e), -1});
+  for (const BezierTet& h : m.straight.nets) out.push_back({&h, "Straight", -1});
+  return out;
+}
+
+}  // namespace
+
+void write_volume_msh(const std::string& path, const VolumeMesh& m, int degree, unsigned threads) {
   const auto lattice = gmsh_tetrahedron_lattice(degree);
-  std::vector<MshNodes> elements;
+  const std::vector<TaggedNet> nets = tagged_nets(m);
+  // The nodes of each element are independent: computed on `threads`, each in its own slot.
+  std::vector<MshNodes> elements(nets.size());
+  parallel_for(nets.size(), threads, {},
+               [&](std::size_t i) { elements[i] = rounded_lagrange_nodes(*nets[i].net, lattice); });
   // One entity per (kind, patch); physical groups gather them by kind and by patch.
   std::map<std::pair<std::string, long long>, std::size_t> entity;
   std::vector<MshGroup> groups;
   std::map<std::string, std::vector<std::size_t>> by_kind;
   std::map<long long, std::vector<std::size_t>> by_patch;
-  const auto add = [&](const BezierTet& net, const std::string& kind, long long patch) {
-    auto [it, fresh] = entity.emplace(std::pair{kind, patch}, groups.size());
+  for (std::size_t i = 0; i < nets.size(); ++i) {
+    auto [it, fresh] = entity.emplace(std::pair{nets[i].kind, nets[i].patch}, groups.size());
     if (fresh) {
       groups.push_back({"", {}});
-      by_kind[kind].push_back(it->second);
-      if (patch >= 0) by_patch[patch].push_back(it->second);
+      by_kind[nets[i].kind].push_back(it->second);
+      if (nets[i].patch >= 0) by_patch[nets[i].patch].push_back(it->second);
     }
-    groups[it->second].elements.push_back(elements.size());
-    elements.push_back(rounded(lagrange_nodes(net, lattice)));
-  };
-  for (const FaceElement& f : m.mesh_layer.face_elements) add(f.net, kind_group(f), static_cast<long long>(f.patch));
-  for (const EdgeElement& e : m.mesh_layer.edge_elements) add(e.net, kind_group(e), -1);
-  for (const BezierTet& h : m.straight.nets) add(h, "Straight", -1);
+    groups[it->second].elements.push_back(i);
+  }
   std::vector<MshPhysical> physicals;
   for (const auto& [kind, list] : by_kind) physicals.push_back({kind, list});
   for (const auto& [patch, list] : by_patch) physicals.push_back({"Patch " + std::to_string(patch), list});
@@ -67,19 +89,15 @@ const std::vector<std::string>& vtu_kind_names() {
   return names;
 }
 
-void write_volume_vtu(const std::string& path, const VolumeMesh& m, int degree) {
-  std::vector<VtuCell> cells;
-  const auto code = [](const std::string& name) {
-    const auto& names = vtu_kind_names();
-    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
-  };
-  const auto add = [&](const BezierTet& net, const std::string& kind, long long patch) {
-    cells.push_back(VtuCell{rounded(net.points()), code(kind), patch});
-  };
-  for (const FaceElement& f : m.mesh_layer.face_elements) add(f.net, kind_group(f), static_cast<long long>(f.patch));
-  for (const EdgeElement& e : m.mesh_layer.edge_elements) add(e.net, kind_group(e), -1);
-  for (const BezierTet& h : m.straight.nets) add(h, "Straight", -1);
-  write_vtu_bezier_tetrahedra(path, degree, cells, vtu_kind_names());
+void write_volume_vtu(const std::string& path, const VolumeMesh& m, int degree, unsigned threads) {
+  const std::vector<TaggedNet> nets = tagged_nets(m);
+  const auto& names = vtu_kind_names();
+  std::vector<VtuCell> cells(nets.size());
+  parallel_for(nets.size(), threads, {}, [&](std::size_t i) {
+    const int code = static_cast<int>(std::find(names.begin(), names.end(), nets[i].kind) - names.begin());
+    cells[i] = VtuCell{rounded(nets[i].net->points()), code, nets[i].patch};
+  });
+  write_vtu_bezier_tetrahedra(path, degree, cells, names);
 }
 
 MeshPaths mesh_paths(const std::string& prefix) {

@@ -20,12 +20,13 @@ ExactMesh exact_volume_mesh(const VolumeMesh& m, int degree);
 
 // The .msh of the same elements, tags as in exact_volume_mesh, groups "Face +n", "Face -n",
 // "InnerEdge", "BoundaryEdge", "BoundaryEdge auxiliary", "Straight" and "Patch P" (the face
-// elements on input patch P, 0-based as bzg counts patches).
-void write_volume_msh(const std::string& path, const VolumeMesh& m, int degree);
+// elements on input patch P, 0-based as bzg counts patches). Nodes are computed on `threads`
+// threads; the file does not depend on their number.
+void write_volume_msh(const std::string& path, const VolumeMesh& m, int degree, unsigned threads = 1);
 
 // The .vtu of the same elements (VTK_BEZIER_TETRAHEDRON, control points rounded), cell data
 // "kind" (kVtuKinds) and "patch" (-1 off the input patches).
-void write_volume_vtu(const std::string& path, const VolumeMesh& m, int degree);
+void write_volume_vtu(const std::string& path, const VolumeMesh& m, int degree, unsigned threads = 1);
 const std::vector<std::string>& vtu_kind_names();
 
 struct MeshPaths {

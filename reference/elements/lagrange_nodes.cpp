@@ -48,24 +48,35 @@ unsigned long scaled_basis(int n, const std::array<int, 3>& a, int i, int j, int
   return value * multinomial;
 }
 
-// H at the lattice point a / n, exactly: n^n D_c H_c(a / n) is the integer combination
-// sum_b scaled_basis(a, b) D_c P_b,c of the integer net, and one exact division then gives the
-// same canonical rational as evaluate(h, a0/n, a1/n, a2/n), without a gcd per operation and
-// with one multiply-add per control point (de Casteljau at each node costs n^3 times more).
-Vec3 lattice_point(const IntegerNet& g, const std::array<int, 3>& a) {
+// n^n D_c H_c(a / n) at the lattice point a / n, exactly: the integer combination
+// sum_b scaled_basis(a, b) D_c P_b,c of the integer net, one multiply-add per control point
+// (de Casteljau at each node costs n^3 times more), no gcd.
+IntPoint scaled_lattice_sum(const IntegerNet& g, const std::array<int, 3>& a) {
   const int n = g.net.degree();
   IntPoint sum{};
-  mpz_class power = 1;
-  for (int d = 0; d < n; ++d) power *= n;
   for_each_tet_index(n, [&](int i, int j, int k) {
     const unsigned long weight = scaled_basis(n, a, i, j, k);
     if (weight == 0) return;
     const IntPoint& p = g.net.at(i, j, k);
     for (std::size_t c = 0; c < 3; ++c) mpz_addmul_ui(sum[c].get_mpz_t(), p[c].get_mpz_t(), weight);
   });
+  return sum;
+}
+
+// The denominators n^n D_c of scaled_lattice_sum.
+IntPoint lattice_denominators(const IntegerNet& g) {
+  mpz_class power = 1;
+  for (int d = 0; d < g.net.degree(); ++d) power *= g.net.degree();
+  return {g.scale[0] * power, g.scale[1] * power, g.scale[2] * power};
+}
+
+// H at a / n: one exact division gives the same canonical rational as evaluate(h, a0/n,
+// a1/n, a2/n).
+Vec3 lattice_point(const IntegerNet& g, const IntPoint& denominators, const std::array<int, 3>& a) {
+  const IntPoint sum = scaled_lattice_sum(g, a);
   std::array<Scalar, 3> out;
   for (std::size_t c = 0; c < 3; ++c) {
-    out[c] = Scalar(sum[c], g.scale[c] * power);
+    out[c] = Scalar(sum[c], denominators[c]);
     out[c].canonicalize();
   }
   return Vec3(out[0], out[1], out[2]);
@@ -76,8 +87,25 @@ Vec3 lattice_point(const IntegerNet& g, const std::array<int, 3>& a) {
 std::vector<Vec3> lagrange_nodes(const BezierTet& h, const std::vector<std::array<int, 3>>& lattice) {
   if (h.degree() == 0) return std::vector<Vec3>(lattice.size(), h.at(0, 0, 0));
   const IntegerNet g = integer_net(h);
+  const IntPoint denominators = lattice_denominators(g);
   std::vector<Vec3> out;
-  for (const auto& a : lattice) out.push_back(lattice_point(g, a));
+  for (const auto& a : lattice) out.push_back(lattice_point(g, denominators, a));
+  return out;
+}
+
+std::vector<std::array<double, 3>> rounded_lagrange_nodes(const BezierTet& h,
+                                                          const std::vector<std::array<int, 3>>& lattice) {
+  if (h.degree() == 0) return rounded(std::vector<Vec3>(lattice.size(), h.at(0, 0, 0)));
+  const IntegerNet g = integer_net(h);
+  const IntPoint denominators = lattice_denominators(g);
+  std::vector<std::array<double, 3>> out;
+  out.reserve(lattice.size());
+  for (const auto& a : lattice) {
+    const IntPoint sum = scaled_lattice_sum(g, a);
+    std::array<double, 3> x{};
+    for (std::size_t c = 0; c < 3; ++c) x[c] = nearest_double(sum[c].get_mpz_t(), denominators[c].get_mpz_t());
+    out.push_back(x);
+  }
   return out;
 }
 

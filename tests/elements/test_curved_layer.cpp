@@ -170,5 +170,12 @@ TEST_CASE("lagrange_nodes (integer Bernstein sums) = evaluate at every lattice p
       const auto& a = lattice[t];
       RC_ASSERT(nodes[t] == evaluate(h, rational(a[0], n), rational(a[1], n), rational(a[2], n)));
     }
+    // The output path rounds the unreduced fractions: the same doubles as the exact nodes.
+    const auto doubles = rounded_lagrange_nodes(h, lattice);
+    RC_ASSERT(doubles.size() == nodes.size());
+    for (std::size_t t = 0; t < nodes.size(); ++t)
+      RC_ASSERT((doubles[t] == std::array<double, 3>{nearest_double_reference(nodes[t].x),
+                                                     nearest_double_reference(nodes[t].y),
+                                                     nearest_double_reference(nodes[t].z)}));
   }));
 }
