@@ -53,6 +53,32 @@ class LagrangeToBernstein {
     }
     return out;
   }
+  // convert_bounded of the nodes moved by -node(0): the control points minus node 0, with the
+  // same det J (M^-1's rows sum to 1, so the translation commutes with the conversion). Each
+  // difference is rounded once, as BoundedDouble::rounded allows (an error below one ulp), and
+  // its magnitude is then the element's extent rather than its distance from the origin: the
+  // bound, a multiple of the magnitudes, stops growing with |x| / size, which made the filter
+  // undecided on most small elements of a rounded .msh (the teapot body: 6,379 of 53,664
+  // decided untranslated). Nothing when a difference is outside the filter's range.
+  template <class NodeAt>
+  std::optional<Coords<BoundedDouble>> convert_bounded_translated(NodeAt&& node) const {
+    const std::size_t n = lattice_.size();
+    const std::array<double, 3> origin = node(0);
+    Coords<BoundedDouble> out;
+    for (auto& c : out) c.assign(n, BoundedDouble(0));
+    for (std::size_t k = 1; k < n; ++k) {
+      const std::array<double, 3>& x = node(k);
+      for (std::size_t d = 0; d < 3; ++d) {
+        if (!in_filter_range(x[d])) return std::nullopt;
+        const double difference = x[d] - origin[d];  // 0 only for equal doubles
+        if (!in_filter_range(difference)) return std::nullopt;
+        if (difference == 0) continue;  // an exact zero term: neither value nor magnitude
+        const BoundedDouble xd = BoundedDouble::rounded(difference);
+        for (std::size_t r : nonzero_rows_[k]) out[d][r].add_product(inverse_approx_[r * n + k], xd);
+      }
+    }
+    return out;
+  }
   // The lattice index (i, j, k, l) of local node k.
   const Index4& lattice(std::size_t node) const { return lattice_[node]; }
 

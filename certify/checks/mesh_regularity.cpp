@@ -28,14 +28,17 @@ RegularityResult certify_job(const MshFile& mesh, const Job& job,
   const auto n = static_cast<std::size_t>(job.block->type.num_nodes);
   const std::size_t* ids = &job.block->nodes[job.element * n];
   if (options.use_filter) {
-    const auto coords = job.conversion->convert_bounded(
-        [&](std::size_t k) -> const std::array<double, 3>& { return mesh.coordinates[ids[k]]; });
-    if (coords && classify_filtered(jacobian_scaled(*coords, job.conversion->order())) ==
-                      FilterOutcome::Regular) {
-      RegularityResult r;
-      r.verdict = Verdict::Regular;
-      r.by_filter = true;
-      return r;
+    const auto node = [&](std::size_t k) -> const std::array<double, 3>& { return mesh.coordinates[ids[k]]; };
+    // Translated to node 0 first (a small element far from the origin), then as read.
+    for (const bool translated : {true, false}) {
+      const auto coords =
+          translated ? job.conversion->convert_bounded_translated(node) : job.conversion->convert_bounded(node);
+      if (coords && classify_filtered(jacobian_scaled(*coords, job.conversion->order())) == FilterOutcome::Regular) {
+        RegularityResult r;
+        r.verdict = Verdict::Regular;
+        r.by_filter = true;
+        return r;
+      }
     }
   }
   std::vector<RawPoint> nodes;

@@ -158,7 +158,8 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
         << " problems in the straight part (above); nothing written\n";
     return ExitCode::CheckFailed;
   }
-  if (!options.quiet) err << "bzg mesh: " << m.straight.nets.size() << " straight elements; writing and certifying" << std::endl;
+  if (!options.quiet)
+    err << "bzg mesh: " << m.straight.nets.size() << " straight elements; writing .bzg, .msh, .vtu" << std::endl;
   const std::string bzg_tmp = temporary_path(paths.bzg), msh_tmp = temporary_path(paths.msh),
                     vtu_tmp = temporary_path(paths.vtu), report_tmp = temporary_path(paths.report);
   const std::vector<std::string> temporaries{bzg_tmp, msh_tmp, vtu_tmp, report_tmp};
@@ -181,7 +182,11 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
     const ExactMesh exact = pending.valid() ? pending.get() : exact_file();
     if (options.certify) {
       const auto t0 = std::chrono::steady_clock::now();
+      if (!options.quiet)
+        err << "bzg mesh: certifying the exact mesh (" << exact.elements.size()
+            << " elements: regularity, facets, overlaps, injectivity, conformance)" << std::endl;
       certificate = certify_exact_mesh(exact, file, options.threads);
+      if (!options.quiet) err << "bzg mesh: certifying the rounded .msh (regularity, Sec. 7.1)" << std::endl;
       rounded = certify_rounded_msh(msh_tmp, options.threads);
       certify_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }

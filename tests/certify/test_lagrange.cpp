@@ -7,6 +7,7 @@
 
 #include "certify/bernstein/evaluate.h"
 #include "certify/checks/lagrange.h"
+#include "certify/checks/regularity.h"
 #include "generators/certify_generators.h"
 
 using namespace bzg::certify;
@@ -85,4 +86,73 @@ TEST_CASE("reference nodes that are not a complete lattice are rejected") {
   std::copy(coords.begin(), coords.begin() + 3, coords.begin() + 3);  // a node twice
   CHECK_THROWS_AS(LagrangeToBernstein(2, coords), std::invalid_argument);
   CHECK_THROWS_AS(LagrangeToBernstein(1, {0, 0, 0, 1, 0, 0, 0, 1, 0, 2, 2, 2}), std::invalid_argument);
+}
+
+TEST_CASE("the translated conversion brackets the exact control points minus node 0") {
+  // Nodes far from the origin (offsets up to 2^20) with non-dyadic coordinates rounded to
+  // doubles: the differences to node 0 are themselves rounded, the case the bound must cover.
+  CHECK(rc::check("|bounded - (exact - node 0)| <= 1.25 d u magnitude", [] {
+    const int n = *rc::gen::inRange(1, 7);
+    const auto perm = shuffled(simplex3_count(n), 11);
+    const LagrangeToBernstein conversion(n, lattice_coords(n, perm));
+    const long offset = *rc::gen::inRange(-(1L << 20), 1L << 20);
+    std::vector<std::array<double, 3>> doubles;
+    std::vector<RawPoint> exact;
+    for (std::size_t k = 0; k < perm.size(); ++k) {
+      const RawPoint p = *gen::small_point(64, 1000);
+      const std::array<double, 3> x{offset + p[0].get_d(), p[1].get_d() - offset, p[2].get_d()};
+      doubles.push_back(x);
+      exact.push_back({mpq_class(x[0]), mpq_class(x[1]), mpq_class(x[2])});  // the doubles, exactly
+    }
+    const auto bounded = conversion.convert_bounded_translated(
+        [&](std::size_t k) -> const std::array<double, 3>& { return doubles[k]; });
+    RC_ASSERT(bounded.has_value());
+    const ElementNet net = conversion.convert(exact);
+    for (std::size_t r = 0; r < net.points.size(); ++r)
+      for (std::size_t d = 0; d < 3; ++d) {
+        const BoundedDouble& b = (*bounded)[d][r];
+        const mpq_class err = abs(mpq_class(b.value) - (net.points[r][d] - exact[0][d]));
+        RC_ASSERT(err <= mpq_class(1.25 * b.depth * 0x1p-53 * b.magnitude));
+      }
+  }));
+}
+
+TEST_CASE("translated, the filter decides small elements far from the origin") {
+  // A straight order-4 element of size about 1/100 at distance up to 2^10 from the origin, its
+  // nodes rounded to doubles: det J is the constant 6 |volume| > 0, so Regular is the exact
+  // verdict. Untranslated, the bound grows with (distance / size)^3 and the filter rarely
+  // decides; translated it decides (both counts printed).
+  int translated_decided = 0, plain_decided = 0;
+  CHECK(rc::check("translated decides Regular; the plain conversion decides no more often", [&] {
+    const int n = 4;
+    const LagrangeToBernstein conversion(n, lattice_coords(n, shuffled(simplex3_count(n), 3)));
+    const long offset = *rc::gen::inRange(1L, 1L << 10);
+    const mpq_class size(1, 100);
+    const std::array<RawPoint, 4> corners{RawPoint{mpq_class(offset), mpq_class(offset), mpq_class(0)},
+                                          RawPoint{offset + size, mpq_class(offset), mpq_class(0)},
+                                          RawPoint{mpq_class(offset), offset + size, mpq_class(0)},
+                                          RawPoint{mpq_class(offset), mpq_class(offset), size}};
+    std::vector<std::array<double, 3>> doubles;
+    for (std::size_t k = 0; k < conversion.num_nodes(); ++k) {
+      const Index4& a = conversion.lattice(k);  // a[3] weighs corner 0 (storage convention)
+      std::array<double, 3> x{};
+      for (std::size_t d = 0; d < 3; ++d) {
+        const mpq_class v = (a[3] * corners[0][d] + a[0] * corners[1][d] + a[1] * corners[2][d] +
+                             a[2] * corners[3][d]) / n;
+        x[d] = v.get_d();
+      }
+      doubles.push_back(x);
+    }
+    const auto node = [&](std::size_t k) -> const std::array<double, 3>& { return doubles[k]; };
+    const auto decided = [&](const std::optional<Coords<BoundedDouble>>& c) {
+      return c && classify_filtered(jacobian_scaled(*c, n)) == FilterOutcome::Regular;
+    };
+    const bool t = decided(conversion.convert_bounded_translated(node));
+    const bool p = decided(conversion.convert_bounded(node));
+    translated_decided += t;
+    plain_decided += p;
+    RC_ASSERT(t);
+    RC_ASSERT(t || !p);
+  }));
+  MESSAGE("decided by the filter: translated " << translated_decided << ", untranslated " << plain_decided);
 }

@@ -396,7 +396,7 @@ add_test(NAME cli:certify_layer_octahedron_conformance
 set_tests_properties(cli:certify_layer_octahedron_conformance PROPERTIES DEPENDS cli:layer_octahedron)
 # Issue 11's "done when": on every valid fixture, bzg curved-layer writes a layer in which
 # bzg-certify --patches finds every element regular, facets conforming, no overlapping pair and
-# conformance ok (the teapot body's takes minutes: COST makes ctest start it first).
+# conformance ok.
 set(layer_check ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_certified.sh)
 foreach(f bicubic biquadratic_kind4 corner_only cubic_triangle flat_square flat_square_same_way mixed_degrees
           octahedron_quadratic polyhedron_quad three_on_an_edge two_quadratic vertex_near vertex_plane_below
@@ -405,10 +405,13 @@ foreach(f bicubic biquadratic_kind4 corner_only cubic_triangle flat_square flat_
            COMMAND ${layer_check} $<TARGET_FILE:bzg> $<TARGET_FILE:bzg-certify> ${fx}/${f}.bv
                    ${out_prefix}_certified_${f})
 endforeach()
-add_test(NAME cli:layer_certified_teapot_body
-         COMMAND ${layer_check} $<TARGET_FILE:bzg> $<TARGET_FILE:bzg-certify> ${fx}/teapot_body.bpt
-                 ${out_prefix}_certified_teapot_body)
-set_tests_properties(cli:layer_certified_teapot_body PROPERTIES COST 10000 TIMEOUT 1200)
+# The teapot body's layer is checked inside the whole mesh (issue 12): bzg mesh end to end, the
+# exact mesh certified with conformance to the input and the rounded .msh all regular (several
+# minutes: COST makes ctest start it first).
+add_test(NAME cli:mesh_certified_teapot_body
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_mesh_certified.sh $<TARGET_FILE:bzg> ${fx}/teapot_body.bpt
+                 ${out_prefix}_mesh_teapot_body)
+set_tests_properties(cli:mesh_certified_teapot_body PROPERTIES COST 10000 TIMEOUT 1500)
 # Patches tangent at a shared corner within reach of a boundary edge's S: Algorithm 1 is not
 # known to terminate (tangent_corners.h); both commands refuse up front, with or without
 # validation, and write nothing.
