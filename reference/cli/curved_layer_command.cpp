@@ -104,6 +104,7 @@ ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, 
     err << "bzg curved-layer: --time-limit must be a positive number of seconds\n";
     return ExitCode::Usage;
   }
+  if (!options.prefix.empty() && !output_prefix_writable(options.prefix, "curved-layer", err)) return ExitCode::Usage;
   const auto input = read_input(options.input, "curved-layer", err);
   if (!input) return ExitCode::Usage;
   const PatchFile& file = *input;

@@ -99,6 +99,7 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
     err << "bzg mesh: --bbox-margin must be positive\n";
     return ExitCode::Usage;
   }
+  if (!options.prefix.empty() && !output_prefix_writable(options.prefix, "mesh", err)) return ExitCode::Usage;
   const auto input = read_input(options.input, "mesh", err);
   if (!input) return ExitCode::Usage;
   const PatchFile& file = *input;

@@ -149,6 +149,11 @@ bzg_cli_test(mesh_interior_only 0 "${certified_mesh}" mesh --quiet --interior-on
 add_test(NAME cli:mesh_interior_only_open_refused
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_nothing_written.sh 1 $<TARGET_FILE:bzg> mesh --quiet --interior-only ${fx}/two_quadratic.bv -o ${mesh_prefix}_interior_open)
 bzg_cli_test(mesh_interior_only_open 1 "--interior-only needs a closed input, this one has 4 boundary edges" mesh --quiet --interior-only ${fx}/two_quadratic.bv -o ${mesh_prefix}_interior_open2)
+# A mistyped -o fails before the work, not after it.
+bzg_cli_test(mesh_output_dir_missing 2 "cannot write ${fx}/no_such_dir/out.*: ${fx}/no_such_dir is not a directory"
+             mesh --quiet ${fx}/cubic_triangle.bv -o ${fx}/no_such_dir/out)
+bzg_cli_test(layer_output_dir_missing 2 "cannot write ${fx}/no_such_dir/out.*: ${fx}/no_such_dir is not a directory"
+             curved-layer --quiet ${fx}/cubic_triangle.bv -o ${fx}/no_such_dir/out)
 bzg_cli_test(mesh_bad_margin 2 "--bbox-margin" mesh ${fx}/cubic_triangle.bv -o ${mesh_prefix}_margin --bbox-margin -1)
 # Skipped validation prints no problems; on an invalid input the loop runs until a limit.
 bzg_cli_test(mesh_skip_validation 3 "crossing.bv: --max-triangles reached" mesh --quiet --skip-validation --max-triangles 200 ${fx}/invalid/crossing.bv -o ${mesh_prefix}_skip)
