@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
   CLI::App* mesh_cmd = app.add_subcommand(
       "mesh", "Algorithm 1: validate (Sec. 3.2), the curved layer, TetGen and Algorithm 5 in a bounding box; certified");
   mesh_cmd->add_option("INPUT", mesh.input, "patch file (.bv, .bpt)")->required();
-  mesh_cmd->add_option("-o,--output", mesh.prefix, "output prefix: PREFIX.bzg, PREFIX.msh, PREFIX.report.json")
+  mesh_cmd->add_option("-o,--output", mesh.prefix, "output prefix: PREFIX.bzg, PREFIX.msh, PREFIX.vtu, PREFIX.report.json")
       ->required();
   mesh_cmd->add_option("--mu", mesh.mu, "tip height factor of Algorithm 2 (exact, e.g. 1/10)")->capture_default_str();
   mesh_cmd->add_flag("--interior-only", mesh.interior_only, "mesh only the inside of a closed input (Fig. 1)");

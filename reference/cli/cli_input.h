@@ -9,6 +9,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "certify/io/input_error.h"
 #include "certify/io/patch_file.h"
@@ -25,21 +26,24 @@ inline std::optional<PatchFile> read_input(const std::string& path, const std::s
   }
 }
 
-// Whether files named PREFIX.* can be created: PREFIX's directory exists and is writable. Checked
-// before the work (a mesh can take minutes) so that a mistyped -o fails at once, with one line
-// "bzg COMMAND: cannot write PREFIX.*: ..." on err.
-inline bool output_prefix_writable(const std::string& prefix, const std::string& command, std::ostream& err) {
-  const std::filesystem::path dir = std::filesystem::path(prefix).parent_path();
-  const std::string shown = dir.empty() ? std::string(".") : dir.string();
+// Whether the files `outputs` (PREFIX.*) can be created: PREFIX names files (not a directory),
+// its directory exists and is writable, and no output path is a directory (the old result
+// would be deleted or the rename would fail after the work). Checked before the work (a mesh
+// can take minutes), with one line "bzg COMMAND: cannot write PREFIX.*: ..." on err.
+inline bool output_prefix_writable(const std::string& prefix, const std::vector<std::string>& outputs,
+                                   const std::string& command, std::ostream& err) {
+  const std::filesystem::path path(prefix);
+  const std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  const auto refuse = [&](const std::string& why) {
+    err << "bzg " << command << ": cannot write " << prefix << ".*: " << why << "\n";
+    return false;
+  };
+  if (!path.has_filename()) return refuse("the prefix names a directory, not files");
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir.empty() ? std::filesystem::path(".") : dir, ec)) {
-    err << "bzg " << command << ": cannot write " << prefix << ".*: " << shown << " is not a directory\n";
-    return false;
-  }
-  if (::access(shown.c_str(), W_OK) != 0) {
-    err << "bzg " << command << ": cannot write " << prefix << ".*: " << shown << " is not writable\n";
-    return false;
-  }
+  if (!std::filesystem::is_directory(dir, ec)) return refuse(dir.string() + " is not a directory");
+  if (::access(dir.c_str(), W_OK) != 0) return refuse(dir.string() + " is not writable");
+  for (const std::string& out : outputs)
+    if (std::filesystem::is_directory(out, ec)) return refuse(out + " is a directory");
   return true;
 }
 

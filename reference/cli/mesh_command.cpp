@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "certify/bernstein/jacobian.h"
 #include "certify/io/exact_number.h"
+#include "certify/io/msh_writer.h"
 #include "reference/cli/cli_input.h"
 #include "reference/cli/layer_output.h"
 #include "reference/cli/mesh_certificate.h"
@@ -84,26 +86,50 @@ void print_row(const json& t, std::ostream& out) {
       << "seconds                " << t["seconds"].dump() << '\n';
 }
 
+// TetGen gets the box in doubles: far below the input's diagonal its corners round onto the
+// layer's points, far above it TetGen's predicates leave their range (both crash TetGen).
+constexpr double kMinBoxMargin = 0x1p-30, kMaxBoxMargin = 0x1p30;
+
+// The degrees the outputs and the certificate support, checked before the work: Gmsh's own
+// list of tetrahedron orders (asked, not assumed), and the certifier's highest degree.
+std::optional<std::string> unsupported_degree(int degree, bool certify) {
+  try {
+    (void)gmsh_tetrahedron_lattice(degree);
+  } catch (const std::invalid_argument&) {
+    return "degree " + std::to_string(degree) + ": Gmsh has no tetrahedron of that order for the .msh";
+  }
+  if (certify && degree > certify::kMaxCertifyDegree)
+    return "degree " + std::to_string(degree) + " is above the certifier's highest, " +
+           std::to_string(certify::kMaxCertifyDegree) + " (--no-certify meshes it uncertified)";
+  return std::nullopt;
+}
+
 }  // namespace
 
 ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& err) {
   const auto start = std::chrono::steady_clock::now();
   const MeshPaths paths = mesh_paths(options.prefix);
-  if (!options.prefix.empty()) remove_files(paths.all());  // an old result must not pass for this run's
+  if (!options.prefix.empty() && !output_prefix_writable(options.prefix, paths.all(), "mesh", err))
+    return ExitCode::Usage;
+  remove_files(paths.all());  // an old result must not pass for this run's
   const ParsedNumber mu = parse_exact_number(options.mu);
   if (!mu.ok || mu.value <= 0) {
     err << "bzg mesh: --mu must be a positive number, got '" << options.mu << "'\n";
     return ExitCode::Usage;
   }
-  if (!(options.bbox_margin > 0)) {
-    err << "bzg mesh: --bbox-margin must be positive\n";
+  if (!(options.bbox_margin >= kMinBoxMargin && options.bbox_margin <= kMaxBoxMargin)) {
+    err << "bzg mesh: --bbox-margin must lie in [2^-30, 2^30] (a fraction of the input's diagonal), got "
+        << options.bbox_margin << "\n";
     return ExitCode::Usage;
   }
-  if (!options.prefix.empty() && !output_prefix_writable(options.prefix, "mesh", err)) return ExitCode::Usage;
   const auto input = read_input(options.input, "mesh", err);
   if (!input) return ExitCode::Usage;
   const PatchFile& file = *input;
   const InputPatches in = input_patches(file);
+  if (const auto refused = unsupported_degree(in.degree, options.certify)) {
+    err << "bzg mesh: " << options.input << ": " << *refused << "; nothing written\n";
+    return ExitCode::Usage;
+  }
   const std::vector<BezierTriangle> nets = patch_nets(in);
   PatchMesh patch_mesh;
   try {
@@ -240,6 +266,13 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
   }
   out << "written                " << paths.bzg << " (exact), " << paths.msh << " (open with: gmsh " << paths.msh
       << "), " << paths.vtu << " (open with: paraview " << paths.vtu << "), " << paths.report << '\n';
+  // The certificate is the exact mesh's; a rounded .msh that lost regularity (Sec. 7.1: very
+  // thin elements, e.g. a tiny --mu) is said on stderr too, with its first element, so that
+  // nobody takes the .msh for certified.
+  if (options.certify && rounded.regular < rounded.elements)
+    err << "bzg mesh: warning: " << rounded.elements - rounded.regular << " of " << rounded.elements
+        << " elements of " << paths.msh << " are not regular after rounding to doubles (first: element "
+        << rounded.not_regular.front() << "); the exact " << paths.bzg << " is the certified mesh\n";
   return ExitCode::Success;
 }
 

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reference/elements/lagrange_nodes.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace bzg {
 
 namespace {
@@ -14,7 +17,13 @@ struct IntegerNet {
   IntPoint scale;  // D_x, D_y, D_z
 };
 
+// n^n must fit an unsigned long (scaled_basis): 15^15 < 2^64 <= 16^16.
+constexpr int kMaxLagrangeDegree = 15;
+
 IntegerNet integer_net(const BezierTet& h) {
+  if (h.degree() > kMaxLagrangeDegree)
+    throw std::invalid_argument("lagrange_nodes: degree " + std::to_string(h.degree()) + " is above " +
+                                std::to_string(kMaxLagrangeDegree));
   IntegerNet out{TetNet<IntPoint>::filled(h.degree(), IntPoint{}), {1, 1, 1}};
   const auto coords = [](const Vec3& p) { return std::array<const Scalar*, 3>{&p.x, &p.y, &p.z}; };
   for (const Vec3& p : h.points())
@@ -31,7 +40,7 @@ IntegerNet integer_net(const BezierTet& h) {
 // n^n times the Bernstein basis of control point (i, j, k) at the lattice point a / n:
 // multinomial(n; b) prod_t w_t^(b_t) with b = (n - i - j - k, i, j, k) and the integer weights
 // w = (n - a0 - a1 - a2, a0, a1, a2) = n times a / n's barycentric coordinates. At most
-// n^n (the basis sums to 1), so it fits an unsigned long for every degree a mesh file holds.
+// n^n (the basis sums to 1), so it fits an unsigned long up to kMaxLagrangeDegree.
 unsigned long scaled_basis(int n, const std::array<int, 3>& a, int i, int j, int k) {
   const std::array<int, 4> b{n - i - j - k, i, j, k};
   const std::array<unsigned long, 4> w{static_cast<unsigned long>(n - a[0] - a[1] - a[2]),

@@ -74,8 +74,9 @@ std::vector<TangentCornerContact> tangent_corner_contacts(const std::vector<Bezi
       for (std::size_t j = i + 1; j < uses.size(); ++j) {
         const CornerUse &p = uses[i], &q = uses[j];
         if (p.patch == q.patch || share_an_edge(mesh, p, q)) continue;
-        if (!(cross(corner_normal(patches[p.patch], p.corner), corner_normal(patches[q.patch], q.corner)) == Vec3{}))
-          continue;  // transversal: Algorithm 4's plane constraints see the other patch
+        const Vec3 np = corner_normal(patches[p.patch], p.corner), nq = corner_normal(patches[q.patch], q.corner);
+        if (np == Vec3{} || nq == Vec3{}) continue;  // irregular there (validate's to report), no tangent plane
+        if (!(cross(np, nq) == Vec3{})) continue;  // transversal: Algorithm 4's plane constraints see the other patch
         if (is_planar(patches[p.patch]) && is_planar(patches[q.patch])) continue;
         for (const auto& [a, b] : {std::pair{p, q}, std::pair{q, p}}) {
           const int edge = reaching_boundary_edge(patches, mesh, a, b);

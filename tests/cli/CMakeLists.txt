@@ -154,6 +154,18 @@ bzg_cli_test(mesh_output_dir_missing 2 "cannot write ${fx}/no_such_dir/out.*: ${
              mesh --quiet ${fx}/cubic_triangle.bv -o ${fx}/no_such_dir/out)
 bzg_cli_test(layer_output_dir_missing 2 "cannot write ${fx}/no_such_dir/out.*: ${fx}/no_such_dir is not a directory"
              curved-layer --quiet ${fx}/cubic_triangle.bv -o ${fx}/no_such_dir/out)
+# Margins whose double box TetGen cannot take (found by review: crashes) are refused.
+bzg_cli_test(mesh_margin_inf 2 "--bbox-margin must lie in [2^-30, 2^30]" mesh ${fx}/two_quadratic.bv -o ${mesh_prefix}_margin_inf --bbox-margin inf)
+bzg_cli_test(mesh_margin_tiny 2 "--bbox-margin must lie in [2^-30, 2^30]" mesh ${fx}/two_quadratic.bv -o ${mesh_prefix}_margin_tiny --bbox-margin 1e-17)
+bzg_cli_test(mesh_margin_huge 2 "--bbox-margin must lie in [2^-30, 2^30]" mesh ${fx}/two_quadratic.bv -o ${mesh_prefix}_margin_huge --bbox-margin 1e100)
+bzg_cli_test(mesh_prefix_directory 2 "the prefix names a directory, not files" mesh ${fx}/two_quadratic.bv -o ${CMAKE_CURRENT_BINARY_DIR}/)
+# A rounded .msh that lost regularity (a very thin layer) is said on stderr; the exact mesh stays
+# certified (exit 0).
+add_test(NAME cli:mesh_rounded_not_regular_warned
+         COMMAND sh -c "$<TARGET_FILE:bzg> mesh --quiet --mu 1e-20 ${fx}/two_quadratic.bv -o ${mesh_prefix}_thin 2>&1 >/dev/null | grep -q 'elements of .*_thin.msh are not regular after rounding to doubles'")
+# An irregular corner (N = 0) is not a tangent contact: with --skip-validation the loop runs.
+bzg_cli_test(layer_irregular_corner_not_tangent 3 "--max-triangles 50 reached" curved-layer --quiet --skip-validation
+             --max-triangles 50 ${fx}/invalid/irregular_corner.bv -o ${out_prefix}_irregular_corner)
 bzg_cli_test(mesh_bad_margin 2 "--bbox-margin" mesh ${fx}/cubic_triangle.bv -o ${mesh_prefix}_margin --bbox-margin -1)
 # Skipped validation prints no problems; on an invalid input the loop runs until a limit.
 bzg_cli_test(mesh_skip_validation 3 "crossing.bv: --max-triangles reached" mesh --quiet --skip-validation --max-triangles 200 ${fx}/invalid/crossing.bv -o ${mesh_prefix}_skip)
