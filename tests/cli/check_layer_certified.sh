@@ -4,8 +4,9 @@
 # input. `bzg curved-layer INPUT -o PREFIX` completes (exit 0), and `bzg-certify PREFIX.bzg
 # --patches INPUT` finds every element regular, no inconclusive element, facets conforming, no
 # overlapping pair and conformance ok. The overall verdict may withhold the injectivity
-# certificate (exit 1): a layer alone is an open mesh, pinched where patches share only a
-# vertex, or in several pieces for separate patches; it must not fail for any other reason.
+# certificate (exit 1): a layer alone is not a solid — its boundary is pinched at vertices
+# (the certifier names ordinary subdivision vertices, where the layer's elements meet only in
+# a point) or it comes in several pieces; it must not fail for any other reason.
 set -u
 bzg=$1
 certify=$2
