@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `./run bench mesh [--set A|B|C|D|models|fixtures] [--count K] [--seed S]`: whole `bzg mesh`
+// `./run bench mesh [--set A|B|C|D|models|fixtures|teapot] [--count K] [--seed S]`: whole `bzg mesh`
 // processes (validation, the curved layer, TetGen, Algorithm 5, certification) on the inputs of
 // Sec. 6.1 as `bzg generate` makes them (Set A: one cubic triangle from the six Fig. 12
 // templates; B, C: 10 and 100 of them; D: a closed mesh of about 1,000 triangles; the models
-// rounded-cube, roof, torus and interface) and on the small fixtures. Without --set: Set A, the
-// models and the fixtures. Prints the paper's Table 1 columns (min / avg / max of #T in, #T
+// rounded-cube, roof, torus and interface), on the small fixtures and on the teapot body. Without
+// --set: Set A, the models, the fixtures and the teapot body. Prints the paper's Table 1 columns (min / avg / max of #T in, #T
 // out, #FE, #IEE, #BEE, #SE and the stage times, with the success rate) per set with the
 // paper's published figure beside ours, and writes JSON. A failed instance is listed with its
 // seed and reason, never dropped. Timings are measurements, not assertions.
@@ -50,6 +50,9 @@ json run_instance(const std::string& bzg, const Instance& in, const std::string&
   const json r = json::parse(report);
   row["table1"] = r["table1"];
   row["certified"] = r["certifier"]["certified"];
+  // The meshes themselves are not kept (the teapot body's exact .bzg alone is over a gigabyte);
+  // the report and the log stay.
+  for (const char* ext : {".bzg", ".msh", ".vtu"}) std::filesystem::remove(prefix + ext);
   return row;
 }
 
@@ -135,9 +138,10 @@ int main(int argc, char** argv) {
   }
   const std::string dir = std::filesystem::path(out).parent_path().string() + "/mesh";
   std::filesystem::create_directories(dir);
-  // default: Set A, the models and the fixtures; --set A|B|C|D|models|fixtures: that one.
+  // default: Set A, the models, the fixtures and the teapot body; --set A|B|C|D|models|fixtures|teapot: that one.
   const auto wanted = [&](const std::string& option) {
-    return which == option || (which == "default" && (option == "A" || option == "models" || option == "fixtures"));
+    return which == option ||
+           (which == "default" && (option == "A" || option == "models" || option == "fixtures" || option == "teapot"));
   };
   std::vector<Instance> instances;
   std::vector<std::pair<std::string, std::string>> printed;  // set name, paper figure
@@ -161,8 +165,12 @@ int main(int argc, char** argv) {
                            std::string(BZG_FIXTURES) + "/" + f, 0});
     printed.emplace_back("fixtures", "no paper figure");
   }
+  if (wanted("teapot")) {
+    instances.push_back({"teapot", "teapot_body", std::string(BZG_FIXTURES) + "/teapot_body.bpt", 0});
+    printed.emplace_back("teapot", "no paper figure (the paper's teapot is the whole, invalid model)");
+  }
   if (instances.empty()) {
-    std::cerr << "bench mesh: --set must be A, B, C, D, models or fixtures\n";
+    std::cerr << "bench mesh: --set must be A, B, C, D, models, fixtures or teapot\n";
     return 2;
   }
   std::vector<json> rows;
