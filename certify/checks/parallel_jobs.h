@@ -4,6 +4,8 @@
 // separate GMP/FLINT objects is thread-safe.
 #pragma once
 
+#include <flint/flint.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -42,10 +44,17 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
       ++done;
     }
   };
+  // FLINT keeps a per-thread cache of integers (fmpz) that a thread must free itself before it
+  // ends (flint_cleanup); without it every worker thread leaks it (found by LeakSanitizer in
+  // ./run sanitize). The calling thread keeps its cache for its later work.
+  const auto spawned = [&] {
+    worker();
+    flint_cleanup();
+  };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < std::max(1u, threads); ++t) pool.emplace_back(worker);
+  for (unsigned t = 1; t < std::max(1u, threads); ++t) pool.emplace_back(spawned);
   if (progress) {
-    std::thread main_worker(worker);
+    std::thread main_worker(spawned);
     auto last = std::chrono::steady_clock::now();
     while (done < count && !failed) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
