@@ -71,20 +71,19 @@ add_test(NAME cli:layer_loop_progress
 # validate: the input conditions of Sec. 3.2.
 bzg_cli_test(validate_octahedron 0 "octahedron_quadratic.bv: valid: 8 patches, 0 problems" validate --quiet ${fx}/octahedron_quadratic.bv)
 bzg_cli_test(validate_teapot_body 0 "valid: 16 patches, 0 problems" validate --quiet ${fx}/teapot_body.bpt)
-# One run of the teapot's validation (it takes a while) checks its irregular lid point and the
-# handle's crossing.
-add_test(NAME cli:validate_teapot
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_all.sh 1 2
-                 "irregular (invalid): patch 40 (record 20 at line 342): N = 0 at (u, v) = (0, 0), the point (0, 0, 3.15)"
-                 "intersection (invalid): patch 19 (record 9 at line 155) and patch 30 (record 15 at line 257): their edges 0 and 0 lie in one plane and cross near (-1.92646, 0, 0.612012)"
-                 $<TARGET_FILE:bzg> validate ${fx}/teapot.bpt)
-# The teapot's counts: 64 = 32 bicubic records x 2 triangles, and 16 of the 44 problems are the
-# triangles of the lid top and the bottom (records 20-23, 28-31), each collapsed to a point:
-# derived from the file. The 28 intersections, the 42/2 split and the 484 pairs are
+# One run of the teapot's validation (it takes a while) checks its irregular lid point, the
+# handle's crossing and its counts. 64 = 32 bicubic records x 2 triangles, and 16 of the 44
+# problems are the triangles of the lid top and the bottom (records 20-23, 28-31), each collapsed
+# to a point: derived from the file. The 28 intersections, the 42/2 split and the 484 pairs are
 # the program's own output, pinned to catch changes; test_validate.cpp checks independently
 # that the irregular set is exactly those 16, that intersections only join the body to the
 # handle and spout, the pair counts against a brute-force box test, and 48 = 64 - 16 self-checks.
-bzg_cli_test(validate_teapot_summary 1 "teapot.bpt: invalid: 64 patches, 44 problems (42 proven, 2 inconclusive)" validate --quiet ${fx}/teapot.bpt)
+add_test(NAME cli:validate_teapot
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_all.sh 1 3
+                 "irregular (invalid): patch 40 (record 20 at line 342): N = 0 at (u, v) = (0, 0), the point (0, 0, 3.15)"
+                 "intersection (invalid): patch 19 (record 9 at line 155) and patch 30 (record 15 at line 257): their edges 0 and 0 lie in one plane and cross near (-1.92646, 0, 0.612012)"
+                 "teapot.bpt: invalid: 64 patches, 44 problems (42 proven, 2 inconclusive)"
+                 $<TARGET_FILE:bzg> validate ${fx}/teapot.bpt)
 bzg_cli_test(validate_collapsed 1 "collapsed_edge.bv: irregular (invalid): patch 0" validate ${fx}/invalid/collapsed_edge.bv)
 bzg_cli_test(validate_crossing 1 "crossing.bv: intersection (invalid): patch 0" validate ${fx}/invalid/crossing.bv)
 bzg_cli_test(validate_touching 1 "touching_point.bv: intersection (invalid): patch 0 (record 0 at line 2, group 1 'flat') and patch 1" validate ${fx}/invalid/touching_point.bv)
