@@ -26,9 +26,9 @@ inline std::optional<PatchFile> read_input(const std::string& path, const std::s
   }
 }
 
-// Whether the files `outputs` (PREFIX.*) can be created: PREFIX names files (not a directory),
-// its directory exists and is writable, and no output path is a directory (the old result
-// would be deleted or the rename would fail after the work). Checked before the work (a mesh
+// Whether the files `outputs` (PREFIX.*) can be created: PREFIX names files (not empty, not a
+// directory), its directory exists and is writable, and no output path is a directory (the
+// old result would be deleted or the rename would fail after the work). Checked before the work (a mesh
 // can take minutes), with one line "bzg COMMAND: cannot write PREFIX.*: ..." on err.
 inline bool output_prefix_writable(const std::string& prefix, const std::vector<std::string>& outputs,
                                    const std::string& command, std::ostream& err) {

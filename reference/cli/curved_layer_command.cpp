@@ -94,10 +94,9 @@ ExitCode limit_reached(const LayerResult& r, const CurvedLayerOptions& options, 
 }  // namespace
 
 ExitCode run_curved_layer(const CurvedLayerOptions& options, std::ostream& out, std::ostream& err) {
-  if (!options.prefix.empty() &&
-      !output_prefix_writable(options.prefix, {options.prefix + ".bzg", options.prefix + ".msh"}, "curved-layer", err))
+  if (!output_prefix_writable(options.prefix, {options.prefix + ".bzg", options.prefix + ".msh"}, "curved-layer", err))
     return ExitCode::Usage;
-  if (!options.prefix.empty()) remove_layer_files(options.prefix);  // an old result must not pass for this run's
+  remove_layer_files(options.prefix);  // an old result must not pass for this run's
   const ParsedNumber mu = parse_exact_number(options.mu);
   if (!mu.ok || mu.value <= 0) {
     err << "bzg curved-layer: --mu must be a positive number, got '" << options.mu << "'\n";

@@ -109,8 +109,7 @@ std::optional<std::string> unsupported_degree(int degree, bool certify) {
 ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& err) {
   const auto start = std::chrono::steady_clock::now();
   const MeshPaths paths = mesh_paths(options.prefix);
-  if (!options.prefix.empty() && !output_prefix_writable(options.prefix, paths.all(), "mesh", err))
-    return ExitCode::Usage;
+  if (!output_prefix_writable(options.prefix, paths.all(), "mesh", err)) return ExitCode::Usage;
   remove_files(paths.all());  // an old result must not pass for this run's
   const ParsedNumber mu = parse_exact_number(options.mu);
   if (!mu.ok || mu.value <= 0) {

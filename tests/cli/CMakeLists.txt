@@ -158,6 +158,9 @@ bzg_cli_test(mesh_margin_inf 2 "--bbox-margin must lie in [2^-30, 2^30]" mesh ${
 bzg_cli_test(mesh_margin_tiny 2 "--bbox-margin must lie in [2^-30, 2^30]" mesh ${fx}/two_quadratic.bv -o ${mesh_prefix}_margin_tiny --bbox-margin 1e-17)
 bzg_cli_test(mesh_margin_huge 2 "--bbox-margin must lie in [2^-30, 2^30]" mesh ${fx}/two_quadratic.bv -o ${mesh_prefix}_margin_huge --bbox-margin 1e100)
 bzg_cli_test(mesh_prefix_directory 2 "the prefix names a directory, not files" mesh ${fx}/two_quadratic.bv -o ${CMAKE_CURRENT_BINARY_DIR}/)
+# An empty prefix is refused too (it would name ./.bzg and friends, which must not be deleted).
+add_test(NAME cli:mesh_prefix_empty
+         COMMAND sh -c "${expect} 2 'the prefix names a directory, not files' $<TARGET_FILE:bzg> mesh ${fx}/two_quadratic.bv -o ''")
 # A rounded .msh that lost regularity (a very thin layer) is said on stderr; the exact mesh stays
 # certified (exit 0).
 add_test(NAME cli:mesh_rounded_not_regular_warned
