@@ -40,15 +40,12 @@ class LagrangeToBernstein {
   // coordinate is outside the filter's range. node(k) returns local node k's coordinates.
   template <class NodeAt>
   std::optional<Coords<BoundedDouble>> convert_bounded(NodeAt&& node) const {
-    const std::size_t n = lattice_.size();
-    Coords<BoundedDouble> out;
-    for (auto& c : out) c.assign(n, BoundedDouble(0));
-    for (std::size_t k = 0; k < n; ++k) {
+    Coords<BoundedDouble> out = zero_coords();
+    for (std::size_t k = 0; k < lattice_.size(); ++k) {
       const std::array<double, 3>& x = node(k);
       for (std::size_t d = 0; d < 3; ++d) {
         if (!in_filter_range(x[d])) return std::nullopt;
-        const BoundedDouble xd = BoundedDouble::exact(x[d]);
-        for (std::size_t r : nonzero_rows_[k]) out[d][r].add_product(inverse_approx_[r * n + k], xd);
+        add_node_term(out[d], k, BoundedDouble::exact(x[d]));
       }
     }
     return out;
@@ -62,19 +59,16 @@ class LagrangeToBernstein {
   // decided untranslated). Nothing when a difference is outside the filter's range.
   template <class NodeAt>
   std::optional<Coords<BoundedDouble>> convert_bounded_translated(NodeAt&& node) const {
-    const std::size_t n = lattice_.size();
     const std::array<double, 3> origin = node(0);
-    Coords<BoundedDouble> out;
-    for (auto& c : out) c.assign(n, BoundedDouble(0));
-    for (std::size_t k = 1; k < n; ++k) {
+    Coords<BoundedDouble> out = zero_coords();
+    for (std::size_t k = 1; k < lattice_.size(); ++k) {
       const std::array<double, 3>& x = node(k);
       for (std::size_t d = 0; d < 3; ++d) {
         if (!in_filter_range(x[d])) return std::nullopt;
         const double difference = x[d] - origin[d];  // 0 only for equal doubles
         if (!in_filter_range(difference)) return std::nullopt;
         if (difference == 0) continue;  // an exact zero term: neither value nor magnitude
-        const BoundedDouble xd = BoundedDouble::rounded(difference);
-        for (std::size_t r : nonzero_rows_[k]) out[d][r].add_product(inverse_approx_[r * n + k], xd);
+        add_node_term(out[d], k, BoundedDouble::rounded(difference));
       }
     }
     return out;
@@ -83,6 +77,17 @@ class LagrangeToBernstein {
   const Index4& lattice(std::size_t node) const { return lattice_[node]; }
 
  private:
+  Coords<BoundedDouble> zero_coords() const {
+    Coords<BoundedDouble> out;
+    for (auto& c : out) c.assign(lattice_.size(), BoundedDouble(0));
+    return out;
+  }
+  // coordinate[r] += M^-1[r][k] * x over the rows r whose exact entry is nonzero.
+  void add_node_term(std::vector<BoundedDouble>& coordinate, std::size_t k, const BoundedDouble& x) const {
+    const std::size_t n = lattice_.size();
+    for (std::size_t r : nonzero_rows_[k]) coordinate[r].add_product(inverse_approx_[r * n + k], x);
+  }
+
   int order_;
   std::vector<Index4> lattice_;
   fmpz_mat_t inverse_numerators_;  // M^-1 = inverse_numerators_ / inverse_denominator_
