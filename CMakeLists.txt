@@ -33,18 +33,24 @@ function(bzg_project_target target)
                                               $<INSTALL_INTERFACE:include/bzg>)
 endfunction()
 
-# bzg_io: file formats only, no geometry; the one library reference/ and certify/ share.
-find_library(GMSH_LIBRARY gmsh REQUIRED)
+# bzg_io: file formats only, no geometry; the one library reference/ and certify/ share. It
+# reads .msh natively, so the certifier does not load libgmsh (and OpenCASCADE) at start-up.
 add_library(bzg_io STATIC
   certify/io/exact_number.cpp
   certify/io/token_stream.cpp
   certify/io/patch_file.cpp
+  certify/io/msh_element_types.cpp
   certify/io/msh_file.cpp
-  certify/io/msh_writer.cpp
   certify/io/vtu_writer.cpp
   certify/io/exact_mesh.cpp)
 bzg_project_target(bzg_io)
-target_link_libraries(bzg_io PUBLIC bzg_gmp PRIVATE ${GMSH_LIBRARY})
+target_link_libraries(bzg_io PUBLIC bzg_gmp)
+
+# bzg_gmsh_io: .msh through the Gmsh SDK (writing, reading Gmsh's in-memory model); no geometry.
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+add_library(bzg_gmsh_io STATIC certify/io/msh_gmsh.cpp certify/io/msh_writer.cpp)
+bzg_project_target(bzg_gmsh_io)
+target_link_libraries(bzg_gmsh_io PUBLIC bzg_io PRIVATE ${GMSH_LIBRARY})
 
 # bzg_certify: the independent certifier. Never links or includes reference/.
 find_path(FLINT_INCLUDE_DIR flint/fmpz.h REQUIRED)
@@ -133,6 +139,9 @@ add_library(bzg_reference STATIC
 bzg_project_target(bzg_reference)
 find_library(TETGEN_LIBRARY tet REQUIRED)  # Debian libtet1.5-dev
 target_link_libraries(bzg_reference PUBLIC bzg_core bzg_io Threads::Threads PRIVATE ${TETGEN_LIBRARY})
+# After libtet, on purpose: libgmsh 4.8 exports a TetGen of its own (tetgenmesh::...), and the
+# dynamic linker binds those symbols to whichever library comes first; Gmsh's crashes on our input.
+target_link_libraries(bzg_reference PUBLIC bzg_gmsh_io)
 set_source_files_properties(reference/straight/tetgen_domain.cpp PROPERTIES COMPILE_DEFINITIONS TETLIBRARY)
 
 # bzg_render: pictures of meshes with Gmsh's own renderer (display only, doubles; render/).
@@ -146,7 +155,7 @@ add_library(bzg_render STATIC
   render/headless.cpp
   render/render_command.cpp)
 bzg_project_target(bzg_render)
-target_link_libraries(bzg_render PUBLIC bzg_io PRIVATE ${GMSH_LIBRARY} CLI11::CLI11
+target_link_libraries(bzg_render PUBLIC bzg_gmsh_io PRIVATE ${GMSH_LIBRARY} CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 
 # The bzg subcommands, as a library so that tests can run them in-process. generate_sets.cpp
@@ -206,9 +215,10 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set_target_properties(bzg_certify PROPERTIES EXPORT_NAME certify)
 set_target_properties(bzg_io PROPERTIES EXPORT_NAME io)
+set_target_properties(bzg_gmsh_io PROPERTIES EXPORT_NAME gmsh_io)
 set_target_properties(bzg_gmp PROPERTIES EXPORT_NAME gmp)
 set_target_properties(bzg_patch_generators PROPERTIES EXPORT_NAME generators)
-install(TARGETS bzg_certify bzg_io bzg_gmp bzg_patch_generators EXPORT bzgTargets
+install(TARGETS bzg_certify bzg_io bzg_gmsh_io bzg_gmp bzg_patch_generators EXPORT bzgTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS bzg bzg-certify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY certify/ DESTINATION include/bzg/certify FILES_MATCHING PATTERN "*.h")

@@ -69,6 +69,7 @@ add_executable(test_certify
   certify/test_lagrange.cpp
   certify/test_mesh_checks.cpp
   certify/test_bad_input.cpp
+  certify/test_msh_reader.cpp
   certify/test_boundary_embedding.cpp
   certify/test_irregularity_kind.cpp
   certify/test_filters.cpp
@@ -85,7 +86,7 @@ doctest_discover_tests(test_certify TEST_PREFIX "test_certify:")
 find_library(GMSH_LIB gmsh REQUIRED)
 add_library(bzg_test_gmsh STATIC certify/gmsh_meshes.cpp)
 bzg_project_target(bzg_test_gmsh)
-target_link_libraries(bzg_test_gmsh PUBLIC ${GMSH_LIB})
+target_link_libraries(bzg_test_gmsh PUBLIC bzg_gmsh_io ${GMSH_LIB})
 add_executable(test_certify_gmsh certify/test_gmsh.cpp)
 bzg_project_target(test_certify_gmsh)
 target_link_libraries(test_certify_gmsh PRIVATE bzg_test_main bzg_certify bzg_test_gmsh)
@@ -93,7 +94,7 @@ doctest_discover_tests(test_certify_gmsh TEST_PREFIX "test_certify_gmsh:" PROPER
 
 add_executable(make_gmsh_fixtures certify/make_gmsh_fixtures.cpp)
 bzg_project_target(make_gmsh_fixtures)
-target_link_libraries(make_gmsh_fixtures PRIVATE bzg_io bzg_test_gmsh)
+target_link_libraries(make_gmsh_fixtures PRIVATE bzg_gmsh_io bzg_test_gmsh)
 
 # Gmsh's core Jacobian routine (declared in gmsh_core.h: exported, not in gmsh.h) and the
 # whole-process program the benchmark compares bzg-certify with.

@@ -1,193 +1,400 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
+// The native .msh reader: Gmsh's MSH 2.2 and 4.1 formats, ASCII and binary, as the Gmsh
+// reference manual ("File formats") describes them. The $Nodes and $Elements sections are
+// parsed; every other section is skipped. No Gmsh SDK: loading libgmsh and its OpenCASCADE
+// libraries alone costs more than reading a 20,000-element mesh this way (issue 14), and the
+// certifier's reading stays its own. tests/certify/test_gmsh.cpp reads every variant both ways
+// (this reader, read_msh_with_gmsh) and compares.
 #include "certify/io/msh_file.h"
 
-#include <gmsh.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
-#include <array>
+#include <cerrno>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <unordered_map>
 #include <utility>
 
 #include "certify/io/input_error.h"
+#include "certify/io/msh_cursor.h"
+#include "certify/io/msh_element_types.h"
 
 namespace bzg {
 
 namespace {
-constexpr int kTetrahedronDim = 3;
-constexpr int kTriangleDim = 2;
+constexpr int kVolumeDim = 3;
+constexpr int kSurfaceDim = 2;
+constexpr std::size_t kNone = ~std::size_t{0};
+constexpr std::size_t kMaxSectionName = 64;  // characters of a section line kept
 
-std::string one_line(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
+enum class MshVersion { V2, V4 };
 
-// Which of the two markers the file holds (section markers are ASCII in text and binary .msh
-// alike): one pass in 1 MiB chunks, memmem on each, keeping an overlap for a marker that
-// straddles two chunks.
-std::array<bool, 2> file_contains(std::ifstream& in, const std::array<std::string, 2>& needles) {
-  in.clear();
-  in.seekg(0);
-  std::array<bool, 2> found{false, false};
-  const std::size_t overlap = std::max(needles[0].size(), needles[1].size()) - 1;
-  std::vector<char> buffer, chunk(1 << 20);
-  while (in && !(found[0] && found[1])) {
-    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-    buffer.insert(buffer.end(), chunk.data(), chunk.data() + in.gcount());
-    for (std::size_t k = 0; k < 2; ++k)
-      found[k] = found[k] || memmem(buffer.data(), buffer.size(), needles[k].data(),
-                                    needles[k].size()) != nullptr;
-    if (buffer.size() > overlap)
-      buffer.erase(buffer.begin(), buffer.end() - static_cast<long>(overlap));
+struct Header {
+  MshVersion version = MshVersion::V4;
+  bool binary = false;
+};
+
+// The nodes and the elements kept, with node tags (indices come once every node is known).
+struct RawMesh {
+  std::vector<std::size_t> node_tags;
+  std::vector<std::array<double, 3>> coordinates;
+  std::map<int, std::pair<std::vector<std::size_t>, std::vector<std::size_t>>> tetrahedra;  // type -> tags, node tags
+  std::map<int, std::size_t> other_volume;  // type -> count
+  std::size_t surface_triangles = 0;
+};
+
+// The whole file in memory, read with read(2) into a buffer that is not zero-filled first
+// (page faults dominate reading a 20 MB file on this kind of machine). Not mmap: a file cut
+// by another process while mapped would end this one with SIGBUS.
+class FileData {
+ public:
+  explicit FileData(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+      throw InputError(path, 0,
+                       std::filesystem::is_directory(path, ec) ? "is a directory"
+                       : std::filesystem::exists(path, ec)     ? "not a regular file"
+                                                               : "cannot open: No such file");
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    struct stat st {};
+    if (fd < 0 || ::fstat(fd, &st) != 0) {
+      if (fd >= 0) ::close(fd);
+      throw InputError(path, 0, "cannot open: Permission denied or unreadable");
+    }
+    const auto capacity = static_cast<std::size_t>(st.st_size);
+    data_.reset(new char[capacity + 1]);
+    while (size_ < capacity) {
+      const ssize_t got = ::read(fd, data_.get() + size_, capacity - size_);
+      if (got < 0 && errno == EINTR) continue;
+      if (got < 0) {
+        ::close(fd);
+        throw InputError(path, 0, "cannot read the file");
+      }
+      if (got == 0) break;  // cut while we read: parsed as the shorter file it now is
+      size_ += static_cast<std::size_t>(got);
+    }
+    ::close(fd);
+    if (view().find_first_not_of(" \t\r\n") == std::string_view::npos)
+      throw InputError(path, 0, "empty file");
   }
-  return found;
+  std::string_view view() const { return {data_.get(), size_}; }
+
+ private:
+  std::unique_ptr<char[]> data_;
+  std::size_t size_ = 0;
+};
+
+Header read_header(MshCursor& in) {
+  if (in.token() != "$MeshFormat")
+    in.fail("not a Gmsh .msh file: it does not begin with $MeshFormat");
+  in.set_section("$MeshFormat");
+  const std::string_view version = in.token();
+  Header h;
+  if (version == "4.1")
+    h.version = MshVersion::V4;
+  else if (version == "2.2" || version == "2.1" || version == "2.0" || version == "2")
+    h.version = MshVersion::V2;
+  else
+    in.fail("MSH version " + std::string(version) +
+            " is not supported (2.2 and 4.1 are; Gmsh converts: gmsh FILE -save -format msh41)");
+  const int file_type = in.number<int>("the file type (0 ASCII, 1 binary)");
+  const int data_size = in.number<int>("the data size");
+  if (file_type != 0 && file_type != 1) in.fail("file type must be 0 (ASCII) or 1 (binary)");
+  h.binary = file_type == 1;
+  if (data_size != static_cast<int>(sizeof(std::uint64_t)))
+    in.fail("data size " + std::to_string(data_size) + " is not supported (8 is)");
+  in.line();  // the rest of the format line
+  if (h.binary) {
+    in.set_binary(true);
+    if (in.binary<std::int32_t>() != 1)
+      in.fail("a binary .msh of the other byte order (its test integer is not 1)");
+    in.set_binary(false);
+  }
+  in.expect_line("$EndMeshFormat");
+  return h;
 }
 
-// Empty and truncated files before Gmsh sees them: Gmsh reads a .msh cut after $EndNodes
-// without complaint (and finds no elements), and an empty file as an empty model.
-void check_complete(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open: Permission denied or unreadable");
-  std::string head(16, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  if (head.find_first_not_of(" \t\r\n") == std::string::npos)
-    throw InputError(path, 0, "empty file");
-  if (head.rfind("$MeshFormat", 0) != 0) return;  // another format Gmsh reads: Gmsh's checks
-  const auto [elements, end_elements] = file_contains(in, {"$Elements", "$EndElements"});
-  if (!elements) throw InputError(path, 0, "no $Elements section (truncated file?)");
-  if (!end_elements)
-    throw InputError(path, 0,
-                     "truncated file: the $Elements section is not closed by $EndElements");
+// A count from the file as a reservation hint, capped (a corrupt count must not allocate).
+std::size_t capped(std::uint64_t count) {
+  constexpr std::uint64_t kMaxHint = std::uint64_t{1} << 24;
+  return static_cast<std::size_t>(std::min(count, kMaxHint));
 }
 
-void check_finite(const std::string& name, std::size_t tag, const double* xyz) {
-  for (int c = 0; c < 3; ++c)
-    if (!std::isfinite(xyz[c]))
-      throw InputError(name, 0,
-                       "node " + std::to_string(tag) + " has a non-finite coordinate (" +
-                           std::to_string(xyz[c]) + ")");
+bool is_tetrahedron(const GmshElementType& t) {
+  return t.dim == kVolumeDim && std::string_view(t.name).rfind("Tetrahedron", 0) == 0;
+}
+
+template <class T>
+T value(MshCursor& in, bool binary, const char* what) {
+  return binary ? in.binary<T>() : in.number<T>(what);
+}
+
+void add_node(MshCursor& in, RawMesh& mesh, std::size_t tag, const std::array<double, 3>& xyz) {
+  for (double c : xyz)
+    if (!std::isfinite(c))
+      in.fail("node " + std::to_string(tag) + " has a non-finite coordinate (" + std::to_string(c) +
+              ")");
+  mesh.node_tags.push_back(tag);
+  mesh.coordinates.push_back(xyz);
+}
+
+// MSH 4.1: blocks of nodes by entity, each its tags then its coordinates (and parametric
+// coordinates, one per dimension of the entity, skipped).
+void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh) {
+  using Size = std::uint64_t;
+  const auto blocks = value<Size>(in, binary, "the number of node blocks");
+  const auto total = value<Size>(in, binary, "the number of nodes");
+  value<Size>(in, binary, "the smallest node tag");
+  value<Size>(in, binary, "the largest node tag");
+  mesh.node_tags.reserve(capped(total));
+  mesh.coordinates.reserve(capped(total));
+  std::vector<std::size_t> tags;
+  for (Size b = 0; b < blocks; ++b) {
+    const auto dim = value<std::int32_t>(in, binary, "an entity dimension");
+    value<std::int32_t>(in, binary, "an entity tag");
+    const auto parametric = value<std::int32_t>(in, binary, "the parametric flag");
+    const auto count = value<Size>(in, binary, "a block's number of nodes");
+    if (dim < 0 || dim > kVolumeDim) in.fail("entity dimension " + std::to_string(dim));
+    tags.resize(count);
+    for (auto& t : tags) t = value<Size>(in, binary, "a node tag");
+    for (std::size_t t : tags) {
+      std::array<double, 3> xyz{};
+      for (double& c : xyz) c = value<double>(in, binary, "a coordinate");
+      for (int p = 0; p < (parametric ? dim : 0); ++p) value<double>(in, binary, "a parametric coordinate");
+      add_node(in, mesh, t, xyz);
+    }
+  }
+}
+
+// MSH 2.2: the count, then per node its tag and x y z.
+void read_nodes_v2(MshCursor& in, bool binary, RawMesh& mesh) {
+  const auto total = in.number<std::uint64_t>("the number of nodes");
+  if (binary) in.line();  // the binary records start on the next line
+  in.set_binary(binary);
+  mesh.node_tags.reserve(capped(total));
+  mesh.coordinates.reserve(capped(total));
+  for (std::uint64_t i = 0; i < total; ++i) {
+    const auto tag = binary ? static_cast<std::size_t>(in.binary<std::int32_t>())
+                            : in.number<std::size_t>("a node tag");
+    std::array<double, 3> xyz{};
+    for (double& c : xyz) c = value<double>(in, binary, "a coordinate");
+    add_node(in, mesh, tag, xyz);
+  }
+}
+
+const GmshElementType& element_type(MshCursor& in, int type) {
+  const GmshElementType* t = gmsh_element_type(type);
+  if (t == nullptr) in.fail("element type " + std::to_string(type) + " is not a Gmsh element type");
+  if (t->num_nodes == 0)
+    in.fail("element type " + std::to_string(type) + " (" + t->name +
+            ") has a variable number of nodes, which the certifier does not read");
+  return *t;
+}
+
+// Keeps a tetrahedron (its tag and node tags), counts the rest; `next` yields the values.
+template <class Next>
+void add_element(const GmshElementType& t, RawMesh& mesh, Next&& next) {
+  const std::size_t tag = next();
+  const bool tetrahedron = is_tetrahedron(t);
+  auto* kept = tetrahedron ? &mesh.tetrahedra[t.type] : nullptr;
+  if (kept) kept->first.push_back(tag);
+  for (int k = 0; k < t.num_nodes; ++k) {
+    const std::size_t node = next();
+    if (kept) kept->second.push_back(node);
+  }
+  if (t.dim == kVolumeDim && !tetrahedron) ++mesh.other_volume[t.type];
+  if (t.dim == kSurfaceDim && std::string_view(t.name).rfind("Triangle", 0) == 0)
+    ++mesh.surface_triangles;
+}
+
+// Room for `count` more elements of type t (a hint from the file, capped: it may lie).
+void reserve(const GmshElementType& t, RawMesh& mesh, std::uint64_t count) {
+  if (!is_tetrahedron(t)) return;
+  auto& [tags, nodes] = mesh.tetrahedra[t.type];
+  const std::size_t n = capped(count);
+  tags.reserve(tags.size() + n);
+  nodes.reserve(nodes.size() + n * static_cast<std::size_t>(t.num_nodes));
+}
+
+void read_elements_v4(MshCursor& in, bool binary, RawMesh& mesh) {
+  using Size = std::uint64_t;
+  const auto blocks = value<Size>(in, binary, "the number of element blocks");
+  value<Size>(in, binary, "the number of elements");
+  value<Size>(in, binary, "the smallest element tag");
+  value<Size>(in, binary, "the largest element tag");
+  for (Size b = 0; b < blocks; ++b) {
+    value<std::int32_t>(in, binary, "an entity dimension");
+    value<std::int32_t>(in, binary, "an entity tag");
+    const GmshElementType& t = element_type(in, value<std::int32_t>(in, binary, "an element type"));
+    const auto count = value<Size>(in, binary, "a block's number of elements");
+    reserve(t, mesh, count);
+    const auto next = [&] { return static_cast<std::size_t>(value<Size>(in, binary, "a tag")); };
+    for (Size e = 0; e < count; ++e) add_element(t, mesh, next);
+  }
+}
+
+// MSH 2.2 ASCII: per element its tag, type, number of tags, the tags, the nodes.
+void read_elements_v2_ascii(MshCursor& in, RawMesh& mesh) {
+  const auto total = in.number<std::uint64_t>("the number of elements");
+  for (std::uint64_t e = 0; e < total; ++e) {
+    const auto tag = in.number<std::size_t>("an element tag");
+    const GmshElementType& t = element_type(in, in.number<int>("an element type"));
+    const auto tags = in.number<int>("the number of element tags");
+    for (int k = 0; k < tags; ++k) in.number<long long>("an element tag value");
+    bool first = true;
+    add_element(t, mesh, [&] {
+      return std::exchange(first, false) ? tag : in.number<std::size_t>("a node tag");
+    });
+  }
+}
+
+// MSH 2.2 binary: blocks of one type, each a header (type, count, number of tags) and then
+// per element its tag, the tags and the nodes, all 4-byte integers.
+void read_elements_v2_binary(MshCursor& in, RawMesh& mesh) {
+  const auto total = in.number<std::uint64_t>("the number of elements");
+  in.line();
+  in.set_binary(true);
+  for (std::uint64_t read = 0; read < total;) {
+    const GmshElementType& t = element_type(in, in.binary<std::int32_t>());
+    const auto count = in.binary<std::int32_t>();
+    const auto tags = in.binary<std::int32_t>();
+    if (count <= 0 || tags < 0 || static_cast<std::uint64_t>(count) > total - read)
+      in.fail("a bad element block header");
+    for (std::int32_t e = 0; e < count; ++e) {
+      int k = 0;
+      add_element(t, mesh, [&] {
+        const auto v = in.binary<std::int32_t>();
+        if (k++ == 0)
+          for (int s = 0; s < tags; ++s) in.binary<std::int32_t>();
+        return static_cast<std::size_t>(static_cast<std::uint32_t>(v));
+      });
+    }
+    read += static_cast<std::uint64_t>(count);
+  }
 }
 }  // namespace
 
-// The Gmsh SDK is one process-wide state (initialize/finalize), and Gmsh 4.8 has no
-// isInitialized(); so sessions nest through this count, and only the outermost one
-// initializes and finalizes.
-static int& open_sessions() {
-  static int count = 0;
-  return count;
-}
-
-GmshSession::GmshSession() {
-  if (open_sessions()++ > 0) return;
-  gmsh::initialize(0, nullptr, false);
-  gmsh::option::setNumber("General.Terminal", 0);
-}
-
-GmshSession::~GmshSession() {
-  if (--open_sessions() == 0) gmsh::finalize();
-}
-
-MshFile current_gmsh_model(const std::string& name) {
-  MshFile out;
-  out.path = name;
-  std::vector<std::size_t> node_tags;
-  std::vector<double> coords, parametric;
-  gmsh::model::mesh::getNodes(node_tags, coords, parametric, -1, -1, false, false);
-  // Node tag -> index: a table when the tags are dense (Gmsh numbers nodes 1..N), else a map.
-  std::size_t max_tag = 0;
-  for (std::size_t t : node_tags) max_tag = std::max(max_tag, t);
-  constexpr std::size_t kNone = ~std::size_t{0};
-  const bool dense = max_tag <= 2 * node_tags.size() + 16;
-  std::vector<std::size_t> table(dense ? max_tag + 1 : 0, kNone);
-  std::unordered_map<std::size_t, std::size_t> map;
-  if (!dense) map.reserve(node_tags.size());
-  out.coordinates.reserve(node_tags.size());
-  for (std::size_t i = 0; i < node_tags.size(); ++i) {
-    check_finite(name, node_tags[i], &coords[3 * i]);
-    // Gmsh reads a node tag 0 (outside the format: tags start at 1) as a second node 1, so
-    // element node lists become ambiguous: refuse rather than guess.
-    const bool fresh = dense ? std::exchange(table[node_tags[i]], i) == kNone
-                             : map.emplace(node_tags[i], i).second;
-    if (!fresh)
-      throw InputError(name, 0,
-                       "node tag " + std::to_string(node_tags[i]) +
-                           " occurs twice (a node tag 0 in the file? .msh node tags start at 1)");
-    out.coordinates.push_back({coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]});
-  }
-  const auto index_of = [&](std::size_t tag) {
-    const std::size_t i = dense            ? (tag < table.size() ? table[tag] : kNone)
-                          : map.count(tag) ? map.at(tag)
-                                           : kNone;
-    if (i == kNone)
-      throw InputError(
-          name, 0, "an element uses node " + std::to_string(tag) + ", which is not in the file");
-    return i;
-  };
-  std::vector<int> types;
-  std::vector<std::vector<std::size_t>> tags, nodes;
-  gmsh::model::mesh::getElements(types, tags, nodes, kTetrahedronDim);
-  for (std::size_t t = 0; t < types.size(); ++t) {
-    MshTetrahedra block;
-    block.type.gmsh_type = types[t];
-    int dim = 0, primary = 0;
-    gmsh::model::mesh::getElementProperties(types[t], block.type.name, dim, block.type.order,
-                                            block.type.num_nodes, block.type.local_coords, primary);
-    if (block.type.name.rfind("Tetrahedron", 0) != 0) {  // prisms, hexahedra: reported, not checked
-      out.other_volume_elements.emplace_back(block.type.name, tags[t].size());
-      continue;
+namespace {
+// Node tag -> index into the coordinates: a table when the tags are dense (Gmsh numbers nodes
+// 1..N), else a hash map. Tag 0 and repeated tags are refused: Gmsh itself would merge them.
+class NodeIndex {
+ public:
+  NodeIndex(const std::string& path, const std::vector<std::size_t>& tags) : path_(path) {
+    std::size_t max_tag = 0;
+    for (std::size_t t : tags) max_tag = std::max(max_tag, t);
+    dense_ = max_tag <= 2 * tags.size() + kSlack;
+    if (dense_)
+      table_.assign(max_tag + 1, kNone);
+    else
+      map_.reserve(tags.size());
+    for (std::size_t i = 0; i < tags.size(); ++i) {
+      if (tags[i] == 0)
+        throw InputError(path, 0, "node tag 0 (outside the format: .msh node tags start at 1)");
+      const bool fresh = dense_ ? std::exchange(table_[tags[i]], i) == kNone
+                                : map_.emplace(tags[i], i).second;
+      if (!fresh) throw InputError(path, 0, "node tag " + std::to_string(tags[i]) + " occurs twice");
     }
-    block.tags = tags[t];
-    block.nodes.reserve(nodes[t].size());
-    for (std::size_t n : nodes[t]) block.nodes.push_back(index_of(n));
+  }
+  std::size_t operator()(std::size_t tag, std::size_t element) const {
+    std::size_t i = kNone;
+    if (dense_ && tag < table_.size()) i = table_[tag];
+    if (!dense_) {
+      const auto it = map_.find(tag);
+      if (it != map_.end()) i = it->second;
+    }
+    if (i == kNone)
+      throw InputError(path_, 0,
+                       "element " + std::to_string(element) + " uses node " + std::to_string(tag) +
+                           ", which is not in the file");
+    return i;
+  }
+
+ private:
+  static constexpr std::size_t kSlack = 16;
+  const std::string& path_;
+  bool dense_ = true;
+  std::vector<std::size_t> table_;
+  std::unordered_map<std::size_t, std::size_t> map_;
+};
+
+MshFile assemble(const std::string& path, RawMesh&& raw) {
+  MshFile out;
+  out.path = path;
+  const NodeIndex index(path, raw.node_tags);
+  out.coordinates = std::move(raw.coordinates);
+  for (auto& [type, kept] : raw.tetrahedra) {
+    const GmshElementType& t = *gmsh_element_type(type);
+    MshTetrahedra block;
+    block.type.gmsh_type = type;
+    block.type.name = t.name;
+    block.type.order = t.order;
+    block.type.num_nodes = t.num_nodes;
+    // Complete tetrahedra get their reference nodes (the certifier refuses the others by name).
+    if (t.order >= 1 && static_cast<std::size_t>(t.num_nodes) == gmsh_tetrahedron_lattice(t.order).size())
+      for (const auto& ijk : gmsh_tetrahedron_lattice(t.order))
+        for (int c : ijk) block.type.local_coords.push_back(static_cast<double>(c) / t.order);
+    block.tags = std::move(kept.first);
+    block.nodes = std::move(kept.second);
+    const auto n = static_cast<std::size_t>(t.num_nodes);
+    for (std::size_t k = 0; k < block.nodes.size(); ++k)
+      block.nodes[k] = index(block.nodes[k], block.tags[k / n]);
     out.tetrahedra.push_back(std::move(block));
   }
-  gmsh::model::mesh::getElementTypes(types, kTriangleDim);
-  for (int type : types) {
-    std::string name;
-    int dim = 0, order = 0, num_nodes = 0, primary = 0;
-    std::vector<double> local;
-    gmsh::model::mesh::getElementProperties(type, name, dim, order, num_nodes, local, primary);
-    if (name.rfind("Triangle", 0) != 0) continue;
-    std::vector<std::size_t> count, no_nodes;  // sized by Gmsh, node lists not asked for
-    gmsh::model::mesh::preallocateElementsByType(type, true, false, count, no_nodes);
-    out.surface_triangles += count.size();
-  }
+  for (const auto& [type, count] : raw.other_volume)
+    out.other_volume_elements.emplace_back(gmsh_element_type(type)->name, count);
+  out.surface_triangles = raw.surface_triangles;
   return out;
 }
 
+RawMesh read_sections(MshCursor& in) {
+  const Header h = read_header(in);
+  RawMesh raw;
+  bool nodes = false, elements = false;
+  while (!in.at_end()) {
+    const std::string name(in.line().substr(0, kMaxSectionName));
+    if (name.empty() || name[0] != '$') in.fail("expected a section ($Name), found '" + name + "'");
+    in.set_section(name);
+    const std::string end = "$End" + name.substr(1);
+    if (name == "$Nodes" || name == "$Elements") {
+      if (name == "$Nodes" ? std::exchange(nodes, true) : std::exchange(elements, true))
+        in.fail("a second " + name + " section");
+      if (name == "$Elements" && !nodes) in.fail("$Elements before $Nodes");
+      in.set_binary(h.binary && h.version == MshVersion::V4);
+      if (name == "$Nodes")
+        h.version == MshVersion::V4 ? read_nodes_v4(in, h.binary, raw) : read_nodes_v2(in, h.binary, raw);
+      else if (h.version == MshVersion::V4)
+        read_elements_v4(in, h.binary, raw);
+      else
+        h.binary ? read_elements_v2_binary(in, raw) : read_elements_v2_ascii(in, raw);
+      in.set_binary(false);
+      in.expect_line(end);
+    } else {
+      in.skip_past_line(end);
+    }
+  }
+  in.set_section("");
+  if (!nodes) throw InputError(in.path(), 0, "no $Nodes section (truncated file?)");
+  if (!elements) throw InputError(in.path(), 0, "no $Elements section (truncated file?)");
+  return raw;
+}
+}  // namespace
+
 MshFile read_msh(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path, 0,
-                     std::filesystem::is_directory(path, ec) ? "is a directory"
-                     : std::filesystem::exists(path, ec)     ? "not a regular file"
-                                                             : "cannot open: No such file");
-  check_complete(path);
-  GmshSession session;
-  try {
-    gmsh::open(path);
-  } catch (const std::string& message) {
-    throw InputError(path, 0, "Gmsh could not read it: " + one_line(message));
-  } catch (...) {
-    throw InputError(path, 0, "Gmsh could not read it");
-  }
-  MshFile out;
-  try {
-    out = current_gmsh_model(path);
-  } catch (const std::string& message) {
-    throw InputError(path, 0, "Gmsh could not read its mesh: " + one_line(message));
-  }
+  const FileData file(path);
+  MshCursor in(path, file.view());
+  MshFile out = assemble(path, read_sections(in));
   if (out.tetrahedra.empty()) {
     std::string others;
     for (const auto& [type, count] : out.other_volume_elements)
       others += (others.empty() ? " (only " : ", ") + std::to_string(count) + " " + type;
-    throw InputError(path, 0,
-                     "no tetrahedra in the mesh" + (others.empty() ? others : others + ")"));
+    throw InputError(path, 0, "no tetrahedra in the mesh" + (others.empty() ? others : others + ")"));
   }
   return out;
 }

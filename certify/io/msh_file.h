@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Gmsh .msh files (2.2 and 4.1, ASCII and binary) read with the Gmsh SDK, as raw data: node
-// coordinates as exact rationals (a double is a rational), tetrahedra with their node lists
-// in Gmsh's order, and each element type's reference node coordinates as Gmsh reports them
-// (getElementProperties). No geometry: turning Lagrange nodes into Bezier control points is
+// Gmsh .msh files (2.2 and 4.1, ASCII and binary) as raw data: node coordinates as doubles
+// (each exactly a rational), tetrahedra with their node lists in Gmsh's order, and each
+// element type's reference node coordinates in Gmsh's node order (msh_element_types.h). No geometry: turning Lagrange nodes into Bezier control points is
 // the certifier's job (certify/checks/lagrange.h).
 #pragma once
 
@@ -46,25 +45,11 @@ struct MshFile {
   std::vector<std::pair<std::string, std::size_t>> other_volume_elements;
 };
 
-// Throws InputError when the file is missing, a directory, empty, truncated (a $MeshFormat
-// file whose $Elements section is missing or not closed), unreadable, has a non-finite node
-// coordinate or a node tag Gmsh merged with another (tag 0), or holds no tetrahedra. Not thread
-// safe: the Gmsh SDK is one global state. Inside an open GmshSession it replaces the current
-// model; otherwise it opens and closes a session of its own.
+// The native reader (no Gmsh SDK; thread safe). Throws InputError, one line naming the file
+// and the line (ASCII) or byte (binary), when the file is missing, a directory, empty, not a
+// .msh of version 2.2 or 4.1, truncated, malformed, has a non-finite node coordinate, a node
+// tag 0 or a repeated node tag (Gmsh would merge those nodes), an element whose node is not in
+// the file, an element type Gmsh does not have, or holds no tetrahedra.
 MshFile read_msh(const std::string& path);
-
-// RAII for gmsh::initialize / finalize, quiet by default. Sessions nest: only the outermost
-// initializes and finalizes.
-class GmshSession {
- public:
-  GmshSession();
-  ~GmshSession();
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
-};
-
-// Reads the current Gmsh model (after gmsh::open or after meshing in memory). Throws
-// InputError (naming `name`) for a NaN or infinite coordinate and for a repeated node tag.
-MshFile current_gmsh_model(const std::string& name);
 
 }  // namespace bzg

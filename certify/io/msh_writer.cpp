@@ -7,7 +7,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "certify/io/msh_file.h"
+#include "certify/io/msh_gmsh.h"
 
 namespace bzg {
 
@@ -20,21 +20,6 @@ int tetrahedron_type(int order) {
   return type;
 }
 }  // namespace
-
-std::vector<std::array<int, 3>> gmsh_tetrahedron_lattice(int order) {
-  GmshSession session;
-  std::string name;
-  int dim = 0, got_order = 0, num_nodes = 0, primary = 0;
-  std::vector<double> local;
-  gmsh::model::mesh::getElementProperties(tetrahedron_type(order), name, dim, got_order, num_nodes,
-                                          local, primary);
-  std::vector<std::array<int, 3>> out;
-  for (int k = 0; k < num_nodes; ++k)  // Gmsh's reference nodes are the lattice points / order
-    out.push_back({static_cast<int>(std::lround(local[3 * k] * order)),
-                   static_cast<int>(std::lround(local[3 * k + 1] * order)),
-                   static_cast<int>(std::lround(local[3 * k + 2] * order))});
-  return out;
-}
 
 void write_msh_tetrahedra(const std::string& path, int order, const std::vector<MshNodes>& elements) {
   MshGroup all;

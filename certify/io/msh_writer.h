@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Writing tetrahedra to Gmsh .msh 4.1 (binary, so every double is kept exactly) with the
-// Gmsh SDK. No geometry: callers give each
+// Gmsh SDK (library bzg_gmsh_io). No geometry: callers give each
 // element's Lagrange nodes, already in Gmsh's node order (gmsh_tetrahedron_lattice).
 #pragma once
 
@@ -8,12 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace bzg {
+#include "certify/io/msh_element_types.h"
 
-// The reference lattice point (i, j, k), i.e. (u, v, w) = (i, j, k) / order, of each local
-// node of Gmsh's complete tetrahedron of this order, in Gmsh's node order, as Gmsh itself
-// reports it (getElementProperties). Throws std::invalid_argument for an unknown order.
-std::vector<std::array<int, 3>> gmsh_tetrahedron_lattice(int order);
+namespace bzg {
 
 // One element: its nodes' coordinates in Gmsh's node order.
 using MshNodes = std::vector<std::array<double, 3>>;

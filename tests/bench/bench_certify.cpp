@@ -27,7 +27,7 @@
 #include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_regularity.h"
 #include "certify/checks/mesh_view.h"
-#include "certify/io/msh_file.h"
+#include "certify/io/msh_gmsh.h"
 #include "tests/bench/gmsh_core.h"
 #include "tests/certify/gmsh_meshes.h"
 

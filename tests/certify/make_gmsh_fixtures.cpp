@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "certify/io/msh_file.h"
+#include "certify/io/msh_gmsh.h"
 #include "tests/certify/gmsh_meshes.h"
 
 namespace {

@@ -77,10 +77,11 @@ TEST_CASE("bad .msh files are refused with one line naming the file") {
     }
     return std::string("read without error");
   };
-  CHECK(message("nan.msh") == dir + "nan.msh: node 2 has a non-finite coordinate (nan)");
-  CHECK(message("inf.msh") == dir + "inf.msh: node 2 has a non-finite coordinate (inf)");
-  CHECK(message("tag0.msh").find("node tag 1 occurs twice (a node tag 0 in the file?") !=
-        std::string::npos);
+  // Line 8 of each holds the bad coordinate.
+  CHECK(message("nan.msh") == dir + "nan.msh:8: node 2 has a non-finite coordinate (nan)");
+  CHECK(message("inf.msh") == dir + "inf.msh:8: node 2 has a non-finite coordinate (inf)");
+  CHECK(message("tag0.msh") ==
+        dir + "tag0.msh: node tag 0 (outside the format: .msh node tags start at 1)");
   CHECK(message("truncated.msh").find("truncated file") != std::string::npos);
   CHECK(message("empty.msh") == dir + "empty.msh: empty file");
   CHECK(message("") == dir + ": is a directory");

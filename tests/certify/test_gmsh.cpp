@@ -6,6 +6,7 @@
 
 #include <gmsh.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -16,7 +17,8 @@
 #include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_view.h"
 #include "certify/checks/mesh_regularity.h"
-#include "certify/io/msh_file.h"
+#include "certify/io/msh_element_types.h"
+#include "certify/io/msh_gmsh.h"
 #include "tests/certify/gmsh_meshes.h"
 
 using namespace bzg;
@@ -228,4 +230,111 @@ TEST_CASE("filtered mesh checks on the nodes agree with the checks on exact nets
   test::make_mesh(MeshSpec{Shape::Sphere, 2, true, 1.0, false});
   test::add_shifted_copy(1.6, 0, 0);
   compare_views("overlapping sphere copies, order 2");
+}
+
+namespace {
+
+// A mesh as data independent of node numbering: per element type, element tag -> the
+// coordinates of its nodes in order; the other 3-D element counts; the triangle count.
+struct MeshContent {
+  std::map<int, std::map<std::size_t, std::vector<std::array<double, 3>>>> elements;
+  std::map<int, std::vector<std::array<long, 3>>> lattices;  // complete type -> nodes * order
+  std::set<std::pair<std::string, std::size_t>> others;
+  std::size_t nodes = 0, triangles = 0;
+  bool operator==(const MeshContent& o) const {
+    return elements == o.elements && lattices == o.lattices && others == o.others &&
+           nodes == o.nodes && triangles == o.triangles;
+  }
+};
+
+MeshContent content(const MshFile& m) {
+  MeshContent out;
+  out.nodes = m.coordinates.size();
+  out.triangles = m.surface_triangles;
+  out.others = {m.other_volume_elements.begin(), m.other_volume_elements.end()};
+  for (const MshTetrahedra& b : m.tetrahedra) {
+    const auto n = static_cast<std::size_t>(b.type.num_nodes);
+    for (std::size_t e = 0; e < b.tags.size(); ++e)
+      for (std::size_t k = 0; k < n; ++k)
+        out.elements[b.type.gmsh_type][b.tags[e]].push_back(m.coordinates[b.nodes[e * n + k]]);
+    // Reference nodes of complete tetrahedra (the native reader gives none for serendipity
+    // ones, which the certifier refuses by name).
+    const int o = b.type.order;
+    if (b.type.num_nodes != (o + 1) * (o + 2) * (o + 3) / 6) continue;
+    auto& lattice = out.lattices[b.type.gmsh_type];
+    for (std::size_t k = 0; k < b.type.local_coords.size() / 3; ++k)
+      lattice.push_back({std::lround(b.type.local_coords[3 * k] * b.type.order),
+                         std::lround(b.type.local_coords[3 * k + 1] * b.type.order),
+                         std::lround(b.type.local_coords[3 * k + 2] * b.type.order)});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the native element-type table and tetrahedron node order are Gmsh's") {
+  GmshSession session;
+  int types = 0;
+  for (int type = 1; type <= 200; ++type) {
+    CAPTURE(type);
+    std::string name;
+    int dim = 0, order = 0, num_nodes = 0, primary = 0;
+    std::vector<double> local;
+    bool known = true;
+    try {
+      gmsh::model::mesh::getElementProperties(type, name, dim, order, num_nodes, local, primary);
+    } catch (...) {
+      known = false;
+    }
+    const GmshElementType* ours = gmsh_element_type(type);
+    REQUIRE((ours != nullptr) == known);
+    if (!known) continue;
+    ++types;
+    CHECK(ours->name == name);
+    CHECK(ours->dim == dim);
+    CHECK(ours->order == order);
+    CHECK(ours->num_nodes == num_nodes);
+  }
+  CHECK(types > 100);
+  for (int order = 1; order <= 10; ++order) {
+    CAPTURE(order);
+    std::string name;
+    int dim = 0, got = 0, num_nodes = 0, primary = 0;
+    std::vector<double> local;
+    gmsh::model::mesh::getElementProperties(gmsh::model::mesh::getElementType("Tetrahedron", order),
+                                            name, dim, got, num_nodes, local, primary);
+    const auto lattice = gmsh_tetrahedron_lattice(order);
+    REQUIRE(lattice.size() == static_cast<std::size_t>(num_nodes));
+    for (std::size_t k = 0; k < lattice.size(); ++k)
+      for (std::size_t c = 0; c < 3; ++c) CHECK(std::lround(local[3 * k + c] * order) == lattice[k][c]);
+  }
+}
+
+TEST_CASE("the native .msh reader reads what the Gmsh SDK reads, orders 1-7, all four variants") {
+  GmshSession session;
+  const auto compare = [](const std::string& what) {
+    for (const auto& [version, binary] : {std::pair{4.1, false}, std::pair{4.1, true},
+                                          std::pair{2.2, false}, std::pair{2.2, true}}) {
+      CAPTURE(what);
+      CAPTURE(version);
+      CAPTURE(binary);
+      const std::string path = temp_path("native.msh");
+      test::write_msh(path, version, binary);
+      const MeshContent native = content(read_msh(path));
+      const MeshContent gmsh = content(read_msh_with_gmsh(path));
+      std::filesystem::remove(path);
+      CHECK(!native.elements.empty());
+      CHECK(native.triangles > 0);
+      CHECK(native == gmsh);
+    }
+  };
+  for (int order = 1; order <= 7; ++order) {
+    test::make_mesh(MeshSpec{Shape::Sphere, order, false, 0.9, false});
+    compare("sphere order " + std::to_string(order));
+  }
+  test::make_mesh(MeshSpec{Shape::FilletedBox, 3, false, 0.5, true});
+  compare("serendipity box");
+  test::make_mesh(MeshSpec{Shape::Sphere, 2, true, 1.0, false});
+  test::add_shifted_copy(1.6, 0, 0);
+  compare("two volumes");
 }

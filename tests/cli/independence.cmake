@@ -35,3 +35,10 @@ endfunction()
 bzg_linked_sources(bzg-certify certify_sources)
 add_test(NAME cli:certify_independent
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_independence.sh ${PROJECT_SOURCE_DIR} ${certify_sources})
+
+# bzg-certify reads .msh natively (certify/io/msh_file.cpp) and must not load libgmsh: that and
+# OpenCASCADE's libraries take longer to load than reading and certifying a mesh of 20,000
+# order-2 elements (issue 14, whole-process target).
+add_test(NAME cli:certify_without_libgmsh
+         COMMAND sh -c "readelf -d \"$1\" | grep -q 'NEEDED.*libgmp' && ! readelf -d \"$1\" | grep -q 'NEEDED.*libgmsh'"
+                 sh $<TARGET_FILE:bzg-certify>)

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "certify/checks/mesh_regularity.h"
-#include "certify/io/msh_file.h"
+#include "certify/io/msh_gmsh.h"
 #include "certify/io/msh_writer.h"
 #include "reference/cli/curved_layer_command.h"
 #include "reference/elements/curved_layer.h"

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // libFuzzer harness for the .msh path (certify/io/msh_file.h): the bytes go to a file, which
-// read_msh reads through the Gmsh SDK as bzg-certify does; read or refused with an InputError.
-// One Gmsh session for the whole run (initializing Gmsh per input would dominate).
+// read_msh (the native reader) reads as bzg-certify does; read or refused with an InputError.
 #include <unistd.h>
 
 #include <cstddef>
@@ -13,7 +12,6 @@
 #include "certify/io/msh_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static bzg::GmshSession session;
   static const std::string path = "/tmp/bzg_fuzz_" + std::to_string(getpid()) + ".msh";
   {
     std::ofstream f(path, std::ios::binary | std::ios::trunc);

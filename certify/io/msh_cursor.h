@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// A read position in a .msh file held in memory, for the native reader (msh_file.cpp): ASCII
+// tokens (std::from_chars, so every double is the correctly rounded value of its decimal, as
+// Gmsh's own reader gets it) and raw binary values, each read failing with an InputError that
+// names the file and the line (ASCII) or byte offset (binary) instead of running past the end.
+#pragma once
+
+#include <algorithm>
+#include <charconv>
+#include <cstddef>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <type_traits>
+
+#include "certify/io/input_error.h"
+
+namespace bzg {
+
+class MshCursor {
+ public:
+  MshCursor(std::string path, std::string_view data) : path_(std::move(path)), data_(data) {}
+
+  const std::string& path() const { return path_; }
+  bool at_end() { return skip_space() == data_.size(); }
+  void set_binary(bool binary) { binary_ = binary; }
+  void set_section(std::string section) { section_ = std::move(section); }
+
+  // The next line, without its end of line; the cursor moves past it.
+  std::string_view line() {
+    if (pos_ >= data_.size()) truncated();
+    const std::size_t end = std::min(data_.find('\n', pos_), data_.size());
+    std::string_view out = data_.substr(pos_, end - pos_);
+    pos_ = std::min(end + 1, data_.size());
+    if (!out.empty() && out.back() == '\r') out.remove_suffix(1);
+    return out;
+  }
+
+  // The next whitespace-separated token.
+  std::string_view token() {
+    const std::size_t start = skip_space();
+    if (start == data_.size()) truncated();
+    std::size_t end = start;
+    while (end < data_.size() && !is_space(data_[end])) ++end;
+    pos_ = end;
+    return data_.substr(start, end - start);
+  }
+
+  // An ASCII number; `what` names it in the error for anything else.
+  template <class T>
+  T number(const char* what) {
+    const std::size_t start = skip_space();
+    if (start == data_.size()) truncated();
+    T value{};
+    const auto [end, ec] = std::from_chars(data_.data() + start, data_.data() + data_.size(), value);
+    if (ec != std::errc() || (end != data_.data() + data_.size() && !is_space(*end))) {
+      std::size_t stop = start;
+      while (stop < data_.size() && !is_space(data_[stop]) && stop - start < kQuoted) ++stop;
+      fail("expected " + std::string(what) + ", found '" +
+           std::string(data_.substr(start, stop - start)) + "'" +
+           (ec == std::errc::result_out_of_range ? " (out of range)" : ""));
+    }
+    pos_ = static_cast<std::size_t>(end - data_.data());
+    return value;
+  }
+
+  // A raw value of the file's byte order (checked to be this machine's by the caller).
+  template <class T>
+  T binary() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    if (data_.size() - pos_ < sizeof(T)) truncated();
+    T value;
+    std::memcpy(&value, data_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return value;
+  }
+
+  // Moves just past the next line equal to `marker` (a section end), or fails as truncated.
+  void skip_past_line(std::string_view marker) {
+    while (pos_ < data_.size()) {
+      const std::size_t hit = data_.find(marker, pos_);
+      if (hit == std::string_view::npos) break;
+      const bool starts_line = hit == 0 || data_[hit - 1] == '\n';
+      const std::size_t after = hit + marker.size();
+      pos_ = after;
+      if (starts_line && (after == data_.size() || data_[after] == '\n' || data_[after] == '\r')) {
+        line();
+        return;
+      }
+    }
+    truncated();
+  }
+
+  // The next line must be `marker` (leading whitespace, e.g. a binary block's newline, skipped).
+  void expect_line(std::string_view marker) {
+    skip_space();
+    const std::size_t at = pos_;
+    if (line() != marker) {
+      pos_ = at;
+      fail("expected " + std::string(marker));
+    }
+  }
+
+  [[noreturn]] void truncated() const {
+    throw InputError(path_, 0,
+                     "truncated file: it ends inside " +
+                         (section_.empty() ? std::string("the header") : section_));
+  }
+
+  [[noreturn]] void fail(const std::string& message) const {
+    if (binary_) throw InputError(path_, 0, message + " (byte " + std::to_string(pos_) + ")");
+    std::size_t line = 1;
+    for (std::size_t i = 0; i < pos_ && i < data_.size(); ++i) line += data_[i] == '\n';
+    throw InputError(path_, line, message);
+  }
+
+ private:
+  static constexpr std::size_t kQuoted = 24;  // characters of a bad token shown in the error
+  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+  std::size_t skip_space() {
+    while (pos_ < data_.size() && is_space(data_[pos_])) ++pos_;
+    return pos_;
+  }
+
+  std::string path_;
+  std::string_view data_;
+  std::size_t pos_ = 0;
+  bool binary_ = false;
+  std::string section_;
+};
+
+}  // namespace bzg

@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The native .msh reader (certify/io/msh_file.h) on files written here byte by byte from the
+// Gmsh reference manual's description of MSH 2.2 and 4.1 (ASCII and binary): what it reads is
+// what was written, and every malformed or cut file is refused with an InputError. Agreement
+// with the Gmsh SDK's own reading is in test_gmsh.cpp.
+#include <doctest/doctest.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "certify/io/input_error.h"
+#include "certify/io/msh_element_types.h"
+#include "certify/io/msh_file.h"
+
+namespace {
+
+// Two order-2 tetrahedra (type 11) sharing the face 1 2 3, one triangle (type 2), one hexahedron
+// (type 5), node tags 10..23 (not from 1, not dense from 0). Coordinates that need all 53 bits.
+constexpr int kTet10 = 11;
+constexpr int kNodes = 14;
+double coordinate(int node, int c) { return (node + 1) * 0.1 + c / 3.0 - 1e-300 * (c == 2); }
+std::size_t node_tag(int node) { return static_cast<std::size_t>(10 + node); }
+const std::vector<std::vector<int>> kTets = {{0, 1, 2, 3, 4, 5, 6, 7, 8, 9},
+                                             {1, 2, 3, 10, 11, 12, 13, 4, 5, 6}};
+
+struct Bytes {
+  std::string s;
+  Bytes& text(const std::string& t) {
+    s += t;
+    return *this;
+  }
+  template <class T>
+  Bytes& raw(T v) {
+    s.append(reinterpret_cast<const char*>(&v), sizeof v);
+    return *this;
+  }
+};
+
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+std::string v41(bool binary) {
+  Bytes b;
+  b.text("$MeshFormat\n4.1 ").text(binary ? "1" : "0").text(" 8\n");
+  if (binary) b.raw<std::int32_t>(1).text("\n");
+  b.text("$EndMeshFormat\n$PhysicalNames\n1\n3 1 \"volume\"\n$EndPhysicalNames\n$Nodes\n");
+  using U = std::uint64_t;
+  using I = std::int32_t;
+  if (binary) {
+    b.raw<U>(1).raw<U>(kNodes).raw<U>(10).raw<U>(23);
+    b.raw<I>(3).raw<I>(1).raw<I>(1).raw<U>(kNodes);  // parametric: u v w per node, skipped
+    for (int n = 0; n < kNodes; ++n) b.raw<U>(node_tag(n));
+    for (int n = 0; n < kNodes; ++n) {
+      for (int c = 0; c < 3; ++c) b.raw<double>(coordinate(n, c));
+      for (int c = 0; c < 3; ++c) b.raw<double>(-7);
+    }
+    b.text("\n$EndNodes\n$Elements\n");
+    b.raw<U>(3).raw<U>(4).raw<U>(1).raw<U>(4);
+    b.raw<I>(3).raw<I>(1).raw<I>(kTet10).raw<U>(2);
+    for (std::size_t e = 0; e < 2; ++e) {
+      b.raw<U>(e + 1);
+      for (int n : kTets[e]) b.raw<U>(node_tag(n));
+    }
+    b.raw<I>(2).raw<I>(1).raw<I>(2).raw<U>(1).raw<U>(3).raw<U>(10).raw<U>(11).raw<U>(12);
+    b.raw<I>(3).raw<I>(2).raw<I>(5).raw<U>(1).raw<U>(4);
+    for (int n = 0; n < 8; ++n) b.raw<U>(node_tag(n));
+    return b.text("\n$EndElements\n").s;
+  }
+  b.text("1 14 10 23\n3 1 1 14\n");
+  for (int n = 0; n < kNodes; ++n) b.text(std::to_string(node_tag(n)) + "\n");
+  for (int n = 0; n < kNodes; ++n)
+    b.text(number(coordinate(n, 0)) + " " + number(coordinate(n, 1)) + " " +
+           number(coordinate(n, 2)) + " -7 -7 -7\n");
+  b.text("$EndNodes\n$Elements\n3 4 1 4\n3 1 11 2\n");
+  for (std::size_t e = 0; e < 2; ++e) {
+    b.text(std::to_string(e + 1));
+    for (int n : kTets[e]) b.text(" " + std::to_string(node_tag(n)));
+    b.text("\n");
+  }
+  b.text("2 1 2 1\n3 10 11 12\n3 2 5 1\n4");
+  for (int n = 0; n < 8; ++n) b.text(" " + std::to_string(node_tag(n)));
+  return b.text("\n$EndElements\n").s;
+}
+
+std::string v22(bool binary) {
+  Bytes b;
+  b.text("$MeshFormat\n2.2 ").text(binary ? "1" : "0").text(" 8\n");
+  if (binary) b.raw<std::int32_t>(1).text("\n");
+  b.text("$EndMeshFormat\n$Nodes\n14\n");
+  using I = std::int32_t;
+  for (int n = 0; n < kNodes; ++n) {
+    if (binary) {
+      b.raw<I>(static_cast<I>(node_tag(n)));
+      for (int c = 0; c < 3; ++c) b.raw<double>(coordinate(n, c));
+    } else {
+      b.text(std::to_string(node_tag(n)) + " " + number(coordinate(n, 0)) + " " +
+             number(coordinate(n, 1)) + " " + number(coordinate(n, 2)) + "\n");
+    }
+  }
+  b.text(binary ? "\n$EndNodes\n$Elements\n4\n" : "$EndNodes\n$Elements\n4\n");
+  if (binary) {
+    b.raw<I>(kTet10).raw<I>(2).raw<I>(2);
+    for (I e = 0; e < 2; ++e) {
+      b.raw<I>(e + 1).raw<I>(99).raw<I>(1);
+      for (int n : kTets[static_cast<std::size_t>(e)]) b.raw<I>(static_cast<I>(node_tag(n)));
+    }
+    b.raw<I>(2).raw<I>(1).raw<I>(0).raw<I>(3).raw<I>(10).raw<I>(11).raw<I>(12);
+    b.raw<I>(5).raw<I>(1).raw<I>(0).raw<I>(4);
+    for (int n = 0; n < 8; ++n) b.raw<I>(static_cast<I>(node_tag(n)));
+    return b.text("\n$EndElements\n").s;
+  }
+  for (std::size_t e = 0; e < 2; ++e) {
+    b.text(std::to_string(e + 1) + " 11 2 99 1");
+    for (int n : kTets[e]) b.text(" " + std::to_string(node_tag(n)));
+    b.text("\n");
+  }
+  b.text("3 2 0 10 11 12\n4 5 0");
+  for (int n = 0; n < 8; ++n) b.text(" " + std::to_string(node_tag(n)));
+  return b.text("\n$EndElements\n").s;
+}
+
+// One file per process: ctest runs the test cases of this file side by side.
+std::string write_temp(const std::string& content) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("bzg_test_msh_reader_" + std::to_string(::getpid()) + ".msh");
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << content;
+  return path.string();
+}
+
+std::string refusal(const std::string& content) {
+  const std::string path = write_temp(content);
+  try {
+    bzg::read_msh(path);
+  } catch (const bzg::InputError& e) {
+    const std::string what = e.what();
+    return what.substr(path.size());
+  }
+  return "read without error";
+}
+
+void check_the_written_mesh(const bzg::MshFile& m) {
+  REQUIRE(m.coordinates.size() == kNodes);
+  REQUIRE(m.tetrahedra.size() == 1);
+  const bzg::MshTetrahedra& block = m.tetrahedra[0];
+  CHECK(block.type.gmsh_type == kTet10);
+  CHECK(block.type.name == "Tetrahedron 10");
+  CHECK(block.type.num_nodes == 10);
+  CHECK(block.tags == std::vector<std::size_t>{1, 2});
+  REQUIRE(block.nodes.size() == 20);
+  for (std::size_t e = 0; e < 2; ++e)
+    for (std::size_t k = 0; k < 10; ++k)
+      for (int c = 0; c < 3; ++c)  // bit for bit: the decimal has 17 digits, the read rounds
+        CHECK(m.coordinates[block.nodes[10 * e + k]][static_cast<std::size_t>(c)] ==
+              coordinate(kTets[e][k], c));
+  // Gmsh's order-2 node order: corners, then the edges 01, 12, 20, 30, 32, 31 (midpoints).
+  const std::vector<double> expected = {0, 0, 0,   1, 0, 0,   0, 1, 0,   0, 0, 1,   0.5, 0, 0,
+                                        0.5, 0.5, 0, 0, 0.5, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 0, 0.5};
+  CHECK(block.type.local_coords == expected);
+  CHECK(m.surface_triangles == 1);
+  REQUIRE(m.other_volume_elements.size() == 1);
+  CHECK(m.other_volume_elements[0] == std::pair<std::string, std::size_t>{"Hexahedron 8", 1});
+}
+
+}  // namespace
+
+TEST_CASE("the native .msh reader reads back what was written, in all four variants") {
+  for (bool binary : {false, true}) {
+    CAPTURE(binary);
+    check_the_written_mesh(bzg::read_msh(write_temp(v41(binary))));
+    check_the_written_mesh(bzg::read_msh(write_temp(v22(binary))));
+  }
+}
+
+TEST_CASE("every cut of a .msh file is refused, in all four variants") {
+  for (bool binary : {false, true})
+    for (const std::string& file : {v41(binary), v22(binary)}) {
+      CAPTURE(binary);
+      CAPTURE(file.substr(0, 20));
+      const std::size_t complete = file.rfind("$EndElements") + std::strlen("$EndElements");
+      int refused = 0;
+      for (std::size_t length = 0; length < complete; ++length) {
+        const std::string why = refusal(file.substr(0, length));
+        refused += why != "read without error";
+        if (why == "read without error") CAPTURE(length);
+      }
+      CHECK(refused == static_cast<int>(complete));
+      CHECK(refusal(file.substr(0, complete)) == "read without error");
+    }
+}
+
+TEST_CASE("malformed .msh files get one line naming the file and the line") {
+  const std::string head = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  const std::string nodes = "$Nodes\n1 4 1 4\n3 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n$EndNodes\n";
+  const auto elements = [](const std::string& body) { return "$Elements\n1 1 1 1\n" + body + "$EndElements\n"; };
+  CHECK(refusal("$MeshFormat\n4 0 8\n$EndMeshFormat\n") ==
+        ":2: MSH version 4 is not supported (2.2 and 4.1 are; Gmsh converts: gmsh FILE -save -format msh41)");
+  CHECK(refusal("$MeshFormat\n4.1 0 4\n$EndMeshFormat\n") == ":2: data size 4 is not supported (8 is)");
+  CHECK(refusal("solid cube\n") == ":1: not a Gmsh .msh file: it does not begin with $MeshFormat");
+  CHECK(refusal(head + "$Nodes\n1 1 1 1\n3 1 0 1\n1\n0 0 x\n$EndNodes\n") ==
+        ":8: expected a coordinate, found 'x'");
+  CHECK(refusal(head + nodes + elements("3 1 999 1\n1 1 2 3 4\n")) ==
+        ":18: element type 999 is not a Gmsh element type");
+  CHECK(refusal(head + nodes + elements("3 1 4 1\n7 1 2 3 9\n")) ==
+        ": element 7 uses node 9, which is not in the file");
+  CHECK(refusal(head + "$Nodes\n1 2 1 1\n3 1 0 2\n1\n1\n0 0 0\n1 0 0\n$EndNodes\n" +
+                elements("3 1 4 1\n1 1 1 1 1\n")) == ": node tag 1 occurs twice");
+  CHECK(refusal(head + nodes + elements("2 1 2 1\n1 1 2 3\n")) == ": no tetrahedra in the mesh");
+  CHECK(refusal(head + nodes) == ": no $Elements section (truncated file?)");
+  CHECK(refusal(head + nodes + "$Comments\nno end\n") ==
+        ": truncated file: it ends inside $Comments");
+  CHECK(refusal(head + nodes + elements("3 1 4 1\n1 1 2 3 4 5\n")) ==
+        ":19: expected $EndElements");
+}
+
+TEST_CASE("the element-type table is sorted and Gmsh's tetrahedra have the simplex node counts") {
+  int tetrahedra = 0;
+  for (int type = 1; type <= 200; ++type) {
+    const bzg::GmshElementType* t = bzg::gmsh_element_type(type);
+    if (t == nullptr) continue;
+    CHECK(t->type == type);
+    const std::string name = t->name;
+    if (name.rfind("Tetrahedron ", 0) != 0 || t->order < 1) continue;
+    const auto lattice_size = bzg::gmsh_tetrahedron_lattice(t->order).size();
+    // Complete ones are named after their node count; incomplete ones have fewer.
+    if (static_cast<std::size_t>(t->num_nodes) == lattice_size) ++tetrahedra;
+    CHECK(static_cast<std::size_t>(t->num_nodes) <= lattice_size);
+  }
+  CHECK(tetrahedra == 10);  // orders 1 to 10
+  CHECK(bzg::gmsh_element_type(0) == nullptr);
+  CHECK(bzg::gmsh_element_type(201) == nullptr);
+}
