@@ -8,7 +8,7 @@
 #include <ostream>
 
 #include "certify/io/input_error.h"
-#include "certify/io/msh_file.h"
+#include "certify/io/msh_gmsh.h"
 #include "render/draw.h"
 #include "render/failure_report.h"
 #include "render/headless.h"
