@@ -60,6 +60,7 @@ add_library(bzg_certify STATIC
   certify/bernstein/evaluate.cpp
   certify/checks/regularity.cpp
   certify/checks/lagrange.cpp
+  certify/checks/lagrange_filter.cpp
   certify/checks/mesh_regularity.cpp
   certify/checks/facets.cpp
   certify/checks/overlaps.cpp

@@ -75,6 +75,12 @@ class LagrangeToBernstein {
   }
   // The lattice index (i, j, k, l) of local node k.
   const Index4& lattice(std::size_t node) const { return lattice_[node]; }
+  // M^-1[row][node] rounded, as the filter multiplies it, and the rows where the exact entry of
+  // column `node` is nonzero (for LagrangeJacobianFilter, lagrange_filter.h).
+  const BoundedDouble& inverse_entry(std::size_t row, std::size_t node) const {
+    return inverse_approx_[row * lattice_.size() + node];
+  }
+  const std::vector<std::size_t>& nonzero_rows(std::size_t node) const { return nonzero_rows_[node]; }
 
  private:
   Coords<BoundedDouble> zero_coords() const {

@@ -2,12 +2,14 @@
 #include "certify/checks/mesh_regularity.h"
 
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <set>
 #include <stdexcept>
 
 #include "certify/bernstein/jacobian.h"
 #include "certify/checks/lagrange.h"
+#include "certify/checks/lagrange_filter.h"
 #include "certify/checks/mesh_view.h"
 #include "certify/checks/parallel_jobs.h"
 
@@ -18,6 +20,7 @@ namespace {
 struct Job {
   const MshTetrahedra* block;
   const LagrangeToBernstein* conversion;
+  const LagrangeJacobianFilter* filter;
   std::size_t element;  // index within the block
 };
 
@@ -28,18 +31,18 @@ RegularityResult certify_job(const MshFile& mesh, const Job& job,
   const auto n = static_cast<std::size_t>(job.block->type.num_nodes);
   const std::size_t* ids = &job.block->nodes[job.element * n];
   if (options.use_filter) {
-    const auto node = [&](std::size_t k) -> const std::array<double, 3>& { return mesh.coordinates[ids[k]]; };
-    // Translated to node 0 first (a small element far from the origin), then as read.
-    for (const bool translated : {true, false}) {
-      const auto coords =
-          translated ? job.conversion->convert_bounded_translated(node) : job.conversion->convert_bounded(node);
-      if (coords && classify_filtered(jacobian_scaled(*coords, job.conversion->order())) == FilterOutcome::Regular) {
-        RegularityResult r;
-        r.verdict = Verdict::Regular;
-        r.by_filter = true;
-        return r;
-      }
-    }
+    RegularityResult regular;
+    regular.verdict = Verdict::Regular;
+    regular.by_filter = true;
+    // Translated to node 0 first (a small element far from the origin: lagrange_filter.h),
+    // then as read.
+    std::array<const std::array<double, 3>*, simplex3_count(kMaxCertifyDegree)> nodes{};
+    for (std::size_t k = 0; k < n; ++k) nodes[k] = &mesh.coordinates[ids[k]];
+    if (job.filter->proves_regular(nodes.data())) return regular;
+    const auto node = [&](std::size_t k) -> const std::array<double, 3>& { return *nodes[k]; };
+    const auto coords = job.conversion->convert_bounded(node);
+    if (coords && classify_filtered(jacobian_scaled(*coords, job.conversion->order())) == FilterOutcome::Regular)
+      return regular;
   }
   std::vector<RawPoint> nodes;
   nodes.reserve(n);
@@ -120,13 +123,15 @@ MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularity
         ") cannot be certified; --tetrahedra-only checks the tetrahedra alone");
   }
   std::vector<std::unique_ptr<LagrangeToBernstein>> conversions;
+  std::vector<std::unique_ptr<LagrangeJacobianFilter>> filters;
   std::vector<Job> jobs;
   std::set<int> orders;
   for (const MshTetrahedra& block : mesh.tetrahedra) {
     conversions.push_back(lagrange_conversion(block.type));
+    filters.push_back(std::make_unique<LagrangeJacobianFilter>(*conversions.back()));
     orders.insert(block.type.order);
     for (std::size_t e = 0; e < block.tags.size(); ++e)
-      jobs.push_back(Job{&block, conversions.back().get(), e});
+      jobs.push_back(Job{&block, conversions.back().get(), filters.back().get(), e});
   }
   const auto results = parallel_map<RegularityResult>(
       jobs.size(), options.threads, options.progress,

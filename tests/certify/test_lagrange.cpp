@@ -7,6 +7,7 @@
 
 #include "certify/bernstein/evaluate.h"
 #include "certify/checks/lagrange.h"
+#include "certify/checks/lagrange_filter.h"
 #include "certify/checks/regularity.h"
 #include "generators/certify_generators.h"
 
@@ -155,4 +156,76 @@ TEST_CASE("translated, the filter decides small elements far from the origin") {
     RC_ASSERT(t || !p);
   }));
   MESSAGE("decided by the filter: translated " << translated_decided << ", untranslated " << plain_decided);
+}
+
+TEST_CASE("the fast Lagrange filter is the BoundedDouble filter, value for value") {
+  // Curved elements of orders 1-7 (lattice nodes moved by up to `bend` of the element's size;
+  // unmoved, nodes share coordinates with node 0), in a random node order, up to 2^20 from the
+  // origin, some with node coordinates set equal to node 0's: a zero difference is a skipped
+  // term, where D_gamma may exceed the running depth. Checked: the same
+  // values and magnitudes bit for bit, D_gamma >= the running depth (equal when nothing is
+  // skipped), "regular" only where the BoundedDouble filter says Regular (the same verdict when
+  // nothing is skipped), and, up to order 4, the exact certificate agrees (use_filter off).
+  int regular = 0, not_proven = 0, skipped_terms = 0, exact_checked = 0;
+  CHECK(rc::check("fast filter == BoundedDouble filter", [&] {
+    const int n = *rc::gen::inRange(1, kMaxCertifyDegree + 1);
+    const LagrangeToBernstein conversion(n, lattice_coords(n, shuffled(simplex3_count(n), *rc::gen::inRange(0u, 1000u))));
+    const LagrangeJacobianFilter filter(conversion);
+    const double offset = *rc::gen::inRange(-(1 << 20), 1 << 20) + 0.3;
+    const double bend = *rc::gen::element(0.0, 0.02, 0.2, 0.6);
+    const bool equal_coordinates = *rc::gen::arbitrary<bool>();
+    std::vector<std::array<double, 3>> nodes;
+    bool skipped = false;
+    for (std::size_t k = 0; k < conversion.num_nodes(); ++k) {
+      const Index4& a = conversion.lattice(k);
+      std::array<double, 3> x{};
+      for (std::size_t d = 0; d < 3; ++d) {
+        const double jiggle = bend * (*rc::gen::inRange(-1000, 1001)) / 1000.0;
+        x[d] = offset + (static_cast<double>(a[d]) / n + jiggle / n) * 0.37;
+      }
+      if (k > 0 && equal_coordinates && *rc::gen::inRange(0, 4) == 0) x[1] = nodes[0][1];
+      nodes.push_back(x);
+    }
+    for (std::size_t k = 1; k < nodes.size(); ++k)  // a zero difference: a term skipped
+      for (std::size_t d = 0; d < 3; ++d) skipped = skipped || nodes[k][d] == nodes[0][d];
+    const auto bounded = conversion.convert_bounded_translated(
+        [&](std::size_t k) -> const std::array<double, 3>& { return nodes[k]; });
+    std::vector<const std::array<double, 3>*> pointers;
+    for (const auto& x : nodes) pointers.push_back(&x);
+    std::vector<double> values(filter.coefficients()), magnitudes(filter.coefficients());
+    RC_ASSERT(filter.evaluate(pointers.data(), values.data(), magnitudes.data()) == bounded.has_value());
+    RC_ASSERT(bounded.has_value());
+    const TetPoly<BoundedDouble> s = jacobian_scaled(*bounded, n);
+    RC_ASSERT(s.coeffs.size() == filter.coefficients());
+    bool depths_equal = true;
+    for (std::size_t g = 0; g < s.coeffs.size(); ++g) {
+      RC_ASSERT(values[g] == s.coeffs[g].value);
+      RC_ASSERT(magnitudes[g] == s.coeffs[g].magnitude);
+      RC_ASSERT(filter.depth(g) >= s.coeffs[g].depth);
+      depths_equal = depths_equal && filter.depth(g) == s.coeffs[g].depth;
+    }
+    RC_ASSERT(skipped || depths_equal);
+    const bool fast = filter.proves_regular(pointers.data());
+    const bool slow = classify_filtered(s) == FilterOutcome::Regular;
+    RC_ASSERT(!fast || slow);
+    RC_ASSERT(!depths_equal || fast == slow);
+    regular += fast;
+    not_proven += !fast;
+    skipped_terms += skipped;
+    if (n <= 4) {
+      std::vector<RawPoint> exact;
+      for (const auto& x : nodes) exact.push_back({mpq_class(x[0]), mpq_class(x[1]), mpq_class(x[2])});
+      RegularityOptions options;
+      options.use_filter = false;
+      const RegularityResult r = certify_regularity(conversion.convert(exact), options);
+      RC_ASSERT(!fast || r.verdict == Verdict::Regular);
+      ++exact_checked;
+    }
+  }));
+  MESSAGE("fast filter: proved regular " << regular << ", not proven " << not_proven
+                                         << "; with skipped terms " << skipped_terms
+                                         << "; checked exactly " << exact_checked);
+  CHECK(regular > 0);
+  CHECK(not_proven > 0);
+  CHECK(skipped_terms > 0);
 }
