@@ -157,17 +157,20 @@ void component_volumes(const MeshView& mesh, std::vector<Facet>& facets,
     for (std::size_t i : list)
       if (!facets[i].bounded) unfiltered.push_back(i);
     make_exact(mesh, facets, unfiltered, threads);
+    // The terms on `threads` threads, summed here in facet order: the same sum on any number.
+    const auto terms = parallel_map<std::optional<BoundedDouble>>(
+        list.size(), threads, {}, [&](std::size_t k) -> std::optional<BoundedDouble> {
+          const Facet& f = facets[list[k]];
+          return f.bounded ? std::optional(facet_volume_bounded(*f.bounded, f.degree))
+                           : bounded_input(facet_volume_term(*f.exact));
+        });
     std::optional<BoundedDouble> filtered = BoundedDouble(0);
-    for (std::size_t i : list) {
-      const auto term =
-          facets[i].bounded
-              ? std::optional(facet_volume_bounded(*facets[i].bounded, facets[i].degree))
-              : bounded_input(facet_volume_term(*facets[i].exact));
-      if (!term) {
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      if (!terms[k]) {
         filtered.reset();
         break;
       }
-      *filtered += BoundedDouble(outward_sign(facets[i].facet)) * *term;
+      *filtered += BoundedDouble(outward_sign(facets[list[k]].facet)) * *terms[k];
     }
     int sign = filtered ? filtered->sign_if_certain().value_or(0) : 0;
     double approx = filtered ? filtered->value : 0;
@@ -275,10 +278,9 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
         const Facet& f = facets[i];
         const auto all = mesh.bounded(f.element);
         if (!all) return std::nullopt;
-        std::vector<BoundedPoint> net(simplex2_count(f.degree));
-        for (int b = 0; b <= f.degree; ++b)
-          for (int a = 0; a + b <= f.degree; ++a)
-            net[simplex2_index(f.degree, a, b)] = (*all)[facet_point(f.degree, f.facet, a, b)];
+        const std::vector<std::uint32_t>& points = facet_points(f.degree, f.facet);
+        std::vector<BoundedPoint> net(points.size());
+        for (std::size_t k = 0; k < points.size(); ++k) net[k] = (*all)[points[k]];
         return net;
       });
   for (std::size_t i = 0; i < facets.size(); ++i) facets[i].bounded = bounded[i];

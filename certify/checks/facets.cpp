@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <map>
+#include <stdexcept>
 
+#include "certify/bernstein/jacobian.h"
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/mesh_view.h"
+#include "certify/checks/parallel_jobs.h"
 
 namespace bzg::certify {
 
@@ -72,90 +75,152 @@ std::size_t facet_point(int n, int f, int a, int b) {
   return simplex3_index(n, idx);
 }
 
+const std::vector<std::uint32_t>& facet_points(int n, int f) {
+  // Per degree 1..kMaxCertifyDegree and facet: facet_point in triangle storage order, built
+  // once (thread-safe static initialization), as jacobian.h's product tables.
+  static const auto tables = [] {
+    std::array<std::array<std::vector<std::uint32_t>, 4>, kMaxCertifyDegree + 1> t;
+    for (int d = 1; d <= kMaxCertifyDegree; ++d)
+      for (int g = 0; g < 4; ++g) {
+        auto& out = t[static_cast<std::size_t>(d)][static_cast<std::size_t>(g)];
+        out.resize(simplex2_count(d));
+        for (int b = 0; b <= d; ++b)
+          for (int a = 0; a + b <= d; ++a)
+            out[simplex2_index(d, a, b)] = static_cast<std::uint32_t>(facet_point(d, g, a, b));
+      }
+    return t;
+  }();
+  if (n < 1 || n > kMaxCertifyDegree || f < 0 || f > 3)
+    throw std::invalid_argument("facet_points: degree or facet out of range");
+  return tables[static_cast<std::size_t>(n)][static_cast<std::size_t>(f)];
+}
+
 void facet_ids(const MeshView& mesh, std::size_t e, int f, std::vector<std::uint32_t>& out) {
-  const int n = mesh.degree(e);
   const std::uint32_t* ids = mesh.ids(e);
-  out.resize(simplex2_count(n));
-  for (int b = 0; b <= n; ++b)
-    for (int a = 0; a + b <= n; ++a) out[simplex2_index(n, a, b)] = ids[facet_point(n, f, a, b)];
+  const std::vector<std::uint32_t>& points = facet_points(mesh.degree(e), f);
+  out.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) out[i] = ids[points[i]];
 }
 
 namespace {
 
-// matching_sign on ids: the sign of the re-indexing that maps b onto a, or 0 if none does.
-int matching_sign_ids(const std::vector<std::uint32_t>& a, std::vector<std::uint32_t>& b, int n,
-                      std::vector<std::uint32_t>& scratch) {
-  if (a.size() != b.size()) return 0;
+// A facet by its sorted corner ids, packed so that sorting compares two integers: (c0, c1)
+// and (c2, element * 4 + facet). Ties in the corners are broken by element and facet, so the
+// order, and every verdict, is the same on any number of threads.
+struct IdFacet {
+  std::uint64_t corners01, rest;
+  std::uint32_t corner2() const { return static_cast<std::uint32_t>(rest >> 34); }
+  std::uint32_t element() const { return static_cast<std::uint32_t>((rest >> 2) & 0xffffffffu); }
+  int facet() const { return static_cast<int>(rest & 3u); }
+  bool same_corners(const IdFacet& o) const {
+    return corners01 == o.corners01 && corner2() == o.corner2();
+  }
+  bool operator<(const IdFacet& o) const {
+    return corners01 != o.corners01 ? corners01 < o.corners01 : rest < o.rest;
+  }
+};
+
+// The facet-pair verdict of two facets with the same corners.
+enum class PairVerdict { Interior, NotC0, SameSide };
+
+// matching_sign_ids on the stack (a facet has at most simplex2_count(kMaxCertifyDegree) ids).
+using FacetIds = std::array<std::uint32_t, simplex2_count(kMaxCertifyDegree)>;
+
+void fill_facet_ids(const MeshView& mesh, std::size_t e, int f, FacetIds& out) {
+  const std::uint32_t* ids = mesh.ids(e);
+  const std::vector<std::uint32_t>& points = facet_points(mesh.degree(e), f);
+  for (std::size_t i = 0; i < points.size(); ++i) out[i] = ids[points[i]];
+}
+
+int matching_sign_ids(const FacetIds& a, FacetIds b, int n) {
+  const std::size_t size = simplex2_count(n);
+  const auto equal = [&] { return std::equal(a.begin(), a.begin() + static_cast<long>(size), b.begin()); };
+  FacetIds scratch{};
   for (int flip = 0; flip < 2; ++flip) {
     for (int r = 0; r < 3; ++r) {
-      if (b == a) return flip ? -1 : 1;
-      scratch.resize(b.size());
+      if (equal()) return flip ? -1 : 1;
       for (int j = 0; j <= n; ++j)
         for (int i = 0; i + j <= n; ++i) scratch[simplex2_index(n, i, j)] = b[simplex2_index(n, n - i - j, i)];
-      b.swap(scratch);
+      b = scratch;
     }
-    scratch.resize(b.size());
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i + j <= n; ++i) scratch[simplex2_index(n, i, j)] = b[simplex2_index(n, j, i)];
-    b.swap(scratch);
+    b = scratch;
   }
   return 0;
 }
 
-struct IdFacet {
-  std::array<std::uint32_t, 3> corners;  // sorted
-  std::uint32_t element;
-  int facet;
-};
+PairVerdict pair_verdict(const MeshView& mesh, const IdFacet& a, const IdFacet& b) {
+  const int n = mesh.degree(a.element());
+  if (n != mesh.degree(b.element())) return PairVerdict::NotC0;
+  FacetIds ia{}, ib{};
+  fill_facet_ids(mesh, a.element(), a.facet(), ia);
+  fill_facet_ids(mesh, b.element(), b.facet(), ib);
+  const int sign = matching_sign_ids(ia, ib, n);
+  if (sign == 0) return PairVerdict::NotC0;
+  if (outward_sign(a.facet()) * outward_sign(b.facet()) * sign != -1) return PairVerdict::SameSide;
+  return PairVerdict::Interior;
+}
 
 }  // namespace
 
-FacetCheck check_facets(const MeshView& mesh) {
-  std::vector<IdFacet> all;
-  all.reserve(4 * mesh.size());
-  for (std::size_t e = 0; e < mesh.size(); ++e) {
+FacetCheck check_facets(const MeshView& mesh, unsigned threads) {
+  // Element ids must fit the packing (30 bits for element * 4 + facet beside a 32-bit corner).
+  constexpr std::size_t kMaxElements = std::size_t{1} << 30;
+  if (mesh.size() >= kMaxElements)
+    throw std::invalid_argument("check_facets: more than 2^30 elements");
+  std::vector<IdFacet> all(4 * mesh.size());
+  parallel_map<char>(mesh.size(), threads, {}, [&](std::size_t e) -> char {
     const int n = mesh.degree(e);
+    const std::uint32_t* ids = mesh.ids(e);
     for (int f = 0; f < 4; ++f) {
-      std::array<std::uint32_t, 3> c{mesh.ids(e)[facet_point(n, f, 0, 0)],
-                                     mesh.ids(e)[facet_point(n, f, n, 0)],
-                                     mesh.ids(e)[facet_point(n, f, 0, n)]};
+      const auto& points = facet_points(n, f);
+      // Triangle storage order: (0, 0), (n, 0), (0, n) are its corners (simplex.h).
+      std::array<std::uint32_t, 3> c{ids[points[simplex2_index(n, 0, 0)]],
+                                     ids[points[simplex2_index(n, n, 0)]],
+                                     ids[points[simplex2_index(n, 0, n)]]};
       std::sort(c.begin(), c.end());
-      all.push_back(IdFacet{c, static_cast<std::uint32_t>(e), f});
+      all[4 * e + static_cast<std::size_t>(f)] =
+          IdFacet{(std::uint64_t{c[0]} << 32) | c[1],
+                  (std::uint64_t{c[2]} << 34) | (std::uint64_t{e} << 2) | static_cast<std::uint64_t>(f)};
     }
-  }
-  std::sort(all.begin(), all.end(), [](const IdFacet& x, const IdFacet& y) {
-    return x.corners != y.corners ? x.corners < y.corners
-                                  : std::make_pair(x.element, x.facet) < std::make_pair(y.element, y.facet);
+    return 0;
+  });
+  std::sort(all.begin(), all.end());
+  // Groups of equal corners; pairs are compared in parallel, in group order.
+  std::vector<std::size_t> starts;
+  for (std::size_t g = 0; g < all.size(); ++g)
+    if (g == 0 || !all[g].same_corners(all[g - 1])) starts.push_back(g);
+  starts.push_back(all.size());
+  const auto verdicts = parallel_map<char>(starts.size() - 1, threads, {}, [&](std::size_t i) -> char {
+    if (starts[i + 1] - starts[i] != 2) return 0;
+    return static_cast<char>(pair_verdict(mesh, all[starts[i]], all[starts[i] + 1]));
   });
   FacetCheck out;
-  std::vector<std::uint32_t> ia, ib, scratch;
-  for (std::size_t g = 0; g < all.size();) {
-    std::size_t end = g;
-    while (end < all.size() && all[end].corners == all[g].corners) ++end;
-    const IdFacet& a = all[g];
-    const std::size_t count = end - g;
+  for (std::size_t i = 0; i + 1 < starts.size(); ++i) {
+    const IdFacet& a = all[starts[i]];
+    const std::size_t count = starts[i + 1] - starts[i];
     if (count == 1) {
-      out.boundary.push_back(BoundaryFacet{a.element, a.facet});
+      out.boundary.push_back(BoundaryFacet{a.element(), a.facet()});
     } else if (count > 2) {
-      out.failures.push_back(FacetFailure{mesh.tag(a.element), mesh.tag(all[g + 2].element), a.facet,
-                                          "facet shared by " + std::to_string(count) + " elements"});
+      out.failures.push_back(FacetFailure{mesh.tag(a.element()), mesh.tag(all[starts[i] + 2].element()),
+                                          a.facet(), "facet shared by " + std::to_string(count) + " elements"});
     } else {
-      const IdFacet& b = all[g + 1];
-      facet_ids(mesh, a.element, a.facet, ia);
-      facet_ids(mesh, b.element, b.facet, ib);
-      const int sign = mesh.degree(a.element) == mesh.degree(b.element)
-                           ? matching_sign_ids(ia, ib, mesh.degree(a.element), scratch)
-                           : 0;
-      if (sign == 0)
-        out.failures.push_back(FacetFailure{mesh.tag(a.element), mesh.tag(b.element), a.facet,
-                                            "shared facet with different control points (not C0)"});
-      else if (outward_sign(a.facet) * outward_sign(b.facet) * sign != -1)
-        out.failures.push_back(FacetFailure{mesh.tag(a.element), mesh.tag(b.element), a.facet,
-                                            "both elements on the same side of their shared facet"});
-      else
-        ++out.interior;
+      const IdFacet& b = all[starts[i] + 1];
+      switch (static_cast<PairVerdict>(verdicts[i])) {
+        case PairVerdict::NotC0:
+          out.failures.push_back(FacetFailure{mesh.tag(a.element()), mesh.tag(b.element()), a.facet(),
+                                              "shared facet with different control points (not C0)"});
+          break;
+        case PairVerdict::SameSide:
+          out.failures.push_back(FacetFailure{mesh.tag(a.element()), mesh.tag(b.element()), a.facet(),
+                                              "both elements on the same side of their shared facet"});
+          break;
+        case PairVerdict::Interior:
+          ++out.interior;
+          break;
+      }
     }
-    g = end;
   }
   return out;
 }

@@ -47,10 +47,14 @@ class MeshView;
 // The same check on point ids (mesh_view.h): facets grouped by their corner ids and matched
 // by their ids under the six re-indexings, which decides exactly what comparing the control
 // points decides, without converting a single element.
-FacetCheck check_facets(const MeshView& mesh);
+// On `threads` threads; the result does not depend on their number.
+FacetCheck check_facets(const MeshView& mesh, unsigned threads = 1);
 
 // Storage index (simplex.h) of point (a, b) of facet f of a degree-n element, as element_facet.
 std::size_t facet_point(int n, int f, int a, int b);
+// facet_point of every point of facet f in triangle storage order, for degrees 1 to
+// kMaxCertifyDegree (std::invalid_argument otherwise); a table built once.
+const std::vector<std::uint32_t>& facet_points(int n, int f);
 
 // The ids of facet f of element e in element_facet's order (resized to the facet's size).
 void facet_ids(const MeshView& mesh, std::size_t e, int f, std::vector<std::uint32_t>& out);

@@ -50,7 +50,7 @@ MeshCheckResult check_mesh(const MeshView& mesh, bool all_regular, unsigned thre
     start = now;
     return t;
   };
-  r.facets = check_facets(mesh);
+  r.facets = check_facets(mesh, threads);
   r.overlaps = overlapping_pairs(mesh, &r.overlap_stats);
   for (std::size_t i = 0; i < mesh.size(); ++i) r.pairwise_elements += mesh.pairwise(i) ? 1 : 0;
   r.facet_seconds = lap();

@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "certify/bernstein/simplex.h"
+#include "certify/checks/parallel_jobs.h"
 
 namespace bzg::certify {
 
@@ -123,7 +124,7 @@ std::optional<std::vector<BoundedPoint>> NetsView::bounded(std::size_t e) const 
   return out;
 }
 
-MshView::MshView(const MshFile& mesh) : mesh_(mesh) {
+MshView::MshView(const MshFile& mesh, unsigned threads) : mesh_(mesh) {
   // Node coordinates are exact doubles: equal doubles, equal points.
   std::unordered_map<Key, std::uint32_t, KeyHash> canonical;
   canonical.reserve(mesh.coordinates.size());
@@ -149,11 +150,16 @@ MshView::MshView(const MshFile& mesh) : mesh_(mesh) {
             node_id[block.nodes[e * count + k]];
     }
   }
+  // Per element: bit 0 straight, bit 1 called not straight by the filter.
+  const auto flags = parallel_map<unsigned char>(elements_.size(), threads, {}, [&](std::size_t e) {
+    bool by_filter = false;
+    const bool s = straight(e, by_filter);
+    return static_cast<unsigned char>((s ? 1 : 0) | (by_filter ? 2 : 0));
+  });
   straight_.resize(elements_.size());
   for (std::size_t e = 0; e < elements_.size(); ++e) {
-    bool by_filter = false;
-    straight_[e] = straight(e, by_filter);
-    straight_by_filter_ += by_filter ? 1 : 0;
+    straight_[e] = (flags[e] & 1) != 0;
+    straight_by_filter_ += (flags[e] & 2) != 0 ? 1 : 0;
   }
 }
 

@@ -65,7 +65,8 @@ class NetsView final : public MeshView {
 // lattice point of its corners), by a filter first and exactly where it cannot tell.
 class MshView final : public MeshView {
  public:
-  explicit MshView(const MshFile& mesh);  // throws std::invalid_argument as exact_nets
+  // Straightness is decided on `threads` threads. Throws std::invalid_argument as exact_nets.
+  explicit MshView(const MshFile& mesh, unsigned threads = 1);
   std::size_t size() const override { return elements_.size(); }
   int degree(std::size_t e) const override;
   std::size_t tag(std::size_t e) const override;

@@ -18,6 +18,10 @@
 
 namespace bzg::certify {
 
+// Jobs per claim: about this many chunks per worker, at most kMaxChunk jobs each.
+constexpr std::size_t kChunksPerWorker = 16;
+constexpr std::size_t kMaxChunk = 256;
+
 // results[i] = job(i) for i < count on `threads` threads; with a progress callback the calling
 // thread reports (done, total) once a second and runs no job. The
 // first exception a job throws (std::bad_alloc, std::invalid_argument, ...) stops the other
@@ -27,21 +31,30 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
                                  const std::function<void(std::size_t, std::size_t)>& progress,
                                  Job&& job) {
   std::vector<Result> results(count);
+  // Jobs are claimed in chunks: one atomic increment per job made two threads slower than one
+  // on cheap jobs (an order-2 element's filter takes a fraction of a microsecond), the counter's
+  // cache line moving between cores. Several chunks per worker keep the load balanced.
+  const std::size_t workers = std::max(1u, threads);
+  const std::size_t chunk =
+      std::clamp<std::size_t>(count / (workers * kChunksPerWorker), 1, kMaxChunk);
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex failure_mutex;
   std::exception_ptr failure;
   std::atomic<bool> failed{false};
   const auto worker = [&] {
-    for (std::size_t i = next++; i < count; i = next++) {
-      try {
-        results[i] = job(i);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        failed = true;
-        next = count;
+    for (std::size_t begin = next.fetch_add(chunk); begin < count; begin = next.fetch_add(chunk)) {
+      const std::size_t end = std::min(count, begin + chunk);
+      for (std::size_t i = begin; i < end && !failed.load(std::memory_order_relaxed); ++i) {
+        try {
+          results[i] = job(i);
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+          failed = true;
+          next = count;
+        }
       }
-      ++done;
+      done += end - begin;
     }
   };
   // FLINT keeps a per-thread cache of integers (fmpz) that a thread must free itself before it

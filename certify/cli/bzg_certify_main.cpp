@@ -106,7 +106,7 @@ int run(const Options& o) {
       report.stages.read = lap();
       report.regularity = bzg::certify::certify_mesh_regularity(mesh, options);
       report.stages.regularity = lap();
-      view = std::make_unique<bzg::certify::MshView>(mesh);
+      view = std::make_unique<bzg::certify::MshView>(mesh, o.threads);
     }
     const double conversion = lap();  // node ids and straightness for the mesh checks
     bzg::certify::set_mesh_checks(

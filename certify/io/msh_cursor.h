@@ -22,6 +22,8 @@ class MshCursor {
   MshCursor(std::string path, std::string_view data) : path_(std::move(path)), data_(data) {}
 
   const std::string& path() const { return path_; }
+  // Bytes left after the read position: a bound on how many values a count may claim.
+  std::size_t remaining() const { return data_.size() - std::min(pos_, data_.size()); }
   bool at_end() { return skip_space() == data_.size(); }
   void set_binary(bool binary) { binary_ = binary; }
   void set_section(std::string section) { section_ = std::move(section); }

@@ -121,10 +121,11 @@ Header read_header(MshCursor& in) {
   return h;
 }
 
-// A count from the file as a reservation hint, capped (a corrupt count must not allocate).
-std::size_t capped(std::uint64_t count) {
+// A count from the file as a reservation hint, capped (a corrupt count must not allocate):
+// every item takes at least a byte of what is left of the file.
+std::size_t capped(std::uint64_t count, const MshCursor& in) {
   constexpr std::uint64_t kMaxHint = std::uint64_t{1} << 24;
-  return static_cast<std::size_t>(std::min(count, kMaxHint));
+  return static_cast<std::size_t>(std::min({count, kMaxHint, std::uint64_t{in.remaining()}}));
 }
 
 bool is_tetrahedron(const GmshElementType& t) {
@@ -153,8 +154,8 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh) {
   const auto total = value<Size>(in, binary, "the number of nodes");
   value<Size>(in, binary, "the smallest node tag");
   value<Size>(in, binary, "the largest node tag");
-  mesh.node_tags.reserve(capped(total));
-  mesh.coordinates.reserve(capped(total));
+  mesh.node_tags.reserve(capped(total, in));
+  mesh.coordinates.reserve(capped(total, in));
   std::vector<std::size_t> tags;
   for (Size b = 0; b < blocks; ++b) {
     const auto dim = value<std::int32_t>(in, binary, "an entity dimension");
@@ -162,7 +163,10 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh) {
     const auto parametric = value<std::int32_t>(in, binary, "the parametric flag");
     const auto count = value<Size>(in, binary, "a block's number of nodes");
     if (dim < 0 || dim > kVolumeDim) in.fail("entity dimension " + std::to_string(dim));
-    tags.resize(count);
+    // Every node takes at least a byte of the file: a larger count is a lie, refused before
+    // any allocation it would ask for.
+    if (count > in.remaining()) in.fail("a node block claims more nodes than the file holds");
+    tags.resize(static_cast<std::size_t>(count));
     for (auto& t : tags) t = value<Size>(in, binary, "a node tag");
     for (std::size_t t : tags) {
       std::array<double, 3> xyz{};
@@ -178,8 +182,8 @@ void read_nodes_v2(MshCursor& in, bool binary, RawMesh& mesh) {
   const auto total = in.number<std::uint64_t>("the number of nodes");
   if (binary) in.line();  // the binary records start on the next line
   in.set_binary(binary);
-  mesh.node_tags.reserve(capped(total));
-  mesh.coordinates.reserve(capped(total));
+  mesh.node_tags.reserve(capped(total, in));
+  mesh.coordinates.reserve(capped(total, in));
   for (std::uint64_t i = 0; i < total; ++i) {
     const auto tag = binary ? static_cast<std::size_t>(in.binary<std::int32_t>())
                             : in.number<std::size_t>("a node tag");
@@ -215,10 +219,10 @@ void add_element(const GmshElementType& t, RawMesh& mesh, Next&& next) {
 }
 
 // Room for `count` more elements of type t (a hint from the file, capped: it may lie).
-void reserve(const GmshElementType& t, RawMesh& mesh, std::uint64_t count) {
+void reserve(const GmshElementType& t, RawMesh& mesh, std::uint64_t count, const MshCursor& in) {
   if (!is_tetrahedron(t)) return;
   auto& [tags, nodes] = mesh.tetrahedra[t.type];
-  const std::size_t n = capped(count);
+  const std::size_t n = capped(count, in) / static_cast<std::size_t>(t.num_nodes);
   tags.reserve(tags.size() + n);
   nodes.reserve(nodes.size() + n * static_cast<std::size_t>(t.num_nodes));
 }
@@ -234,7 +238,7 @@ void read_elements_v4(MshCursor& in, bool binary, RawMesh& mesh) {
     value<std::int32_t>(in, binary, "an entity tag");
     const GmshElementType& t = element_type(in, value<std::int32_t>(in, binary, "an element type"));
     const auto count = value<Size>(in, binary, "a block's number of elements");
-    reserve(t, mesh, count);
+    reserve(t, mesh, count, in);
     const auto next = [&] { return static_cast<std::size_t>(value<Size>(in, binary, "a tag")); };
     for (Size e = 0; e < count; ++e) add_element(t, mesh, next);
   }

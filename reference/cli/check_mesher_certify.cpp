@@ -107,7 +107,7 @@ OutputCertificate rounded_output(const std::string& output, unsigned threads) {
   const certify::MeshRegularity reg = certify::certify_mesh_regularity(mesh, options);
   const bool all_regular = reg.elements > 0 && reg.regular == reg.elements;
   const certify::MeshCheckResult checks =
-      certify::check_mesh(certify::MshView(mesh), all_regular, threads);
+      certify::check_mesh(certify::MshView(mesh, threads), all_regular, threads);
   OutputCertificate r;
   r.certified = all_regular && checks.ok();
   const std::string conformance = "conformance not-checked (.msh)";

@@ -132,7 +132,7 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
     options.threads = threads;
     return best_of(s.repeat, [&] {
       const auto r = bzg::certify::certify_mesh_regularity(mesh, options);
-      const bzg::certify::MshView view(mesh);
+      const bzg::certify::MshView view(mesh, threads);
       injectivity = bzg::certify::check_mesh(view, r.regular == r.elements, threads).injectivity;
     });
   };

@@ -206,6 +206,9 @@ TEST_CASE("malformed .msh files get one line naming the file and the line") {
   CHECK(refusal("solid cube\n") == ":1: not a Gmsh .msh file: it does not begin with $MeshFormat");
   CHECK(refusal(head + "$Nodes\n1 1 1 1\n3 1 0 1\n1\n0 0 x\n$EndNodes\n") ==
         ":8: expected a coordinate, found 'x'");
+  // A count that lies is refused before it is allocated.
+  CHECK(refusal(head + "$Nodes\n1 1 1 1\n3 1 0 1152921504606846976\n1\n0 0 0\n$EndNodes\n") ==
+        ":6: a node block claims more nodes than the file holds");
   CHECK(refusal(head + nodes + elements("3 1 999 1\n1 1 2 3 4\n")) ==
         ":18: element type 999 is not a Gmsh element type");
   CHECK(refusal(head + nodes + elements("3 1 4 1\n7 1 2 3 9\n")) ==
