@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <stdexcept>
+#include <cstring>
 #include <unordered_map>
 
 #include "certify/bernstein/simplex.h"
@@ -18,17 +19,53 @@ namespace {
 
 using Key = std::array<double, 3>;
 
-struct KeyHash {
-  std::size_t operator()(const Key& k) const {
-    std::size_t h = 0;
-    for (double x : k) h = h * 1000003u ^ std::hash<double>{}(x);
-    return h;
-  }
-};
-
 // -0.0 and 0.0 are the same rational: one key.
 Key key_of(double x, double y, double z) {
   return {x + 0.0, y + 0.0, z + 0.0};
+}
+
+std::uint64_t key_hash(const Key& k) {
+  std::uint64_t h = 0;
+  for (double x : k) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &x, sizeof bits);
+    h = (h ^ bits) * 0x9e3779b97f4a7c15ull;  // multiplicative mixing (Knuth)
+    h ^= h >> 29;
+  }
+  return h;
+}
+
+struct KeyHash {
+  std::size_t operator()(const Key& k) const { return static_cast<std::size_t>(key_hash(k)); }
+};
+
+// One id per distinct point, numbered in order of first appearance: open addressing over the
+// node indices (a node-based std::unordered_map spent most of MshView's construction walking
+// its chains).
+std::vector<std::uint32_t> canonical_ids(const std::vector<std::array<double, 3>>& xyz) {
+  constexpr std::uint32_t kEmpty = ~std::uint32_t{0};
+  if (xyz.size() >= kEmpty) throw std::invalid_argument("more than 2^32 - 1 nodes");
+  std::size_t capacity = 16;
+  while (capacity < 2 * xyz.size()) capacity <<= 1;
+  std::vector<std::uint32_t> slot(capacity, kEmpty), id(xyz.size());
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < xyz.size(); ++i) {
+    const Key key = key_of(xyz[i][0], xyz[i][1], xyz[i][2]);
+    std::size_t h = key_hash(key) & (capacity - 1);
+    for (;; h = (h + 1) & (capacity - 1)) {
+      const std::uint32_t j = slot[h];
+      if (j == kEmpty) {
+        slot[h] = static_cast<std::uint32_t>(i);
+        id[i] = next++;
+        break;
+      }
+      if (key_of(xyz[j][0], xyz[j][1], xyz[j][2]) == key) {
+        id[i] = id[j];
+        break;
+      }
+    }
+  }
+  return id;
 }
 
 // sum factor_i v_i == 0 exactly, for doubles v_i and small integers factor_i: each nonzero
@@ -126,28 +163,25 @@ std::optional<std::vector<BoundedPoint>> NetsView::bounded(std::size_t e) const 
 
 MshView::MshView(const MshFile& mesh, unsigned threads) : mesh_(mesh) {
   // Node coordinates are exact doubles: equal doubles, equal points.
-  std::unordered_map<Key, std::uint32_t, KeyHash> canonical;
-  canonical.reserve(mesh.coordinates.size());
-  std::vector<std::uint32_t> node_id(mesh.coordinates.size());
-  for (std::size_t i = 0; i < mesh.coordinates.size(); ++i) {
-    const auto& c = mesh.coordinates[i];
-    node_id[i] =
-        canonical.emplace(key_of(c[0], c[1], c[2]), static_cast<std::uint32_t>(canonical.size()))
-            .first->second;
-  }
+  const std::vector<std::uint32_t> node_id = canonical_ids(mesh.coordinates);
   for (std::size_t b = 0; b < mesh.tetrahedra.size(); ++b) {
     const MshTetrahedra& block = mesh.tetrahedra[b];
     conversions_.push_back(lagrange_conversion(block.type));
     const LagrangeToBernstein& conversion = *conversions_.back();
     const int n = conversion.order();
     const std::size_t count = conversion.num_nodes();
+    std::vector<std::size_t> position(count);  // node k -> its control point's storage index
+    for (std::size_t k = 0; k < count; ++k) position[k] = simplex3_index(n, conversion.lattice(k));
+    elements_.reserve(elements_.size() + block.tags.size());
+    offsets_.reserve(offsets_.size() + block.tags.size());
+    ids_.reserve(ids_.size() + block.tags.size() * count);
     for (std::size_t e = 0; e < block.tags.size(); ++e) {
       elements_.push_back(Element{b, e});
       offsets_.push_back(ids_.size());
       ids_.resize(ids_.size() + count);
-      for (std::size_t k = 0; k < count; ++k)
-        ids_[offsets_.back() + simplex3_index(n, conversion.lattice(k))] =
-            node_id[block.nodes[e * count + k]];
+      std::uint32_t* out = &ids_[offsets_.back()];
+      const std::size_t* nodes = &block.nodes[e * count];
+      for (std::size_t k = 0; k < count; ++k) out[position[k]] = node_id[nodes[k]];
     }
   }
   // Per element: bit 0 straight, bit 1 called not straight by the filter.
