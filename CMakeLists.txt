@@ -40,6 +40,7 @@ add_library(bzg_io STATIC
   certify/io/token_stream.cpp
   certify/io/patch_file.cpp
   certify/io/msh_element_types.cpp
+  certify/io/msh_entities.cpp
   certify/io/msh_file.cpp
   certify/io/vtu_writer.cpp
   certify/io/exact_mesh.cpp)

@@ -25,6 +25,7 @@ class MshCursor {
   // Bytes left after the read position: a bound on how many values a count may claim.
   std::size_t remaining() const { return data_.size() - std::min(pos_, data_.size()); }
   bool at_end() { return skip_space() == data_.size(); }
+  // A binary file: errors name the byte offset (line numbers mean nothing there).
   void set_binary(bool binary) { binary_ = binary; }
   void set_section(std::string section) { section_ = std::move(section); }
 
@@ -104,9 +105,7 @@ class MshCursor {
   }
 
   [[noreturn]] void truncated() const {
-    throw InputError(path_, 0,
-                     "truncated file: it ends inside " +
-                         (section_.empty() ? std::string("the header") : section_));
+    fail("truncated file: it ends inside " + (section_.empty() ? std::string("the header") : section_));
   }
 
   [[noreturn]] void fail(const std::string& message) const {

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <memory>
 #include <unordered_map>
 #include <utility>
@@ -25,6 +26,7 @@
 #include "certify/io/input_error.h"
 #include "certify/io/msh_cursor.h"
 #include "certify/io/msh_element_types.h"
+#include "certify/io/msh_entities.h"
 
 namespace bzg {
 
@@ -41,11 +43,47 @@ struct Header {
   bool binary = false;
 };
 
-// The nodes and the elements kept, with node tags (indices come once every node is known).
+// Node tag -> index into the coordinates: a table when the tags are dense (Gmsh numbers nodes
+// 1..N), else a hash map. Tag 0 and repeated tags are refused: Gmsh itself would merge them.
+class NodeIndex {
+ public:
+  NodeIndex(const std::string& path, const std::vector<std::size_t>& tags) {
+    std::size_t max_tag = 0;
+    for (std::size_t t : tags) max_tag = std::max(max_tag, t);
+    dense_ = max_tag <= 2 * tags.size() + kSlack;
+    if (dense_)
+      table_.assign(max_tag + 1, kNone);
+    else
+      map_.reserve(tags.size());
+    for (std::size_t i = 0; i < tags.size(); ++i) {
+      if (tags[i] == 0)
+        throw InputError(path, 0, "node tag 0 (outside the format: .msh node tags start at 1)");
+      const bool fresh = dense_ ? std::exchange(table_[tags[i]], i) == kNone
+                                : map_.emplace(tags[i], i).second;
+      if (!fresh) throw InputError(path, 0, "node tag " + std::to_string(tags[i]) + " occurs twice");
+    }
+  }
+  // The index of the node with this tag, or kNone.
+  std::size_t find(std::size_t tag) const {
+    if (dense_) return tag < table_.size() ? table_[tag] : kNone;
+    const auto it = map_.find(tag);
+    return it != map_.end() ? it->second : kNone;
+  }
+
+ private:
+  static constexpr std::size_t kSlack = 16;
+  bool dense_ = true;
+  std::vector<std::size_t> table_;
+  std::unordered_map<std::size_t, std::size_t> map_;
+};
+
+// The nodes and the elements kept; element nodes as indices (every node is known by then:
+// $Nodes comes first).
 struct RawMesh {
   std::vector<std::size_t> node_tags;
   std::vector<std::array<double, 3>> coordinates;
-  std::map<int, std::pair<std::vector<std::size_t>, std::vector<std::size_t>>> tetrahedra;  // type -> tags, node tags
+  std::optional<NodeIndex> index;  // once $Nodes is read
+  std::map<int, std::pair<std::vector<std::size_t>, std::vector<std::size_t>>> tetrahedra;  // type -> tags, node indices
   std::map<int, std::size_t> other_volume;  // type -> count
   std::size_t surface_triangles = 0;
 };
@@ -112,10 +150,9 @@ Header read_header(MshCursor& in) {
     in.fail("data size " + std::to_string(data_size) + " is not supported (8 is)");
   in.line();  // the rest of the format line
   if (h.binary) {
-    in.set_binary(true);
+    in.set_binary(true);  // from here on, errors name a byte offset, not a line
     if (in.binary<std::int32_t>() != 1)
       in.fail("a binary .msh of the other byte order (its test integer is not 1)");
-    in.set_binary(false);
   }
   in.expect_line("$EndMeshFormat");
   return h;
@@ -152,8 +189,8 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh) {
   using Size = std::uint64_t;
   const auto blocks = value<Size>(in, binary, "the number of node blocks");
   const auto total = value<Size>(in, binary, "the number of nodes");
-  value<Size>(in, binary, "the smallest node tag");
-  value<Size>(in, binary, "the largest node tag");
+  const auto min_tag = value<Size>(in, binary, "the smallest node tag");
+  const auto max_tag = value<Size>(in, binary, "the largest node tag");
   mesh.node_tags.reserve(capped(total, in));
   mesh.coordinates.reserve(capped(total, in));
   std::vector<std::size_t> tags;
@@ -165,9 +202,15 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh) {
     if (dim < 0 || dim > kVolumeDim) in.fail("entity dimension " + std::to_string(dim));
     // Every node takes at least a byte of the file: a larger count is a lie, refused before
     // any allocation it would ask for.
-    if (count > in.remaining()) in.fail("a node block claims more nodes than the file holds");
+    if (count > in.remaining() / (binary ? sizeof(Size) : 2))
+      in.fail("a node block claims more nodes than the file holds");
     tags.resize(static_cast<std::size_t>(count));
-    for (auto& t : tags) t = value<Size>(in, binary, "a node tag");
+    for (auto& t : tags) {
+      t = value<Size>(in, binary, "a node tag");
+      if (t < min_tag || t > max_tag)
+        in.fail("node tag " + std::to_string(t) + " is outside the header's range " +
+                std::to_string(min_tag) + " to " + std::to_string(max_tag));
+    }
     for (std::size_t t : tags) {
       std::array<double, 3> xyz{};
       for (double& c : xyz) c = value<double>(in, binary, "a coordinate");
@@ -175,21 +218,24 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh) {
       add_node(in, mesh, t, xyz);
     }
   }
+  if (mesh.coordinates.size() != total)
+    in.fail("the header says " + std::to_string(total) + " nodes, the blocks hold " +
+            std::to_string(mesh.coordinates.size()));
 }
 
 // MSH 2.2: the count, then per node its tag and x y z.
 void read_nodes_v2(MshCursor& in, bool binary, RawMesh& mesh) {
   const auto total = in.number<std::uint64_t>("the number of nodes");
   if (binary) in.line();  // the binary records start on the next line
-  in.set_binary(binary);
   mesh.node_tags.reserve(capped(total, in));
   mesh.coordinates.reserve(capped(total, in));
   for (std::uint64_t i = 0; i < total; ++i) {
-    const auto tag = binary ? static_cast<std::size_t>(in.binary<std::int32_t>())
-                            : in.number<std::size_t>("a node tag");
+    const std::int64_t tag = binary ? in.binary<std::int32_t>()
+                                    : static_cast<std::int64_t>(in.number<std::uint32_t>("a node tag"));
+    if (tag < 0) in.fail("a negative node tag");
     std::array<double, 3> xyz{};
     for (double& c : xyz) c = value<double>(in, binary, "a coordinate");
-    add_node(in, mesh, tag, xyz);
+    add_node(in, mesh, static_cast<std::size_t>(tag), xyz);
   }
 }
 
@@ -199,19 +245,26 @@ const GmshElementType& element_type(MshCursor& in, int type) {
   if (t->num_nodes == 0)
     in.fail("element type " + std::to_string(type) + " (" + t->name +
             ") has a variable number of nodes, which the certifier does not read");
+  if (t->order == 0 && t->dim > 0)  // Gmsh's one-node types, not mesh elements (Gmsh refuses them)
+    in.fail("element type " + std::to_string(type) + " (" + t->name + ") is not a mesh element");
   return *t;
 }
 
-// Keeps a tetrahedron (its tag and node tags), counts the rest; `next` yields the values.
+// Keeps a tetrahedron (its tag and node indices), counts the rest; `next` yields the values.
+// Every element's nodes must be in the file, whatever its type (Gmsh refuses the file too).
 template <class Next>
-void add_element(const GmshElementType& t, RawMesh& mesh, Next&& next) {
+void add_element(MshCursor& in, const GmshElementType& t, RawMesh& mesh, Next&& next) {
   const std::size_t tag = next();
   const bool tetrahedron = is_tetrahedron(t);
   auto* kept = tetrahedron ? &mesh.tetrahedra[t.type] : nullptr;
   if (kept) kept->first.push_back(tag);
   for (int k = 0; k < t.num_nodes; ++k) {
     const std::size_t node = next();
-    if (kept) kept->second.push_back(node);
+    const std::size_t i = mesh.index->find(node);
+    if (i == kNone)
+      in.fail("element " + std::to_string(tag) + " uses node " + std::to_string(node) +
+              ", which is not in the file");
+    if (kept) kept->second.push_back(i);
   }
   if (t.dim == kVolumeDim && !tetrahedron) ++mesh.other_volume[t.type];
   if (t.dim == kSurfaceDim && std::string_view(t.name).rfind("Triangle", 0) == 0)
@@ -230,18 +283,32 @@ void reserve(const GmshElementType& t, RawMesh& mesh, std::uint64_t count, const
 void read_elements_v4(MshCursor& in, bool binary, RawMesh& mesh) {
   using Size = std::uint64_t;
   const auto blocks = value<Size>(in, binary, "the number of element blocks");
-  value<Size>(in, binary, "the number of elements");
-  value<Size>(in, binary, "the smallest element tag");
-  value<Size>(in, binary, "the largest element tag");
+  const auto total = value<Size>(in, binary, "the number of elements");
+  const auto min_tag = value<Size>(in, binary, "the smallest element tag");
+  const auto max_tag = value<Size>(in, binary, "the largest element tag");
+  Size read = 0;
   for (Size b = 0; b < blocks; ++b) {
     value<std::int32_t>(in, binary, "an entity dimension");
     value<std::int32_t>(in, binary, "an entity tag");
     const GmshElementType& t = element_type(in, value<std::int32_t>(in, binary, "an element type"));
     const auto count = value<Size>(in, binary, "a block's number of elements");
+    if (count > total - read) in.fail("the element blocks hold more elements than the header says");
     reserve(t, mesh, count, in);
-    const auto next = [&] { return static_cast<std::size_t>(value<Size>(in, binary, "a tag")); };
-    for (Size e = 0; e < count; ++e) add_element(t, mesh, next);
+    for (Size e = 0; e < count; ++e) {
+      int k = 0;
+      add_element(in, t, mesh, [&] {
+        const auto v = value<Size>(in, binary, "a tag");
+        if (k++ == 0 && (v < min_tag || v > max_tag))
+          in.fail("element tag " + std::to_string(v) + " is outside the header's range " +
+                  std::to_string(min_tag) + " to " + std::to_string(max_tag));
+        return static_cast<std::size_t>(v);
+      });
+    }
+    read += count;
   }
+  if (read != total)
+    in.fail("the header says " + std::to_string(total) + " elements, the blocks hold " +
+            std::to_string(read));
 }
 
 // MSH 2.2 ASCII: per element its tag, type, number of tags, the tags, the nodes.
@@ -253,7 +320,7 @@ void read_elements_v2_ascii(MshCursor& in, RawMesh& mesh) {
     const auto tags = in.number<int>("the number of element tags");
     for (int k = 0; k < tags; ++k) in.number<long long>("an element tag value");
     bool first = true;
-    add_element(t, mesh, [&] {
+    add_element(in, t, mesh, [&] {
       return std::exchange(first, false) ? tag : in.number<std::size_t>("a node tag");
     });
   }
@@ -264,7 +331,6 @@ void read_elements_v2_ascii(MshCursor& in, RawMesh& mesh) {
 void read_elements_v2_binary(MshCursor& in, RawMesh& mesh) {
   const auto total = in.number<std::uint64_t>("the number of elements");
   in.line();
-  in.set_binary(true);
   for (std::uint64_t read = 0; read < total;) {
     const GmshElementType& t = element_type(in, in.binary<std::int32_t>());
     const auto count = in.binary<std::int32_t>();
@@ -273,11 +339,12 @@ void read_elements_v2_binary(MshCursor& in, RawMesh& mesh) {
       in.fail("a bad element block header");
     for (std::int32_t e = 0; e < count; ++e) {
       int k = 0;
-      add_element(t, mesh, [&] {
+      add_element(in, t, mesh, [&] {
         const auto v = in.binary<std::int32_t>();
+        if (v < 0) in.fail(k == 0 ? "a negative element tag" : "a negative node tag");
         if (k++ == 0)
           for (int s = 0; s < tags; ++s) in.binary<std::int32_t>();
-        return static_cast<std::size_t>(static_cast<std::uint32_t>(v));
+        return static_cast<std::size_t>(v);
       });
     }
     read += static_cast<std::uint64_t>(count);
@@ -286,52 +353,9 @@ void read_elements_v2_binary(MshCursor& in, RawMesh& mesh) {
 }  // namespace
 
 namespace {
-// Node tag -> index into the coordinates: a table when the tags are dense (Gmsh numbers nodes
-// 1..N), else a hash map. Tag 0 and repeated tags are refused: Gmsh itself would merge them.
-class NodeIndex {
- public:
-  NodeIndex(const std::string& path, const std::vector<std::size_t>& tags) : path_(path) {
-    std::size_t max_tag = 0;
-    for (std::size_t t : tags) max_tag = std::max(max_tag, t);
-    dense_ = max_tag <= 2 * tags.size() + kSlack;
-    if (dense_)
-      table_.assign(max_tag + 1, kNone);
-    else
-      map_.reserve(tags.size());
-    for (std::size_t i = 0; i < tags.size(); ++i) {
-      if (tags[i] == 0)
-        throw InputError(path, 0, "node tag 0 (outside the format: .msh node tags start at 1)");
-      const bool fresh = dense_ ? std::exchange(table_[tags[i]], i) == kNone
-                                : map_.emplace(tags[i], i).second;
-      if (!fresh) throw InputError(path, 0, "node tag " + std::to_string(tags[i]) + " occurs twice");
-    }
-  }
-  std::size_t operator()(std::size_t tag, std::size_t element) const {
-    std::size_t i = kNone;
-    if (dense_ && tag < table_.size()) i = table_[tag];
-    if (!dense_) {
-      const auto it = map_.find(tag);
-      if (it != map_.end()) i = it->second;
-    }
-    if (i == kNone)
-      throw InputError(path_, 0,
-                       "element " + std::to_string(element) + " uses node " + std::to_string(tag) +
-                           ", which is not in the file");
-    return i;
-  }
-
- private:
-  static constexpr std::size_t kSlack = 16;
-  const std::string& path_;
-  bool dense_ = true;
-  std::vector<std::size_t> table_;
-  std::unordered_map<std::size_t, std::size_t> map_;
-};
-
 MshFile assemble(const std::string& path, RawMesh&& raw) {
   MshFile out;
   out.path = path;
-  const NodeIndex index(path, raw.node_tags);
   out.coordinates = std::move(raw.coordinates);
   for (auto& [type, kept] : raw.tetrahedra) {
     const GmshElementType& t = *gmsh_element_type(type);
@@ -346,9 +370,6 @@ MshFile assemble(const std::string& path, RawMesh&& raw) {
         for (int c : ijk) block.type.local_coords.push_back(static_cast<double>(c) / t.order);
     block.tags = std::move(kept.first);
     block.nodes = std::move(kept.second);
-    const auto n = static_cast<std::size_t>(t.num_nodes);
-    for (std::size_t k = 0; k < block.nodes.size(); ++k)
-      block.nodes[k] = index(block.nodes[k], block.tags[k / n]);
     out.tetrahedra.push_back(std::move(block));
   }
   for (const auto& [type, count] : raw.other_volume)
@@ -359,29 +380,43 @@ MshFile assemble(const std::string& path, RawMesh&& raw) {
 
 RawMesh read_sections(MshCursor& in) {
   const Header h = read_header(in);
+  const bool v4 = h.version == MshVersion::V4;
   RawMesh raw;
   bool nodes = false, elements = false;
   while (!in.at_end()) {
-    const std::string name(in.line().substr(0, kMaxSectionName));
-    if (name.empty() || name[0] != '$') in.fail("expected a section ($Name), found '" + name + "'");
-    in.set_section(name);
+    const std::string name(in.line());
+    if (name.empty() || name[0] != '$')
+      in.fail("expected a section ($Name), found '" + name.substr(0, kMaxSectionName) + "'");
+    in.set_section(name.substr(0, kMaxSectionName));
     const std::string end = "$End" + name.substr(1);
     if (name == "$Nodes" || name == "$Elements") {
       if (name == "$Nodes" ? std::exchange(nodes, true) : std::exchange(elements, true))
         in.fail("a second " + name + " section");
       if (name == "$Elements" && !nodes) in.fail("$Elements before $Nodes");
-      in.set_binary(h.binary && h.version == MshVersion::V4);
-      if (name == "$Nodes")
-        h.version == MshVersion::V4 ? read_nodes_v4(in, h.binary, raw) : read_nodes_v2(in, h.binary, raw);
-      else if (h.version == MshVersion::V4)
+      if (name == "$Nodes") {
+        v4 ? read_nodes_v4(in, h.binary, raw) : read_nodes_v2(in, h.binary, raw);
+        raw.index.emplace(in.path(), raw.node_tags);
+      } else if (v4) {
         read_elements_v4(in, h.binary, raw);
-      else
+      } else {
         h.binary ? read_elements_v2_binary(in, raw) : read_elements_v2_ascii(in, raw);
-      in.set_binary(false);
-      in.expect_line(end);
+      }
+    } else if (name == "$PhysicalNames") {
+      read_physical_names(in);
+    } else if (v4 && (name == "$Entities" || name == "$PartitionedEntities")) {
+      read_entities(in, h.binary, name == "$PartitionedEntities");
+    } else if (!v4 && name == "$ParametricNodes") {
+      in.fail("MSH 2.2's $ParametricNodes is not read (save without Mesh.SaveParametric, or as 4.1)");
+    } else if (h.binary && !elements) {
+      // Skipping to the end marker could land inside binary data (the marker's bytes can occur
+      // there) and read a different mesh than Gmsh does: refused instead.
+      in.fail("section " + name.substr(0, kMaxSectionName) +
+              " before $Elements in a binary file cannot be skipped safely (save as ASCII)");
     } else {
       in.skip_past_line(end);
+      continue;
     }
+    in.expect_line(end);
   }
   in.set_section("");
   if (!nodes) throw InputError(in.path(), 0, "no $Nodes section (truncated file?)");

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 #include <unistd.h>
 
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -51,9 +52,24 @@ std::string v41(bool binary) {
   Bytes b;
   b.text("$MeshFormat\n4.1 ").text(binary ? "1" : "0").text(" 8\n");
   if (binary) b.raw<std::int32_t>(1).text("\n");
-  b.text("$EndMeshFormat\n$PhysicalNames\n1\n3 1 \"volume\"\n$EndPhysicalNames\n$Nodes\n");
+  b.text("$EndMeshFormat\n$PhysicalNames\n1\n3 1 \"volume\"\n$EndPhysicalNames\n$Entities\n");
   using U = std::uint64_t;
   using I = std::int32_t;
+  // One volume entity; its four physical tags are the bytes of "\n$EndEntities\n\0\0".
+  const char marker[17] = "\n$EndEntities\n\0";
+  std::array<I, 4> physical{};
+  std::memcpy(physical.data(), marker, sizeof physical);
+  if (binary) {
+    b.raw<U>(0).raw<U>(0).raw<U>(0).raw<U>(1).raw<I>(1);
+    for (int c = 0; c < 6; ++c) b.raw<double>(c);
+    b.raw<U>(4);
+    for (I p : physical) b.raw<I>(p);
+    b.raw<U>(0).text("\n$EndEntities\n$Nodes\n");
+  } else {
+    b.text("0 0 0 1\n1 0 0 0 1 1 1 4");
+    for (I p : physical) b.text(" " + std::to_string(p));
+    b.text(" 0\n$EndEntities\n$Nodes\n");
+  }
   if (binary) {
     b.raw<U>(1).raw<U>(kNodes).raw<U>(10).raw<U>(23);
     b.raw<I>(3).raw<I>(1).raw<I>(1).raw<U>(kNodes);  // parametric: u v w per node, skipped
@@ -211,16 +227,41 @@ TEST_CASE("malformed .msh files get one line naming the file and the line") {
         ":6: a node block claims more nodes than the file holds");
   CHECK(refusal(head + nodes + elements("3 1 999 1\n1 1 2 3 4\n")) ==
         ":18: element type 999 is not a Gmsh element type");
-  CHECK(refusal(head + nodes + elements("3 1 4 1\n7 1 2 3 9\n")) ==
-        ": element 7 uses node 9, which is not in the file");
+  CHECK(refusal(head + nodes + elements("3 1 4 1\n1 1 2 3 9\n")) ==
+        ":19: element 1 uses node 9, which is not in the file");
+  CHECK(refusal(head + nodes + "$Elements\n2 2 1 2\n1 1 1 1\n1 9\n3 1 4 1\n2 1 2 3 4\n$EndElements\n") ==
+        ":19: element 1 uses node 9, which is not in the file");  // a point element, too
+  CHECK(refusal(head + nodes + elements("3 1 87 1\n1 1\n")) ==
+        ":18: element type 87 (Tetrahedron 1) is not a mesh element");
+  CHECK(refusal(head + "$Nodes\n1 5 1 4\n3 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n$EndNodes\n") ==
+        ":14: the header says 5 nodes, the blocks hold 4");
+  CHECK(refusal(head + nodes + "$Elements\n1 2 1 2\n3 1 4 1\n1 1 2 3 4\n$EndElements\n") ==
+        ":19: the header says 2 elements, the blocks hold 1");
+  CHECK(refusal(head + "$Nodes\n1 4 1 3\n3 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n$EndNodes\n") ==
+        ":10: node tag 4 is outside the header's range 1 to 3");
+  CHECK(refusal("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$ParametricNodes\n0\n$EndParametricNodes\n") ==
+        ":5: MSH 2.2's $ParametricNodes is not read (save without Mesh.SaveParametric, or as 4.1)");
   CHECK(refusal(head + "$Nodes\n1 2 1 1\n3 1 0 2\n1\n1\n0 0 0\n1 0 0\n$EndNodes\n" +
                 elements("3 1 4 1\n1 1 1 1 1\n")) == ": node tag 1 occurs twice");
   CHECK(refusal(head + nodes + elements("2 1 2 1\n1 1 2 3\n")) == ": no tetrahedra in the mesh");
   CHECK(refusal(head + nodes) == ": no $Elements section (truncated file?)");
   CHECK(refusal(head + nodes + "$Comments\nno end\n") ==
-        ": truncated file: it ends inside $Comments");
+        ":17: truncated file: it ends inside $Comments");
   CHECK(refusal(head + nodes + elements("3 1 4 1\n1 1 2 3 4 5\n")) ==
         ":19: expected $EndElements");
+}
+
+TEST_CASE("binary files: sections before $Elements are read by structure or refused") {
+  // v41(true) holds an $Entities section whose physical tags spell "\n$EndEntities\n": read by
+  // its structure, the marker's bytes inside the data do not end it (the round trip above).
+  std::string file = v41(true);
+  const std::size_t nodes = file.find("$Nodes\n");
+  file.insert(nodes, "$Junk\n1\n$EndJunk\n");
+  CHECK(refusal(file) ==
+        ": section $Junk before $Elements in a binary file cannot be skipped safely (save as ASCII) (byte " +
+            std::to_string(nodes + std::strlen("$Junk\n")) + ")");
+  // After $Elements, an unknown section is skipped as in ASCII files.
+  check_the_written_mesh(bzg::read_msh(write_temp(v41(true) + "$Junk\n1\n$EndJunk\n")));
 }
 
 TEST_CASE("the element-type table is sorted and Gmsh's tetrahedra have the simplex node counts") {
