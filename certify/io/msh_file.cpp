@@ -387,6 +387,8 @@ RawMesh read_sections(MshCursor& in) {
     const std::string name(in.line());
     if (name.empty() || name[0] != '$')
       in.fail("expected a section ($Name), found '" + name.substr(0, kMaxSectionName) + "'");
+    if (name.rfind("$End", 0) == 0)
+      in.fail(name.substr(0, kMaxSectionName) + " closes no open section");
     in.set_section(name.substr(0, kMaxSectionName));
     const std::string end = "$End" + name.substr(1);
     if (name == "$Nodes" || name == "$Elements") {

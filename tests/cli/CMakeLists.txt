@@ -392,6 +392,10 @@ bzg_certify_test(node_tag_zero 2 "tag0.msh: node tag 0 (outside the format: .msh
 bzg_certify_test(truncated 2 "truncated.msh:13: truncated file: it ends inside $Elements" ${bad}/truncated.msh)
 bzg_certify_test(empty 2 "empty.msh: empty file" ${bad}/empty.msh)
 bzg_certify_test(directory 2 "malformed: is a directory" ${bad})
+# Binary 4.1 whose $Entities physical tags hold the bytes of "$EndEntities", a fake mesh and an
+# opening "$Junk" (from review): read by structure, the real mesh is read, then the stray
+# "$EndJunk" is refused. Skipping to the marker certified the fake mesh, Gmsh's is inverted.
+bzg_certify_test(entities_hide_a_mesh 2 "entities_hide_a_mesh.msh: $EndJunk closes no open section" ${bad}/entities_hide_a_mesh.msh)
 bzg_certify_test(degree9 2 "degree9.bzg: element 1 has degree 9" ${bad}/degree9.bzg --threads 4)
 bzg_certify_test(hexahedron 2 "3-D elements other than tetrahedra (1 Hexahedron 8) cannot be certified" ${bad}/tet_and_inverted_hex.msh)
 bzg_certify_test(tetrahedra_only 0 "not checked: 1 Hexahedron 8): every tetrahedron is regular" ${bad}/tet_and_inverted_hex.msh --tetrahedra-only)
