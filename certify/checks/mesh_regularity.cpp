@@ -24,32 +24,43 @@ struct Job {
   std::size_t element;  // index within the block
 };
 
-// The filter straight from the nodes' doubles first; the exact conversion and the exact
-// path only for the elements it cannot decide (and for the witnesses of irregular ones).
-RegularityResult certify_job(const MshFile& mesh, const Job& job,
-                             const RegularityOptions& options) {
+// The nodes of a job's element.
+std::array<const std::array<double, 3>*, simplex3_count(kMaxCertifyDegree)> job_nodes(const MshFile& mesh,
+                                                                                   const Job& job) {
   const auto n = static_cast<std::size_t>(job.block->type.num_nodes);
   const std::size_t* ids = &job.block->nodes[job.element * n];
+  std::array<const std::array<double, 3>*, simplex3_count(kMaxCertifyDegree)> nodes{};
+  for (std::size_t k = 0; k < n; ++k) nodes[k] = &mesh.coordinates[ids[k]];
+  return nodes;
+}
+
+// The first pass: the fast filter on the nodes translated to node 0 (lagrange_filter.h).
+bool fast_filter_regular(const MshFile& mesh, const Job& job) {
+  return job.filter->proves_regular(job_nodes(mesh, job).data());
+}
+
+// The elements the fast filter left: the filter on the nodes as read, then the exact
+// conversion and the exact path (and the witnesses of irregular ones).
+RegularityResult certify_job(const MshFile& mesh, const Job& job,
+                             const RegularityOptions& options) {
+  const auto nodes = job_nodes(mesh, job);
+  const std::size_t n = job.conversion->num_nodes();
   if (options.use_filter) {
-    RegularityResult regular;
-    regular.verdict = Verdict::Regular;
-    regular.by_filter = true;
-    // Translated to node 0 first (a small element far from the origin: lagrange_filter.h),
-    // then as read.
-    std::array<const std::array<double, 3>*, simplex3_count(kMaxCertifyDegree)> nodes{};
-    for (std::size_t k = 0; k < n; ++k) nodes[k] = &mesh.coordinates[ids[k]];
-    if (job.filter->proves_regular(nodes.data())) return regular;
     const auto node = [&](std::size_t k) -> const std::array<double, 3>& { return *nodes[k]; };
     const auto coords = job.conversion->convert_bounded(node);
-    if (coords && classify_filtered(jacobian_scaled(*coords, job.conversion->order())) == FilterOutcome::Regular)
+    if (coords && classify_filtered(jacobian_scaled(*coords, job.conversion->order())) == FilterOutcome::Regular) {
+      RegularityResult regular;
+      regular.verdict = Verdict::Regular;
+      regular.by_filter = true;
       return regular;
+    }
   }
-  std::vector<RawPoint> nodes;
-  nodes.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) nodes.push_back(mesh.point(ids[k]));
-  RegularityOptions exact = options;
-  exact.use_filter = false;
-  return certify_regularity(job.conversion->convert(nodes), exact);
+  std::vector<RawPoint> exact;
+  exact.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) exact.push_back({mpq_class((*nodes[k])[0]), mpq_class((*nodes[k])[1]), mpq_class((*nodes[k])[2])});
+  RegularityOptions exact_options = options;
+  exact_options.use_filter = false;
+  return certify_regularity(job.conversion->convert(exact), exact_options);
 }
 
 MeshRegularity summarize(const std::vector<RegularityResult>& results,
@@ -133,12 +144,23 @@ MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularity
     for (std::size_t e = 0; e < block.tags.size(); ++e)
       jobs.push_back(Job{&block, conversions.back().get(), filters.back().get(), e});
   }
+  // Two passes: the fast filter on every element (a byte each), then the full job on the
+  // few it leaves, so that no per-element RegularityResult is made for the others.
+  const auto fast = parallel_map<char>(jobs.size(), options.threads, {}, [&](std::size_t i) -> char {
+    return options.element.use_filter && fast_filter_regular(mesh, jobs[i]) ? 1 : 0;
+  });
+  std::vector<std::size_t> rest, tags;
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (!fast[i]) rest.push_back(i);
   const auto results = parallel_map<RegularityResult>(
-      jobs.size(), options.threads, options.progress,
-      [&](std::size_t i) { return certify_job(mesh, jobs[i], options.element); });
-  std::vector<std::size_t> tags;
-  for (const Job& j : jobs) tags.push_back(j.block->tags[j.element]);
+      rest.size(), options.threads, options.progress,
+      [&](std::size_t k) { return certify_job(mesh, jobs[rest[k]], options.element); });
+  for (std::size_t k : rest) tags.push_back(jobs[k].block->tags[jobs[k].element]);
   MeshRegularity out = summarize(results, tags, std::vector<int>(orders.begin(), orders.end()));
+  const std::size_t by_fast_filter = jobs.size() - rest.size();
+  out.elements += by_fast_filter;
+  out.regular += by_fast_filter;
+  out.by_filter += by_fast_filter;
   out.skipped = mesh.other_volume_elements;
   return out;
 }
