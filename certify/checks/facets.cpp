@@ -186,7 +186,7 @@ FacetCheck check_facets(const MeshView& mesh, unsigned threads) {
     }
     return 0;
   });
-  std::sort(all.begin(), all.end());
+  parallel_sort(all.begin(), all.end(), threads, std::less<IdFacet>());
   // Groups of equal corners; pairs are compared in parallel, in group order.
   std::vector<std::size_t> starts;
   for (std::size_t g = 0; g < all.size(); ++g)

@@ -84,4 +84,28 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
   return results;
 }
 
+// Sorts [first, last) by `less` (a strict total order, so the result is the same on any number
+// of threads): with two or more threads, the two halves on two threads, then merged.
+template <class It, class Less>
+void parallel_sort(It first, It last, unsigned threads, Less less) {
+  constexpr long kMinParallel = 1 << 14;  // below this, a thread costs more than it saves
+  if (threads < 2 || last - first < kMinParallel) {
+    std::sort(first, last, less);
+    return;
+  }
+  const It middle = first + (last - first) / 2;
+  std::exception_ptr failure;
+  std::thread half([&] {
+    try {
+      std::sort(first, middle, less);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  });
+  std::sort(middle, last, less);
+  half.join();
+  if (failure) std::rethrow_exception(failure);
+  std::inplace_merge(first, middle, last, less);
+}
+
 }  // namespace bzg::certify

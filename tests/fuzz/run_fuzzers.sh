@@ -7,7 +7,7 @@ set -u
 dir=$1
 fixtures=$2
 seconds=$3
-# Gmsh is not instrumented: container annotations would be half-seen (false positives).
+# GMP and FLINT are not instrumented: container annotations would be half-seen (false positives).
 export ASAN_OPTIONS="detect_container_overflow=0:${ASAN_OPTIONS:-}"
 status=0
 for name in patch_file exact_mesh msh; do
@@ -21,9 +21,9 @@ for name in patch_file exact_mesh msh; do
   esac
   for f in $seeds; do cp "$f" "$corpus/" 2>/dev/null; done
   [ -d "$fixtures/fuzz/$name" ] && cp "$fixtures/fuzz/$name"/* "$corpus/" 2>/dev/null
-  # Gmsh 4.8's MSH2 reader leaks on malformed files (GModel::_readMSH2): not bzg's code.
+  # Every harness reads with bzg's own code (the .msh reader no longer goes through Gmsh,
+  # whose MSH2 reader leaked on malformed files): leaks are looked for everywhere.
   leaks=1
-  [ "$name" = msh ] && leaks=0
   echo "== fuzz_$name: $seconds s" >&2
   log="$dir/fuzz_$name.log"
   # -detect_leaks=0 stops libFuzzer's per-input check; LeakSanitizer's own check at exit needs
