@@ -98,7 +98,8 @@ void make_exact(const MeshView& mesh, std::vector<Facet>& facets, std::vector<st
 // point form one fan, joined through the edges at that point. Two fans at one point (a pinch:
 // two parts of the boundary touching at a vertex) make the boundary not a closed surface.
 void check_vertex_fans(const MeshView& mesh, const std::vector<Facet>& facets,
-                       const std::map<Ids, std::vector<std::size_t>>& edges, BoundaryCheck& out) {
+                       const std::vector<std::pair<Ids, std::vector<std::size_t>>>& edges,
+                       BoundaryCheck& out) {
   std::vector<std::size_t> parent(3 * facets.size());  // node 3 f + c: corner c of facet f
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
   const auto root = [&](std::size_t i) {
@@ -246,14 +247,25 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
                              unsigned threads) {
   BoundaryCheck out;
   std::vector<Facet> facets(boundary.size());
-  std::map<Ids, std::vector<std::size_t>> edges;  // closed: sides as canonical id sequences
+  // The facets' sides as canonical id sequences, grouped: (side, facets using it) in the
+  // sides' lexicographic order, each facet list in facet order (as a std::map<Ids, ...> would
+  // hold them; a sorted vector builds faster).
+  std::vector<std::pair<Ids, std::size_t>> sides;
+  sides.reserve(3 * boundary.size());
   for (std::size_t i = 0; i < boundary.size(); ++i) {
     Facet& f = facets[i];
     f.element = boundary[i].element_index;
     f.facet = boundary[i].facet;
     f.degree = mesh.degree(f.element);
     facet_ids(mesh, f.element, f.facet, f.ids);
-    for (int side = 0; side < 3; ++side) edges[side_ids(f, side)].push_back(i);
+    for (int side = 0; side < 3; ++side) sides.emplace_back(side_ids(f, side), i);
+  }
+  std::sort(sides.begin(), sides.end());
+  std::vector<std::pair<Ids, std::vector<std::size_t>>> edges;
+  for (std::size_t k = 0; k < sides.size(); ++k) {
+    if (edges.empty() || sides[k].first != edges.back().first)
+      edges.emplace_back(std::move(sides[k].first), std::vector<std::size_t>{});
+    edges.back().second.push_back(sides[k].second);
   }
   out.closed = !boundary.empty();
   std::vector<std::size_t> parent(facets.size());
