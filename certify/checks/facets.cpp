@@ -105,12 +105,12 @@ void facet_ids(const MeshView& mesh, std::size_t e, int f, std::vector<std::uint
 namespace {
 
 // A facet by its sorted corner ids, packed so that sorting compares two integers: (c0, c1)
-// and (c2, element * 4 + facet). Ties in the corners are broken by element and facet, so the
+// and (c2, element * 4 + facet), each field 32 bits. Ties in the corners are broken by element and facet, so the
 // order, and every verdict, is the same on any number of threads.
 struct IdFacet {
   std::uint64_t corners01, rest;
-  std::uint32_t corner2() const { return static_cast<std::uint32_t>(rest >> 34); }
-  std::uint32_t element() const { return static_cast<std::uint32_t>((rest >> 2) & 0xffffffffu); }
+  std::uint32_t corner2() const { return static_cast<std::uint32_t>(rest >> 32); }
+  std::uint32_t element() const { return static_cast<std::uint32_t>((rest & 0xffffffffu) >> 2); }
   int facet() const { return static_cast<int>(rest & 3u); }
   bool same_corners(const IdFacet& o) const {
     return corners01 == o.corners01 && corner2() == o.corner2();
@@ -165,7 +165,7 @@ PairVerdict pair_verdict(const MeshView& mesh, const IdFacet& a, const IdFacet& 
 }  // namespace
 
 FacetCheck check_facets(const MeshView& mesh, unsigned threads) {
-  // Element ids must fit the packing (30 bits for element * 4 + facet beside a 32-bit corner).
+  // Element ids must fit the packing (element * 4 + facet in 32 bits, beside a 32-bit corner).
   constexpr std::size_t kMaxElements = std::size_t{1} << 30;
   if (mesh.size() >= kMaxElements)
     throw std::invalid_argument("check_facets: more than 2^30 elements");
@@ -182,7 +182,7 @@ FacetCheck check_facets(const MeshView& mesh, unsigned threads) {
       std::sort(c.begin(), c.end());
       all[4 * e + static_cast<std::size_t>(f)] =
           IdFacet{(std::uint64_t{c[0]} << 32) | c[1],
-                  (std::uint64_t{c[2]} << 34) | (std::uint64_t{e} << 2) | static_cast<std::uint64_t>(f)};
+                  (std::uint64_t{c[2]} << 32) | (std::uint64_t{e} << 2) | static_cast<std::uint64_t>(f)};
     }
     return 0;
   });

@@ -378,6 +378,17 @@ MshFile assemble(const std::string& path, RawMesh&& raw) {
   return out;
 }
 
+// A section line that is not exactly $Nodes or $Elements but that Gmsh 4.8 would read as one:
+// its readers compare only a prefix of the name ("Nodes", "Elements"; in MSH 2 also "NO" and
+// "ELM", the MSH 1 names, and "ParametricNodes"). Skipping such a section would certify a mesh
+// other than the one Gmsh reads from the file.
+bool read_by_gmsh_as_mesh_data(const std::string& name, bool v4) {
+  if (name == "$Nodes" || name == "$Elements") return false;
+  const auto starts = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
+  if (starts("$Nodes") || starts("$Elements")) return true;
+  return !v4 && (starts("$NO") || starts("$ELM") || starts("$ParametricNodes"));
+}
+
 RawMesh read_sections(MshCursor& in) {
   const Header h = read_header(in);
   const bool v4 = h.version == MshVersion::V4;
@@ -389,6 +400,11 @@ RawMesh read_sections(MshCursor& in) {
       in.fail("expected a section ($Name), found '" + name.substr(0, kMaxSectionName) + "'");
     if (name.rfind("$End", 0) == 0)
       in.fail(name.substr(0, kMaxSectionName) + " closes no open section");
+    if (!v4 && name == "$ParametricNodes")
+      in.fail("MSH 2.2's $ParametricNodes is not read (save without Mesh.SaveParametric, or as 4.1)");
+    if (read_by_gmsh_as_mesh_data(name, v4))
+      in.fail("section " + name.substr(0, kMaxSectionName) +
+              ": Gmsh reads it as nodes or elements (it matches section names by prefix); not read here");
     in.set_section(name.substr(0, kMaxSectionName));
     const std::string end = "$End" + name.substr(1);
     if (name == "$Nodes" || name == "$Elements") {
@@ -407,8 +423,6 @@ RawMesh read_sections(MshCursor& in) {
       read_physical_names(in);
     } else if (v4 && (name == "$Entities" || name == "$PartitionedEntities")) {
       read_entities(in, h.binary, name == "$PartitionedEntities");
-    } else if (!v4 && name == "$ParametricNodes") {
-      in.fail("MSH 2.2's $ParametricNodes is not read (save without Mesh.SaveParametric, or as 4.1)");
     } else if (h.binary && !elements) {
       // Skipping to the end marker could land inside binary data (the marker's bytes can occur
       // there) and read a different mesh than Gmsh does: refused instead.

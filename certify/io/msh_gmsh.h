@@ -22,6 +22,9 @@ class GmshSession {
 
 // Reads the current Gmsh model (after gmsh::open or after meshing in memory). Throws
 // InputError (naming `name`) for a NaN or infinite coordinate and for a repeated node tag.
+// Caveat (from review): for a partitioned mesh with ghost cells, Gmsh's model holds the ghost
+// entities' elements too, so they are counted again here; the native reader reads each
+// element of the file once. Comparisons between the two use meshes without ghost cells.
 MshFile current_gmsh_model(const std::string& name);
 
 // Opens the file with Gmsh and reads its model. Throws InputError as read_msh does (the

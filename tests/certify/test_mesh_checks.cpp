@@ -12,6 +12,8 @@
 #include "certify/checks/aabb_tree.h"
 #include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_regularity.h"
+#include "certify/checks/mesh_view.h"
+#include "certify/checks/facets.h"
 #include "generators/certify_generators.h"
 
 using namespace bzg::certify;
@@ -156,4 +158,34 @@ TEST_CASE("the AABB tree finds exactly the pairs of boxes that meet") {
         if (boxes_meet(boxes[i], boxes[j])) expected.emplace_back(i, j);
     RC_ASSERT(found == expected);
   }));
+}
+
+namespace {
+// Two linear tetrahedra sharing only the edge (0, 1), their other corners' ids at an offset: a
+// MeshView of more than 2^30 distinct points (ids are 32-bit) must group facets as a small one.
+struct OffsetIdsView final : MeshView {
+  std::uint32_t id[2][4];
+  explicit OffsetIdsView(std::uint32_t offset) : id{{0, 1, 2, 3}, {0, 1, 2 + offset, 3 + offset}} {}
+  std::size_t size() const override { return 2; }
+  int degree(std::size_t) const override { return 1; }
+  std::size_t tag(std::size_t e) const override { return e + 1; }
+  const std::uint32_t* ids(std::size_t e) const override { return id[e]; }
+  ElementNet exact(std::size_t) const override { throw std::logic_error("not needed"); }
+  std::optional<std::vector<BoundedPoint>> bounded(std::size_t) const override { return std::nullopt; }
+  bool pairwise(std::size_t) const override { return false; }
+};
+}  // namespace
+
+TEST_CASE("facets are grouped by their full corner ids, up to 2^32 - 1") {
+  // From review: a packing that dropped the top bits of the third corner grouped facets of
+  // different corners once ids reached 2^30. Eight facets, none shared, none failing.
+  for (std::uint32_t offset : {1u << 29, 1u << 30, 3u << 30, 0xfffffff0u})
+    for (unsigned threads : {1u, 2u}) {
+      CAPTURE(offset);
+      CAPTURE(threads);
+      const FacetCheck c = check_facets(OffsetIdsView(offset), threads);
+      CHECK(c.interior == 0);
+      CHECK(c.boundary.size() == 8);
+      CHECK(c.failures.empty());
+    }
 }

@@ -264,6 +264,26 @@ TEST_CASE("binary files: sections before $Elements are read by structure or refu
   check_the_written_mesh(bzg::read_msh(write_temp(v41(true) + "$Junk\n1\n$EndJunk\n")));
 }
 
+TEST_CASE("sections Gmsh would read as nodes or elements are refused, not skipped") {
+  // From review: Gmsh 4.8 matches section names by prefix, so "$NodesX", "$ElementsX" or
+  // "$Elements " (a trailing space) are nodes or elements to it; skipped here, the certifier
+  // certified another mesh than Gmsh's.
+  const std::string v4 = v41(false), v2 = v22(false);
+  CHECK(refusal(v4 + "$ElementsX\n1 1 1 1\n3 1 4 1\n9 10 11 12 13\n$EndElementsX\n").find(
+            "section $ElementsX: Gmsh reads it as nodes or elements") != std::string::npos);
+  CHECK(refusal(v4 + "$Elements \n$EndElements \n").find("section $Elements : Gmsh reads it") !=
+        std::string::npos);
+  std::string between = v4;
+  between.insert(between.find("$Elements\n"), "$NodesX\n0\n$EndNodesX\n");
+  CHECK(refusal(between).find("section $NodesX: Gmsh reads it") != std::string::npos);
+  CHECK(refusal(v2 + "$ELM\n0\n$ENDELM\n").find("section $ELM: Gmsh reads it") != std::string::npos);
+  CHECK(refusal(v41(true) + "$ElementsX\n$EndElementsX\n").find("section $ElementsX: Gmsh reads it") !=
+        std::string::npos);
+  // Names that only look alike are other sections, skipped as before.
+  check_the_written_mesh(bzg::read_msh(write_temp(v4 + "$NodeData\n1\n$EndNodeData\n")));
+  check_the_written_mesh(bzg::read_msh(write_temp(v2 + "$ElementData\n1\n$EndElementData\n")));
+}
+
 TEST_CASE("the element-type table is sorted and Gmsh's tetrahedra have the simplex node counts") {
   int tetrahedra = 0;
   for (int type = 1; type <= 200; ++type) {
