@@ -389,6 +389,21 @@ bool read_by_gmsh_as_mesh_data(const std::string& name, bool v4) {
   return !v4 && (starts("$NO") || starts("$ELM") || starts("$ParametricNodes"));
 }
 
+// Gmsh's MSH 2 reader does not skip an unknown section: it reads every "$" line it meets as a
+// section, so nodes or elements inside one are read by Gmsh (review 1: a mesh inside
+// $Comments). Such a section is refused rather than skipped past them.
+void skip_v2_section(MshCursor& in, const std::string& end, bool v4) {
+  for (;;) {
+    const std::string_view line = in.line();
+    if (line == end) return;
+    if (line.empty() || line[0] != '$') continue;
+    const std::string name(line);
+    if (name == "$Nodes" || name == "$Elements" || read_by_gmsh_as_mesh_data(name, v4))
+      in.fail("a line " + name.substr(0, kMaxSectionName) +
+              " inside an unknown section: Gmsh's MSH 2 reader reads it; not read here");
+  }
+}
+
 RawMesh read_sections(MshCursor& in) {
   const Header h = read_header(in);
   const bool v4 = h.version == MshVersion::V4;
@@ -429,7 +444,11 @@ RawMesh read_sections(MshCursor& in) {
       in.fail("section " + name.substr(0, kMaxSectionName) +
               " before $Elements in a binary file cannot be skipped safely (save as ASCII)");
     } else {
-      in.skip_past_line(end);
+      if (v4) {
+        in.skip_past_line(end);
+      } else {
+        skip_v2_section(in, end, v4);
+      }
       continue;
     }
     in.expect_line(end);

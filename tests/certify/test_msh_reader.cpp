@@ -279,6 +279,9 @@ TEST_CASE("sections Gmsh would read as nodes or elements are refused, not skippe
   CHECK(refusal(v2 + "$ELM\n0\n$ENDELM\n").find("section $ELM: Gmsh reads it") != std::string::npos);
   CHECK(refusal(v41(true) + "$ElementsX\n$EndElementsX\n").find("section $ElementsX: Gmsh reads it") !=
         std::string::npos);
+  // MSH 2: Gmsh reads nodes and elements even inside an unknown section.
+  CHECK(refusal(v2 + "$Comments\n$Elements\n0\n$EndElements\n$EndComments\n")
+            .find("a line $Elements inside an unknown section") != std::string::npos);
   // Names that only look alike are other sections, skipped as before.
   check_the_written_mesh(bzg::read_msh(write_temp(v4 + "$NodeData\n1\n$EndNodeData\n")));
   check_the_written_mesh(bzg::read_msh(write_temp(v2 + "$ElementData\n1\n$EndElementData\n")));
