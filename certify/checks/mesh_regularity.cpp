@@ -55,9 +55,10 @@ RegularityResult certify_job(const MshFile& mesh, const Job& job,
       return regular;
     }
   }
+  const std::size_t* ids = &job.block->nodes[job.element * n];
   std::vector<RawPoint> exact;
   exact.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) exact.push_back({mpq_class((*nodes[k])[0]), mpq_class((*nodes[k])[1]), mpq_class((*nodes[k])[2])});
+  for (std::size_t k = 0; k < n; ++k) exact.push_back(mesh.point(ids[k]));
   RegularityOptions exact_options = options;
   exact_options.use_filter = false;
   return certify_regularity(job.conversion->convert(exact), exact_options);

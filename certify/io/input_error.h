@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -24,5 +25,16 @@ class InputError : public std::runtime_error {
   std::string file_;
   std::size_t line_;
 };
+
+// Throws InputError unless path names a regular file: "is a directory", "not a regular file"
+// or "cannot open: No such file".
+inline void require_regular_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) return;
+  throw InputError(path, 0,
+                   std::filesystem::is_directory(path, ec) ? "is a directory"
+                   : std::filesystem::exists(path, ec)     ? "not a regular file"
+                                                           : "cannot open: No such file");
+}
 
 }  // namespace bzg

@@ -78,6 +78,12 @@ class MshCursor {
     return value;
   }
 
+  // A raw value in a binary section, an ASCII number otherwise.
+  template <class T>
+  T value(bool in_binary, const char* what) {
+    return in_binary ? binary<T>() : number<T>(what);
+  }
+
   // Moves just past the next line equal to `marker` (a section end), or fails as truncated.
   void skip_past_line(std::string_view marker) {
     while (pos_ < data_.size()) {

@@ -13,24 +13,19 @@ using Size = std::uint64_t;
 constexpr int kBoxDoubles = 6;    // min x y z, max x y z of a curve, surface or volume
 constexpr int kPointDoubles = 3;  // x y z of a point entity
 
-template <class T>
-T value(MshCursor& in, bool binary, const char* what) {
-  return binary ? in.binary<T>() : in.number<T>(what);
-}
-
 // A count of 4-byte integers that follow, checked against what is left of the file.
 Size int_count(MshCursor& in, bool binary, const char* what) {
-  const auto count = value<Size>(in, binary, what);
+  const auto count = in.value<Size>(binary, what);
   if (count > in.remaining()) in.fail(std::string(what) + " claims more values than the file holds");
   return count;
 }
 
 void ints(MshCursor& in, bool binary, Size count, const char* what) {
-  for (Size i = 0; i < count; ++i) value<std::int32_t>(in, binary, what);
+  for (Size i = 0; i < count; ++i) in.value<std::int32_t>(binary, what);
 }
 
 void doubles(MshCursor& in, bool binary, int count) {
-  for (int i = 0; i < count; ++i) value<double>(in, binary, "an entity coordinate");
+  for (int i = 0; i < count; ++i) in.value<double>(binary, "an entity coordinate");
 }
 }  // namespace
 
@@ -42,7 +37,7 @@ void read_physical_names(MshCursor& in) {
 
 void read_entities(MshCursor& in, bool binary, bool partitioned) {
   if (partitioned) {
-    value<Size>(in, binary, "the number of partitions");
+    in.value<Size>(binary, "the number of partitions");
     const Size ghosts = int_count(in, binary, "the number of ghost entities");
     ints(in, binary, 2 * ghosts, "a ghost entity");  // tag and partition of each
   }
@@ -50,7 +45,7 @@ void read_entities(MshCursor& in, bool binary, bool partitioned) {
   for (Size& c : counts) c = int_count(in, binary, "a number of entities");
   for (int dim = 0; dim < 4; ++dim)
     for (Size e = 0; e < counts[static_cast<std::size_t>(dim)]; ++e) {
-      value<std::int32_t>(in, binary, "an entity tag");
+      in.value<std::int32_t>(binary, "an entity tag");
       if (partitioned) {
         ints(in, binary, 2, "a parent entity");  // dimension and tag
         ints(in, binary, int_count(in, binary, "a number of partitions"), "a partition tag");

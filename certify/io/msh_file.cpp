@@ -94,12 +94,7 @@ struct RawMesh {
 class FileData {
  public:
   explicit FileData(const std::string& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-      throw InputError(path, 0,
-                       std::filesystem::is_directory(path, ec) ? "is a directory"
-                       : std::filesystem::exists(path, ec)     ? "not a regular file"
-                                                               : "cannot open: No such file");
+    require_regular_file(path);
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     struct stat st {};
     if (fd < 0 || ::fstat(fd, &st) != 0) {
@@ -169,9 +164,19 @@ bool is_tetrahedron(const GmshElementType& t) {
   return t.dim == kVolumeDim && std::string_view(t.name).rfind("Tetrahedron", 0) == 0;
 }
 
-template <class T>
-T value(MshCursor& in, bool binary, const char* what) {
-  return binary ? in.binary<T>() : in.number<T>(what);
+// The first line of a 4.1 $Nodes or $Elements section: number of blocks, of items, smallest
+// and largest tag.
+struct BlocksHeader {
+  std::uint64_t blocks, total, min_tag, max_tag;
+};
+
+BlocksHeader read_blocks_header(MshCursor& in, bool binary) {
+  BlocksHeader h{};
+  h.blocks = in.value<std::uint64_t>(binary, "the number of blocks");
+  h.total = in.value<std::uint64_t>(binary, "the number of items");
+  h.min_tag = in.value<std::uint64_t>(binary, "the smallest tag");
+  h.max_tag = in.value<std::uint64_t>(binary, "the largest tag");
+  return h;
 }
 
 void add_node(MshCursor& in, RawMesh& mesh, std::size_t tag, const std::array<double, 3>& xyz) {
@@ -187,18 +192,15 @@ void add_node(MshCursor& in, RawMesh& mesh, std::size_t tag, const std::array<do
 // coordinates, one per dimension of the entity, skipped).
 void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh) {
   using Size = std::uint64_t;
-  const auto blocks = value<Size>(in, binary, "the number of node blocks");
-  const auto total = value<Size>(in, binary, "the number of nodes");
-  const auto min_tag = value<Size>(in, binary, "the smallest node tag");
-  const auto max_tag = value<Size>(in, binary, "the largest node tag");
+  const auto [blocks, total, min_tag, max_tag] = read_blocks_header(in, binary);
   mesh.node_tags.reserve(capped(total, in));
   mesh.coordinates.reserve(capped(total, in));
   std::vector<std::size_t> tags;
   for (Size b = 0; b < blocks; ++b) {
-    const auto dim = value<std::int32_t>(in, binary, "an entity dimension");
-    value<std::int32_t>(in, binary, "an entity tag");
-    const auto parametric = value<std::int32_t>(in, binary, "the parametric flag");
-    const auto count = value<Size>(in, binary, "a block's number of nodes");
+    const auto dim = in.value<std::int32_t>(binary, "an entity dimension");
+    in.value<std::int32_t>(binary, "an entity tag");
+    const auto parametric = in.value<std::int32_t>(binary, "the parametric flag");
+    const auto count = in.value<Size>(binary, "a block's number of nodes");
     if (dim < 0 || dim > kVolumeDim) in.fail("entity dimension " + std::to_string(dim));
     // Every node takes at least a byte of the file: a larger count is a lie, refused before
     // any allocation it would ask for.
@@ -206,15 +208,15 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh) {
       in.fail("a node block claims more nodes than the file holds");
     tags.resize(static_cast<std::size_t>(count));
     for (auto& t : tags) {
-      t = value<Size>(in, binary, "a node tag");
+      t = in.value<Size>(binary, "a node tag");
       if (t < min_tag || t > max_tag)
         in.fail("node tag " + std::to_string(t) + " is outside the header's range " +
                 std::to_string(min_tag) + " to " + std::to_string(max_tag));
     }
     for (std::size_t t : tags) {
       std::array<double, 3> xyz{};
-      for (double& c : xyz) c = value<double>(in, binary, "a coordinate");
-      for (int p = 0; p < (parametric ? dim : 0); ++p) value<double>(in, binary, "a parametric coordinate");
+      for (double& c : xyz) c = in.value<double>(binary, "a coordinate");
+      for (int p = 0; p < (parametric ? dim : 0); ++p) in.value<double>(binary, "a parametric coordinate");
       add_node(in, mesh, t, xyz);
     }
   }
@@ -234,7 +236,7 @@ void read_nodes_v2(MshCursor& in, bool binary, RawMesh& mesh) {
                                     : static_cast<std::int64_t>(in.number<std::uint32_t>("a node tag"));
     if (tag < 0) in.fail("a negative node tag");
     std::array<double, 3> xyz{};
-    for (double& c : xyz) c = value<double>(in, binary, "a coordinate");
+    for (double& c : xyz) c = in.value<double>(binary, "a coordinate");
     add_node(in, mesh, static_cast<std::size_t>(tag), xyz);
   }
 }
@@ -282,22 +284,19 @@ void reserve(const GmshElementType& t, RawMesh& mesh, std::uint64_t count, const
 
 void read_elements_v4(MshCursor& in, bool binary, RawMesh& mesh) {
   using Size = std::uint64_t;
-  const auto blocks = value<Size>(in, binary, "the number of element blocks");
-  const auto total = value<Size>(in, binary, "the number of elements");
-  const auto min_tag = value<Size>(in, binary, "the smallest element tag");
-  const auto max_tag = value<Size>(in, binary, "the largest element tag");
+  const auto [blocks, total, min_tag, max_tag] = read_blocks_header(in, binary);
   Size read = 0;
   for (Size b = 0; b < blocks; ++b) {
-    value<std::int32_t>(in, binary, "an entity dimension");
-    value<std::int32_t>(in, binary, "an entity tag");
-    const GmshElementType& t = element_type(in, value<std::int32_t>(in, binary, "an element type"));
-    const auto count = value<Size>(in, binary, "a block's number of elements");
+    in.value<std::int32_t>(binary, "an entity dimension");
+    in.value<std::int32_t>(binary, "an entity tag");
+    const GmshElementType& t = element_type(in, in.value<std::int32_t>(binary, "an element type"));
+    const auto count = in.value<Size>(binary, "a block's number of elements");
     if (count > total - read) in.fail("the element blocks hold more elements than the header says");
     reserve(t, mesh, count, in);
     for (Size e = 0; e < count; ++e) {
       int k = 0;
       add_element(in, t, mesh, [&] {
-        const auto v = value<Size>(in, binary, "a tag");
+        const auto v = in.value<Size>(binary, "a tag");
         if (k++ == 0 && (v < min_tag || v > max_tag))
           in.fail("element tag " + std::to_string(v) + " is outside the header's range " +
                   std::to_string(min_tag) + " to " + std::to_string(max_tag));
@@ -392,16 +391,29 @@ bool read_by_gmsh_as_mesh_data(const std::string& name, bool v4) {
 // Gmsh's MSH 2 reader does not skip an unknown section: it reads every "$" line it meets as a
 // section, so nodes or elements inside one are read by Gmsh (review 1: a mesh inside
 // $Comments). Such a section is refused rather than skipped past them.
-void skip_v2_section(MshCursor& in, const std::string& end, bool v4) {
+void skip_v2_section(MshCursor& in, const std::string& end) {
   for (;;) {
     const std::string_view line = in.line();
     if (line == end) return;
     if (line.empty() || line[0] != '$') continue;
     const std::string name(line);
-    if (name == "$Nodes" || name == "$Elements" || read_by_gmsh_as_mesh_data(name, v4))
+    if (name == "$Nodes" || name == "$Elements" || read_by_gmsh_as_mesh_data(name, false))
       in.fail("a line " + name.substr(0, kMaxSectionName) +
               " inside an unknown section: Gmsh's MSH 2 reader reads it; not read here");
   }
+}
+
+// A section's opening line: "$Name", not a stray end marker, nothing Gmsh would read as nodes
+// or elements under another name.
+void check_section_name(MshCursor& in, const std::string& name, bool v4) {
+  if (name.empty() || name[0] != '$')
+    in.fail("expected a section ($Name), found '" + name.substr(0, kMaxSectionName) + "'");
+  if (name.rfind("$End", 0) == 0) in.fail(name.substr(0, kMaxSectionName) + " closes no open section");
+  if (!v4 && name == "$ParametricNodes")
+    in.fail("MSH 2.2's $ParametricNodes is not read (save without Mesh.SaveParametric, or as 4.1)");
+  if (read_by_gmsh_as_mesh_data(name, v4))
+    in.fail("section " + name.substr(0, kMaxSectionName) +
+            ": Gmsh reads it as nodes or elements (it matches section names by prefix); not read here");
 }
 
 RawMesh read_sections(MshCursor& in) {
@@ -411,15 +423,7 @@ RawMesh read_sections(MshCursor& in) {
   bool nodes = false, elements = false;
   while (!in.at_end()) {
     const std::string name(in.line());
-    if (name.empty() || name[0] != '$')
-      in.fail("expected a section ($Name), found '" + name.substr(0, kMaxSectionName) + "'");
-    if (name.rfind("$End", 0) == 0)
-      in.fail(name.substr(0, kMaxSectionName) + " closes no open section");
-    if (!v4 && name == "$ParametricNodes")
-      in.fail("MSH 2.2's $ParametricNodes is not read (save without Mesh.SaveParametric, or as 4.1)");
-    if (read_by_gmsh_as_mesh_data(name, v4))
-      in.fail("section " + name.substr(0, kMaxSectionName) +
-              ": Gmsh reads it as nodes or elements (it matches section names by prefix); not read here");
+    check_section_name(in, name, v4);
     in.set_section(name.substr(0, kMaxSectionName));
     const std::string end = "$End" + name.substr(1);
     if (name == "$Nodes" || name == "$Elements") {
@@ -444,11 +448,7 @@ RawMesh read_sections(MshCursor& in) {
       in.fail("section " + name.substr(0, kMaxSectionName) +
               " before $Elements in a binary file cannot be skipped safely (save as ASCII)");
     } else {
-      if (v4) {
-        in.skip_past_line(end);
-      } else {
-        skip_v2_section(in, end, v4);
-      }
+      v4 ? in.skip_past_line(end) : skip_v2_section(in, end);
       continue;
     }
     in.expect_line(end);

@@ -161,12 +161,7 @@ MshFile current_gmsh_model(const std::string& name) {
 }
 
 MshFile read_msh_with_gmsh(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path, 0,
-                     std::filesystem::is_directory(path, ec) ? "is a directory"
-                     : std::filesystem::exists(path, ec)     ? "not a regular file"
-                                                             : "cannot open: No such file");
+  require_regular_file(path);
   check_complete(path);
   GmshSession session;
   try {

@@ -48,10 +48,16 @@ std::string number(double x) {
   return buffer;
 }
 
-std::string v41(bool binary) {
+// $MeshFormat: version, file type, data size 8, and in binary files the byte-order integer 1.
+Bytes mesh_format(const char* version, bool binary) {
   Bytes b;
-  b.text("$MeshFormat\n4.1 ").text(binary ? "1" : "0").text(" 8\n");
+  b.text("$MeshFormat\n").text(version).text(binary ? " 1 8\n" : " 0 8\n");
   if (binary) b.raw<std::int32_t>(1).text("\n");
+  return b;
+}
+
+std::string v41(bool binary) {
+  Bytes b = mesh_format("4.1", binary);
   b.text("$EndMeshFormat\n$PhysicalNames\n1\n3 1 \"volume\"\n$EndPhysicalNames\n$Entities\n");
   using U = std::uint64_t;
   using I = std::int32_t;
@@ -107,9 +113,7 @@ std::string v41(bool binary) {
 }
 
 std::string v22(bool binary) {
-  Bytes b;
-  b.text("$MeshFormat\n2.2 ").text(binary ? "1" : "0").text(" 8\n");
-  if (binary) b.raw<std::int32_t>(1).text("\n");
+  Bytes b = mesh_format("2.2", binary);
   b.text("$EndMeshFormat\n$Nodes\n14\n");
   using I = std::int32_t;
   for (int n = 0; n < kNodes; ++n) {
