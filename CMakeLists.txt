@@ -42,6 +42,9 @@ add_library(bzg_io STATIC
   certify/io/msh_element_types.cpp
   certify/io/msh_entities.cpp
   certify/io/msh_file.cpp
+  certify/io/msh_lines.cpp
+  certify/io/msh_line_blocks.cpp
+  certify/io/file_data.cpp
   certify/io/vtu_writer.cpp
   certify/io/exact_mesh.cpp)
 bzg_project_target(bzg_io)

@@ -285,7 +285,7 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
   for (std::size_t i = 0; i < parent.size(); ++i) out.components += root(i) == i ? 1 : 0;
   if (out.closed) check_vertex_fans(mesh, facets, edges, out);
   // The control points in bounded doubles, each facet's element converted once per facet.
-  const auto bounded = parallel_map<std::optional<std::vector<BoundedPoint>>>(
+  auto bounded = parallel_map<std::optional<std::vector<BoundedPoint>>>(
       facets.size(), threads, {}, [&](std::size_t i) -> std::optional<std::vector<BoundedPoint>> {
         const Facet& f = facets[i];
         const auto all = mesh.bounded(f.element);
@@ -295,7 +295,7 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
         for (std::size_t k = 0; k < points.size(); ++k) net[k] = (*all)[points[k]];
         return net;
       });
-  for (std::size_t i = 0; i < facets.size(); ++i) facets[i].bounded = bounded[i];
+  for (std::size_t i = 0; i < facets.size(); ++i) facets[i].bounded = std::move(bounded[i]);
   out.planar = !facets.empty() && all_flat(facets, mesh, threads);
   if (!out.closed) {
     out.exact_facets = static_cast<std::size_t>(std::count_if(

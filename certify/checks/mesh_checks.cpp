@@ -40,8 +40,12 @@ MeshCheckResult check_mesh(const std::vector<ElementNet>& elements,
 }
 
 MeshCheckResult check_mesh(const MeshView& mesh, bool all_regular, unsigned threads) {
-  std::vector<std::size_t> tags(mesh.size());
-  for (std::size_t i = 0; i < tags.size(); ++i) tags[i] = mesh.tag(i);
+  MeshCheckResult r = check_mesh_geometry(mesh, threads);
+  set_injectivity(r, mesh, all_regular);
+  return r;
+}
+
+MeshCheckResult check_mesh_geometry(const MeshView& mesh, unsigned threads) {
   MeshCheckResult r;
   auto start = std::chrono::steady_clock::now();
   const auto lap = [&start] {
@@ -56,6 +60,12 @@ MeshCheckResult check_mesh(const MeshView& mesh, bool all_regular, unsigned thre
   r.facet_seconds = lap();
   r.boundary = check_boundary(mesh, r.facets.boundary, threads);
   r.boundary_seconds = lap();
+  return r;
+}
+
+void set_injectivity(MeshCheckResult& r, const MeshView& mesh, bool all_regular) {
+  std::vector<std::size_t> tags(mesh.size());
+  for (std::size_t i = 0; i < tags.size(); ++i) tags[i] = mesh.tag(i);
   if (!all_regular)
     r.injectivity = "not certified: not every element is regular";
   else if (!r.facets.failures.empty())
@@ -79,7 +89,6 @@ MeshCheckResult check_mesh(const MeshView& mesh, bool all_regular, unsigned thre
                     "nested or separate bodies)";
   else
     r.injectivity = "certified";
-  return r;
 }
 
 }  // namespace bzg::certify

@@ -32,6 +32,12 @@ class MeshView;
 // cannot decide.
 MeshCheckResult check_mesh(const MeshView& mesh, bool all_regular, unsigned threads = 1);
 
+// check_mesh in two steps, so that the checks can run beside the regularity check (they do
+// not need its result): the facet, overlap and boundary checks, with `injectivity` left
+// empty; then the injectivity verdict from them and the regularity result.
+MeshCheckResult check_mesh_geometry(const MeshView& mesh, unsigned threads = 1);
+void set_injectivity(MeshCheckResult& r, const MeshView& mesh, bool all_regular);
+
 // The same on exact nets. pairwise[i]: element i takes part in the pairwise overlap test
 // (straight elements, and in the exact format every element's linear version).
 MeshCheckResult check_mesh(const std::vector<ElementNet>& elements,

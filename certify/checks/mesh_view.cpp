@@ -42,7 +42,7 @@ struct KeyHash {
 // One id per distinct point, numbered in order of first appearance: open addressing over the
 // node indices (a node-based std::unordered_map spent most of MshView's construction walking
 // its chains).
-std::vector<std::uint32_t> canonical_ids(const std::vector<std::array<double, 3>>& xyz) {
+std::vector<std::uint32_t> canonical_ids(const BulkVector<std::array<double, 3>>& xyz) {
   constexpr std::uint32_t kEmpty = ~std::uint32_t{0};
   if (xyz.size() >= kEmpty) throw std::invalid_argument("more than 2^32 - 1 nodes");
   std::size_t capacity = 16;

@@ -5,10 +5,16 @@
 // inconclusive elements stand between the mesh and a certificate.
 #include <CLI/CLI.hpp>
 
+#include <flint/flint.h>
+
 #include <chrono>
 #include <fstream>
+#include <functional>
+#include <future>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <system_error>
 #include <thread>
 
 #include "certify/checks/conformance.h"
@@ -50,6 +56,47 @@ bzg::ExitCode exit_code(const bzg::certify::CertifyReport& r) {
   return bzg::ExitCode::LimitReached;
 }
 
+// Wall seconds of f().
+template <class F>
+double seconds_of(F&& f) {
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// regularity() and geometry(), geometry's result returned. With `beside`, geometry runs on a
+// thread of its own beside regularity (issue 14: neither needs the other's result until the
+// verdict, and each has serial stretches, reading the mesh's structure or waiting for its
+// slowest element, that the other fills). An exception in either reaches the caller once
+// both have stopped.
+template <class Regularity, class Geometry>
+auto run_beside(bool beside, Regularity&& regularity, Geometry&& geometry) {
+  using Result = decltype(geometry());
+  std::future<Result> checks;
+  if (beside) {
+    try {
+      checks = std::async(std::launch::async, [&] {
+        struct FlintCache {  // this thread's FLINT cache, freed as it ends (parallel_jobs.h)
+          ~FlintCache() { flint_cleanup(); }
+        } cache;
+        return geometry();
+      });
+    } catch (const std::system_error&) {  // no thread to be had: one after the other
+    }
+  }
+  if (!checks.valid()) {
+    regularity();
+    return geometry();
+  }
+  try {
+    regularity();
+  } catch (...) {
+    checks.wait();
+    throw;
+  }
+  return checks.get();
+}
+
 int run(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
   bzg::certify::CertifyReport report;
@@ -83,35 +130,42 @@ int run(const Options& o) {
     std::vector<bool> pairwise;
     bzg::MshFile mesh;
     std::unique_ptr<bzg::certify::MeshView> view;
+    std::function<void()> regularity;  // the regularity check (and conformance, given patches)
+    std::function<std::unique_ptr<bzg::certify::MeshView>()> make_view;
+    std::optional<bzg::ExactMesh> exact;
     if (is_exact_format(o.mesh)) {
-      const bzg::ExactMesh exact = bzg::read_exact_mesh(o.mesh);
-      for (const bzg::ExactElement& e : exact.elements) {
-        nets.push_back(bzg::certify::ElementNet{exact.degree, e.points});
+      exact = bzg::read_exact_mesh(o.mesh);
+      for (const bzg::ExactElement& e : exact->elements) {
+        nets.push_back(bzg::certify::ElementNet{exact->degree, e.points});
         tags.push_back(e.tag);
       }
       // Face, edge and straight elements: their union is that of their linear versions.
       pairwise.assign(nets.size(), true);
-      view = std::make_unique<bzg::certify::NetsView>(nets, tags, pairwise);
-      report.stages.read = lap();
-      report.regularity = bzg::certify::certify_nets(nets, tags, options);
-      report.stages.regularity = lap();
-      if (!o.patches.empty()) {
+      regularity = [&] {
+        report.regularity = bzg::certify::certify_nets(nets, tags, options);
+        if (o.patches.empty()) return;
         const auto c =
-            bzg::certify::check_conformance(exact, nets, bzg::certify::patch_triangles(patch_file));
+            bzg::certify::check_conformance(*exact, nets, bzg::certify::patch_triangles(patch_file));
         report.checks.conformance = c.verdict;
         report.conformance_problems = c.problems;
-      }
+      };
+      make_view = [&] { return std::make_unique<bzg::certify::NetsView>(nets, tags, pairwise); };
     } else {
-      mesh = bzg::read_msh(o.mesh);
-      report.stages.read = lap();
-      report.regularity = bzg::certify::certify_mesh_regularity(mesh, options);
-      report.stages.regularity = lap();
-      view = std::make_unique<bzg::certify::MshView>(mesh, o.threads);
+      mesh = bzg::read_msh(o.mesh, o.threads);
+      regularity = [&] { report.regularity = bzg::certify::certify_mesh_regularity(mesh, options); };
+      make_view = [&] { return std::make_unique<bzg::certify::MshView>(mesh, o.threads); };
     }
-    const double conversion = lap();  // node ids and straightness for the mesh checks
-    bzg::certify::set_mesh_checks(
-        report, bzg::certify::check_mesh(
-                    *view, report.regularity.regular == report.regularity.elements, o.threads));
+    report.stages.read = lap();
+    double conversion = 0;  // node ids and straightness for the mesh checks
+    bzg::certify::MeshCheckResult checks = run_beside(
+        o.threads > 1, [&] { report.stages.regularity = seconds_of(regularity); },
+        [&] {
+          conversion = seconds_of([&] { view = make_view(); });
+          return bzg::certify::check_mesh_geometry(*view, o.threads);
+        });
+    bzg::certify::set_injectivity(checks, *view,
+                                  report.regularity.regular == report.regularity.elements);
+    bzg::certify::set_mesh_checks(report, std::move(checks));
     report.stages.facets = conversion + report.mesh.facet_seconds;
     report.stages.boundary = report.mesh.boundary_seconds;
   } catch (const bzg::InputError& e) {

@@ -22,6 +22,10 @@ class MshCursor {
   MshCursor(std::string path, std::string_view data) : path_(std::move(path)), data_(data) {}
 
   const std::string& path() const { return path_; }
+  std::string_view data() const { return data_; }
+  std::size_t position() const { return pos_; }
+  // Moves the read position (to where a block read line by line ended, msh_lines.h).
+  void seek(std::size_t pos) { pos_ = std::min(pos, data_.size()); }
   // Bytes left after the read position: a bound on how many values a count may claim.
   std::size_t remaining() const { return data_.size() - std::min(pos_, data_.size()); }
   bool at_end() { return skip_space() == data_.size(); }

@@ -7,33 +7,38 @@
 // (this reader, read_msh_with_gmsh) and compares.
 #include "certify/io/msh_file.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <memory>
-#include <unordered_map>
 #include <utility>
 
+#include "certify/io/file_data.h"
 #include "certify/io/input_error.h"
 #include "certify/io/msh_cursor.h"
 #include "certify/io/msh_element_types.h"
 #include "certify/io/msh_entities.h"
+#include "certify/io/msh_lines.h"
+#include "certify/io/msh_raw_mesh.h"
 
 namespace bzg {
 
+namespace msh {
+bool is_tetrahedron(const GmshElementType& t) {
+  return t.dim == kVolumeDim && std::string_view(t.name).rfind("Tetrahedron", 0) == 0;
+}
+
+void count_other_element(const GmshElementType& t, RawMesh& mesh, std::size_t count) {
+  if (t.dim == kVolumeDim && !is_tetrahedron(t)) mesh.other_volume[t.type] += count;
+  if (t.dim == kSurfaceDim && std::string_view(t.name).rfind("Triangle", 0) == 0)
+    mesh.surface_triangles += count;
+}
+}  // namespace msh
+
 namespace {
-constexpr int kVolumeDim = 3;
-constexpr int kSurfaceDim = 2;
-constexpr std::size_t kNone = ~std::size_t{0};
+using namespace msh;
+
 constexpr std::size_t kMaxSectionName = 64;  // characters of a section line kept
 
 enum class MshVersion { V2, V4 };
@@ -41,87 +46,6 @@ enum class MshVersion { V2, V4 };
 struct Header {
   MshVersion version = MshVersion::V4;
   bool binary = false;
-};
-
-// Node tag -> index into the coordinates: a table when the tags are dense (Gmsh numbers nodes
-// 1..N), else a hash map. Tag 0 and repeated tags are refused: Gmsh itself would merge them.
-class NodeIndex {
- public:
-  NodeIndex(const std::string& path, const std::vector<std::size_t>& tags) {
-    std::size_t max_tag = 0;
-    for (std::size_t t : tags) max_tag = std::max(max_tag, t);
-    dense_ = max_tag <= 2 * tags.size() + kSlack;
-    if (dense_)
-      table_.assign(max_tag + 1, kNone);
-    else
-      map_.reserve(tags.size());
-    for (std::size_t i = 0; i < tags.size(); ++i) {
-      if (tags[i] == 0)
-        throw InputError(path, 0, "node tag 0 (outside the format: .msh node tags start at 1)");
-      const bool fresh = dense_ ? std::exchange(table_[tags[i]], i) == kNone
-                                : map_.emplace(tags[i], i).second;
-      if (!fresh) throw InputError(path, 0, "node tag " + std::to_string(tags[i]) + " occurs twice");
-    }
-  }
-  // The index of the node with this tag, or kNone.
-  std::size_t find(std::size_t tag) const {
-    if (dense_) return tag < table_.size() ? table_[tag] : kNone;
-    const auto it = map_.find(tag);
-    return it != map_.end() ? it->second : kNone;
-  }
-
- private:
-  static constexpr std::size_t kSlack = 16;
-  bool dense_ = true;
-  std::vector<std::size_t> table_;
-  std::unordered_map<std::size_t, std::size_t> map_;
-};
-
-// The nodes and the elements kept; element nodes as indices (every node is known by then:
-// $Nodes comes first).
-struct RawMesh {
-  std::vector<std::size_t> node_tags;
-  std::vector<std::array<double, 3>> coordinates;
-  std::optional<NodeIndex> index;  // once $Nodes is read
-  std::map<int, std::pair<std::vector<std::size_t>, std::vector<std::size_t>>> tetrahedra;  // type -> tags, node indices
-  std::map<int, std::size_t> other_volume;  // type -> count
-  std::size_t surface_triangles = 0;
-};
-
-// The whole file in memory, read with read(2) into a buffer that is not zero-filled first
-// (page faults dominate reading a 20 MB file on this kind of machine). Not mmap: a file cut
-// by another process while mapped would end this one with SIGBUS.
-class FileData {
- public:
-  explicit FileData(const std::string& path) {
-    require_regular_file(path);
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    struct stat st {};
-    if (fd < 0 || ::fstat(fd, &st) != 0) {
-      if (fd >= 0) ::close(fd);
-      throw InputError(path, 0, "cannot open: Permission denied or unreadable");
-    }
-    const auto capacity = static_cast<std::size_t>(st.st_size);
-    data_.reset(new char[capacity + 1]);
-    while (size_ < capacity) {
-      const ssize_t got = ::read(fd, data_.get() + size_, capacity - size_);
-      if (got < 0 && errno == EINTR) continue;
-      if (got < 0) {
-        ::close(fd);
-        throw InputError(path, 0, "cannot read the file");
-      }
-      if (got == 0) break;  // cut while we read: parsed as the shorter file it now is
-      size_ += static_cast<std::size_t>(got);
-    }
-    ::close(fd);
-    if (view().find_first_not_of(" \t\r\n") == std::string_view::npos)
-      throw InputError(path, 0, "empty file");
-  }
-  std::string_view view() const { return {data_.get(), size_}; }
-
- private:
-  std::unique_ptr<char[]> data_;
-  std::size_t size_ = 0;
 };
 
 Header read_header(MshCursor& in) {
@@ -160,16 +84,6 @@ std::size_t capped(std::uint64_t count, const MshCursor& in) {
   return static_cast<std::size_t>(std::min({count, kMaxHint, std::uint64_t{in.remaining()}}));
 }
 
-bool is_tetrahedron(const GmshElementType& t) {
-  return t.dim == kVolumeDim && std::string_view(t.name).rfind("Tetrahedron", 0) == 0;
-}
-
-// The first line of a 4.1 $Nodes or $Elements section: number of blocks, of items, smallest
-// and largest tag.
-struct BlocksHeader {
-  std::uint64_t blocks, total, min_tag, max_tag;
-};
-
 BlocksHeader read_blocks_header(MshCursor& in, bool binary) {
   BlocksHeader h{};
   h.blocks = in.value<std::uint64_t>(binary, "the number of blocks");
@@ -190,9 +104,10 @@ void add_node(MshCursor& in, RawMesh& mesh, std::size_t tag, const std::array<do
 
 // MSH 4.1: blocks of nodes by entity, each its tags then its coordinates (and parametric
 // coordinates, one per dimension of the entity, skipped).
-void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh) {
+void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh, const LineIndex& lines) {
   using Size = std::uint64_t;
-  const auto [blocks, total, min_tag, max_tag] = read_blocks_header(in, binary);
+  const BlocksHeader header = read_blocks_header(in, binary);
+  const auto [blocks, total, min_tag, max_tag] = header;
   mesh.node_tags.reserve(capped(total, in));
   mesh.coordinates.reserve(capped(total, in));
   std::vector<std::size_t> tags;
@@ -206,6 +121,10 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh) {
     // any allocation it would ask for.
     if (count > in.remaining() / (binary ? sizeof(Size) : 2))
       in.fail("a node block claims more nodes than the file holds");
+    const int skipped = parametric ? dim : 0;
+    if (!binary && lines.parallel() && count >= kMinParallelLines &&
+        read_node_block_by_lines(in, mesh, count, skipped, header, lines))
+      continue;
     tags.resize(static_cast<std::size_t>(count));
     for (auto& t : tags) {
       t = in.value<Size>(binary, "a node tag");
@@ -216,7 +135,7 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh) {
     for (std::size_t t : tags) {
       std::array<double, 3> xyz{};
       for (double& c : xyz) c = in.value<double>(binary, "a coordinate");
-      for (int p = 0; p < (parametric ? dim : 0); ++p) in.value<double>(binary, "a parametric coordinate");
+      for (int p = 0; p < skipped; ++p) in.value<double>(binary, "a parametric coordinate");
       add_node(in, mesh, t, xyz);
     }
   }
@@ -268,9 +187,7 @@ void add_element(MshCursor& in, const GmshElementType& t, RawMesh& mesh, Next&& 
               ", which is not in the file");
     if (kept) kept->second.push_back(i);
   }
-  if (t.dim == kVolumeDim && !tetrahedron) ++mesh.other_volume[t.type];
-  if (t.dim == kSurfaceDim && std::string_view(t.name).rfind("Triangle", 0) == 0)
-    ++mesh.surface_triangles;
+  if (!tetrahedron) count_other_element(t, mesh, 1);
 }
 
 // Room for `count` more elements of type t (a hint from the file, capped: it may lie).
@@ -282,9 +199,10 @@ void reserve(const GmshElementType& t, RawMesh& mesh, std::uint64_t count, const
   nodes.reserve(nodes.size() + n * static_cast<std::size_t>(t.num_nodes));
 }
 
-void read_elements_v4(MshCursor& in, bool binary, RawMesh& mesh) {
+void read_elements_v4(MshCursor& in, bool binary, RawMesh& mesh, const LineIndex& lines) {
   using Size = std::uint64_t;
-  const auto [blocks, total, min_tag, max_tag] = read_blocks_header(in, binary);
+  const BlocksHeader header = read_blocks_header(in, binary);
+  const auto [blocks, total, min_tag, max_tag] = header;
   Size read = 0;
   for (Size b = 0; b < blocks; ++b) {
     in.value<std::int32_t>(binary, "an entity dimension");
@@ -292,6 +210,10 @@ void read_elements_v4(MshCursor& in, bool binary, RawMesh& mesh) {
     const GmshElementType& t = element_type(in, in.value<std::int32_t>(binary, "an element type"));
     const auto count = in.value<Size>(binary, "a block's number of elements");
     if (count > total - read) in.fail("the element blocks hold more elements than the header says");
+    read += count;
+    if (!binary && lines.parallel() && count >= kMinParallelLines &&
+        read_element_block_by_lines(in, t, mesh, count, header, lines))
+      continue;
     reserve(t, mesh, count, in);
     for (Size e = 0; e < count; ++e) {
       int k = 0;
@@ -303,7 +225,6 @@ void read_elements_v4(MshCursor& in, bool binary, RawMesh& mesh) {
         return static_cast<std::size_t>(v);
       });
     }
-    read += count;
   }
   if (read != total)
     in.fail("the header says " + std::to_string(total) + " elements, the blocks hold " +
@@ -374,6 +295,7 @@ MshFile assemble(const std::string& path, RawMesh&& raw) {
   for (const auto& [type, count] : raw.other_volume)
     out.other_volume_elements.emplace_back(gmsh_element_type(type)->name, count);
   out.surface_triangles = raw.surface_triangles;
+  out.blocks_read_by_lines = raw.blocks_read_by_lines;
   return out;
 }
 
@@ -416,7 +338,7 @@ void check_section_name(MshCursor& in, const std::string& name, bool v4) {
             ": Gmsh reads it as nodes or elements (it matches section names by prefix); not read here");
 }
 
-RawMesh read_sections(MshCursor& in) {
+RawMesh read_sections(MshCursor& in, const LineIndex& lines) {
   const Header h = read_header(in);
   const bool v4 = h.version == MshVersion::V4;
   RawMesh raw;
@@ -431,10 +353,10 @@ RawMesh read_sections(MshCursor& in) {
         in.fail("a second " + name + " section");
       if (name == "$Elements" && !nodes) in.fail("$Elements before $Nodes");
       if (name == "$Nodes") {
-        v4 ? read_nodes_v4(in, h.binary, raw) : read_nodes_v2(in, h.binary, raw);
+        v4 ? read_nodes_v4(in, h.binary, raw, lines) : read_nodes_v2(in, h.binary, raw);
         raw.index.emplace(in.path(), raw.node_tags);
       } else if (v4) {
-        read_elements_v4(in, h.binary, raw);
+        read_elements_v4(in, h.binary, raw, lines);
       } else {
         h.binary ? read_elements_v2_binary(in, raw) : read_elements_v2_ascii(in, raw);
       }
@@ -460,10 +382,11 @@ RawMesh read_sections(MshCursor& in) {
 }
 }  // namespace
 
-MshFile read_msh(const std::string& path) {
-  const FileData file(path);
+MshFile read_msh(const std::string& path, unsigned threads) {
+  const FileData file(path, threads);
   MshCursor in(path, file.view());
-  MshFile out = assemble(path, read_sections(in));
+  const LineIndex lines{file.view(), &file.newlines_per_chunk(), threads};
+  MshFile out = assemble(path, read_sections(in, lines));
   if (out.tetrahedra.empty()) {
     std::string others;
     for (const auto& [type, count] : out.other_volume_elements)

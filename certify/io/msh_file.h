@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "certify/io/bulk_vector.h"
 #include "certify/io/patch_file.h"
 
 namespace bzg {
@@ -26,14 +27,14 @@ struct MshElementType {
 
 struct MshTetrahedra {
   MshElementType type;
-  std::vector<std::size_t> tags;   // element tags in the file
-  std::vector<std::size_t> nodes;  // tags.size() by type.num_nodes node indices (into points)
+  BulkVector<std::size_t> tags;   // element tags in the file
+  BulkVector<std::size_t> nodes;  // tags.size() by type.num_nodes node indices (into points)
 };
 
 struct MshFile {
   std::string path;
   // Every node as Gmsh's doubles, which are its exact coordinates (a double is a rational).
-  std::vector<std::array<double, 3>> coordinates;
+  BulkVector<std::array<double, 3>> coordinates;
   std::vector<MshTetrahedra> tetrahedra;           // one block per tetrahedron type present
   // Node i exactly, made when asked (most nodes never need a rational: the filters decide).
   RawPoint point(std::size_t i) const {
@@ -43,13 +44,18 @@ struct MshFile {
   // 3-D elements that are not tetrahedra (hexahedra, prisms, pyramids): Gmsh's type name
   // and how many. The certifier refuses them unless asked to check the tetrahedra only.
   std::vector<std::pair<std::string, std::size_t>> other_volume_elements;
+  // How the file was read: node and element blocks parsed line by line on several threads
+  // (msh_lines.h). A diagnostic, so tests can tell that the parallel path ran.
+  std::size_t blocks_read_by_lines = 0;
 };
 
 // The native reader (no Gmsh SDK; thread safe). Throws InputError, one line naming the file
 // and the line (ASCII) or byte (binary), when the file is missing, a directory, empty, not a
 // .msh of version 2.2 or 4.1, truncated, malformed, has a non-finite node coordinate, a node
 // tag 0 or a repeated node tag (Gmsh would merge those nodes), an element whose node is not in
-// the file, an element type Gmsh does not have, or holds no tetrahedra.
-MshFile read_msh(const std::string& path);
+// the file, an element type Gmsh does not have, or holds no tetrahedra. With threads > 1, a
+// large file is read, and its large MSH 4.1 ASCII blocks parsed, in parts on that many
+// threads (msh_lines.h); what is read, and every error, is the same on any number.
+MshFile read_msh(const std::string& path, unsigned threads = 1);
 
 }  // namespace bzg

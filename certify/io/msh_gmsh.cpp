@@ -141,7 +141,7 @@ MshFile current_gmsh_model(const std::string& name) {
       out.other_volume_elements.emplace_back(block.type.name, tags[t].size());
       continue;
     }
-    block.tags = tags[t];
+    block.tags.assign(tags[t].begin(), tags[t].end());
     block.nodes.reserve(nodes[t].size());
     for (std::size_t n : nodes[t]) block.nodes.push_back(index_of(n));
     out.tetrahedra.push_back(std::move(block));

@@ -173,7 +173,7 @@ void check_the_written_mesh(const bzg::MshFile& m) {
   CHECK(block.type.gmsh_type == kTet10);
   CHECK(block.type.name == "Tetrahedron 10");
   CHECK(block.type.num_nodes == 10);
-  CHECK(block.tags == std::vector<std::size_t>{1, 2});
+  CHECK(std::vector<std::size_t>(block.tags.begin(), block.tags.end()) == std::vector<std::size_t>{1, 2});
   REQUIRE(block.nodes.size() == 20);
   for (std::size_t e = 0; e < 2; ++e)
     for (std::size_t k = 0; k < 10; ++k)

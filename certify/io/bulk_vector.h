@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// BulkVector: a std::vector for the reader's large arrays (node coordinates, element nodes).
+// Issue 14: on this kind of (virtual) machine a page fault costs microseconds, and reading a
+// 20 MB mesh touched some 15,000 fresh 4 KiB pages one fault at a time. Blocks of kBulkBytes
+// and more are anonymous mappings the kernel fills in one call (MAP_POPULATE); elements are
+// default-initialised, so resize() does not first write zeros over what the reader's
+// threads then write.
+#pragma once
+
+#include <sys/mman.h>
+
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace bzg {
+
+constexpr std::size_t kBulkBytes = std::size_t{1} << 20;
+
+template <class T>
+struct BulkAllocator {
+  using value_type = T;
+  BulkAllocator() = default;
+  template <class U>
+  BulkAllocator(const BulkAllocator<U>&) noexcept {}
+
+  T* allocate(std::size_t n) {
+    if (n > std::numeric_limits<std::size_t>::max() / sizeof(T)) throw std::bad_array_new_length();
+    if (n * sizeof(T) < kBulkBytes) return std::allocator<T>().allocate(n);
+    void* p = ::mmap(nullptr, n * sizeof(T), PROT_READ | PROT_WRITE,
+                     MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (n * sizeof(T) < kBulkBytes)
+      std::allocator<T>().deallocate(p, n);
+    else
+      ::munmap(p, n * sizeof(T));
+  }
+  // resize(n) default-initialises: trivial elements are left as they are.
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+  friend bool operator==(const BulkAllocator&, const BulkAllocator&) { return true; }
+  friend bool operator!=(const BulkAllocator&, const BulkAllocator&) { return false; }
+};
+
+template <class T>
+using BulkVector = std::vector<T, BulkAllocator<T>>;
+
+}  // namespace bzg

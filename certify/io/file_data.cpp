@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Reading a 20 MB .msh on this kind of (virtual) machine was dominated by page faults, one
+// per 4 KiB page of fresh memory (issue 14): the buffer is an anonymous mapping populated by
+// the kernel in one call (MAP_POPULATE), then filled by read(2) calls, in parallel parts
+// when asked. Not a mapping of the file itself: a file cut by another process while mapped
+// would end this one with SIGBUS.
+#include "certify/io/file_data.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cerrno>
+#include <exception>
+#include <new>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+#include "certify/io/input_error.h"
+
+namespace bzg {
+
+namespace {
+constexpr std::size_t kMinParallelBytes = std::size_t{1} << 20;  // below 1 MiB, one read
+constexpr std::size_t kPieceChunks = 16;  // chunks per read(2) call while counting newlines
+
+std::uint32_t count_newlines(const char* data, std::size_t n) {
+  std::uint32_t newlines = 0;  // a loop the compiler vectorizes
+  for (std::size_t i = 0; i < n; ++i) newlines += data[i] == '\n' ? 1 : 0;
+  return newlines;
+}
+
+// Reads [begin, end) of the file into data + begin: the bytes read (fewer when the file
+// ended first, -1 on a read error). With counts, also the newlines of each kLineChunk bytes
+// read (begin is then a chunk start), counted a piece at a time while it is in the cache.
+long long read_range(int fd, char* data, std::size_t begin, std::size_t end,
+                     std::vector<std::uint32_t>* counts) {
+  const std::size_t piece = counts ? kPieceChunks * kLineChunk : end - begin;
+  std::size_t at = begin;
+  while (at < end) {
+    const std::size_t stop = std::min(end, at + piece);
+    const std::size_t piece_start = at;
+    while (at < stop) {
+      const ssize_t got = ::pread(fd, data + at, stop - at, static_cast<off_t>(at));
+      if (got < 0 && errno == EINTR) continue;
+      if (got < 0) return -1;
+      if (got == 0) return static_cast<long long>(at - begin);
+      at += static_cast<std::size_t>(got);
+    }
+    if (counts)
+      for (std::size_t c = piece_start; c < stop; c += kLineChunk)
+        (*counts)[c / kLineChunk] = count_newlines(data + c, std::min(stop, c + kLineChunk) - c);
+  }
+  return static_cast<long long>(at - begin);
+}
+}  // namespace
+
+FileData::FileData(const std::string& path, unsigned threads) {
+  require_regular_file(path);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  struct stat st {};
+  if (fd < 0 || ::fstat(fd, &st) != 0) {
+    if (fd >= 0) ::close(fd);
+    throw InputError(path, 0, "cannot open: Permission denied or unreadable");
+  }
+  const auto file_size = static_cast<std::size_t>(st.st_size);
+  capacity_ = file_size + 1;
+  void* mapped = ::mmap(nullptr, capacity_, PROT_READ | PROT_WRITE,
+                        MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
+  if (mapped == MAP_FAILED) {
+    ::close(fd);
+    throw std::bad_alloc();
+  }
+  data_ = static_cast<char*>(mapped);
+  // Parts of whole chunks, one per thread; newlines counted only for parallel parsing.
+  const bool parallel = file_size >= kMinParallelBytes && threads > 1;
+  const std::size_t parts = parallel ? threads : 1;
+  const std::size_t chunks = (file_size + kLineChunk - 1) / kLineChunk;
+  if (parallel) newlines_.assign(chunks, 0);
+  const auto bound = [&](std::size_t k) { return std::min(file_size, k * chunks / parts * kLineChunk); };
+  std::vector<long long> got(parts, 0);
+  const auto part = [&](std::size_t k) {
+    got[k] = read_range(fd, data_, bound(k), bound(k + 1), parallel ? &newlines_ : nullptr);
+  };
+  {
+    std::vector<std::thread> readers;
+    for (std::size_t k = 1; k < parts; ++k) {
+      try {
+        readers.emplace_back(part, k);
+      } catch (const std::system_error&) {  // no thread to be had: read that part here
+        part(k);
+      }
+    }
+    part(0);
+    for (std::thread& t : readers) t.join();
+  }
+  ::close(fd);
+  // The bytes read without a gap: up to the first part that came back short.
+  bool unreadable = false;
+  for (std::size_t k = 0; k < parts; ++k) {
+    unreadable = got[k] < 0;
+    if (unreadable) break;
+    size_ = bound(k) + static_cast<std::size_t>(got[k]);
+    if (size_ < bound(k + 1)) break;
+  }
+  if (size_ < file_size) newlines_.clear();  // cut while read: no counts for the parts lost
+  const bool empty = view().find_first_not_of(" \t\r\n") == std::string_view::npos;
+  if (unreadable || empty) {
+    ::munmap(data_, capacity_);
+    throw InputError(path, 0, unreadable ? "cannot read the file" : "empty file");
+  }
+}
+
+FileData::~FileData() { ::munmap(data_, capacity_); }
+
+}  // namespace bzg

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The native .msh reader's working state (msh_file.cpp, msh_line_blocks.cpp): what has been
+// read so far, before it becomes an MshFile. Internal to the reader.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "certify/io/bulk_vector.h"
+#include "certify/io/input_error.h"
+#include "certify/io/msh_cursor.h"
+#include "certify/io/msh_element_types.h"
+#include "certify/io/msh_lines.h"
+
+namespace bzg::msh {
+
+constexpr int kVolumeDim = 3;
+constexpr int kSurfaceDim = 2;
+constexpr std::size_t kNone = ~std::size_t{0};
+
+// Node tag -> index into the coordinates: a table when the tags are dense (Gmsh numbers nodes
+// 1..N), else a hash map. Tag 0 and repeated tags are refused: Gmsh itself would merge them.
+class NodeIndex {
+ public:
+  NodeIndex(const std::string& path, const BulkVector<std::size_t>& tags) {
+    std::size_t max_tag = 0;
+    for (std::size_t t : tags) max_tag = std::max(max_tag, t);
+    dense_ = max_tag <= 2 * tags.size() + kSlack;
+    if (dense_)
+      table_.assign(max_tag + 1, kNone);
+    else
+      map_.reserve(tags.size());
+    for (std::size_t i = 0; i < tags.size(); ++i) {
+      if (tags[i] == 0)
+        throw InputError(path, 0, "node tag 0 (outside the format: .msh node tags start at 1)");
+      const bool fresh = dense_ ? std::exchange(table_[tags[i]], i) == kNone
+                                : map_.emplace(tags[i], i).second;
+      if (!fresh) throw InputError(path, 0, "node tag " + std::to_string(tags[i]) + " occurs twice");
+    }
+  }
+  // The index of the node with this tag, or kNone.
+  std::size_t find(std::size_t tag) const {
+    if (dense_) return tag < table_.size() ? table_[tag] : kNone;
+    const auto it = map_.find(tag);
+    return it != map_.end() ? it->second : kNone;
+  }
+
+ private:
+  static constexpr std::size_t kSlack = 16;
+  bool dense_ = true;
+  std::vector<std::size_t> table_;
+  std::unordered_map<std::size_t, std::size_t> map_;
+};
+
+// The nodes and the elements kept; element nodes as indices (every node is known by then:
+// $Nodes comes first).
+struct RawMesh {
+  BulkVector<std::size_t> node_tags;
+  BulkVector<std::array<double, 3>> coordinates;
+  std::optional<NodeIndex> index;  // once $Nodes is read
+  // type -> tags, node indices
+  std::map<int, std::pair<BulkVector<std::size_t>, BulkVector<std::size_t>>> tetrahedra;
+  std::map<int, std::size_t> other_volume;  // type -> count
+  std::size_t surface_triangles = 0;
+  std::size_t blocks_read_by_lines = 0;
+};
+
+// The first line of a 4.1 $Nodes or $Elements section: number of blocks, of items, smallest
+// and largest tag.
+struct BlocksHeader {
+  std::uint64_t blocks, total, min_tag, max_tag;
+};
+
+// Counts an element of type t that is not kept as a tetrahedron (3-D elements of other
+// types, surface triangles), `count` times.
+void count_other_element(const GmshElementType& t, RawMesh& mesh, std::size_t count);
+
+bool is_tetrahedron(const GmshElementType& t);
+
+// A 4.1 ASCII block read line by line on the index's threads (msh_lines.h), the cursor then
+// just past it: a node block (its tags, then its coordinates, `skipped` parametric values per
+// node), or an element block of type t. False, with nothing added and the cursor unmoved,
+// when a line is not exactly one record or a value is refused: the caller then reads the
+// block with the token reader, which names the error.
+bool read_node_block_by_lines(MshCursor& in, RawMesh& mesh, std::uint64_t count, int skipped,
+                              const BlocksHeader& range, const LineIndex& lines);
+bool read_element_block_by_lines(MshCursor& in, const GmshElementType& t, RawMesh& mesh,
+                                 std::uint64_t count, const BlocksHeader& range, const LineIndex& lines);
+
+}  // namespace bzg::msh

@@ -1,0 +1,237 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Reading a .msh on several threads (msh_lines.h, file_data.h): large MSH 4.1 ASCII blocks are
+// parsed line by line in parts, with the token reader as the fallback. What is read, and
+// every error message, must not depend on the number of threads, whatever the layout of the
+// file: the property mutates a large file (records split over lines, joined on one line,
+// blank lines, \r, tabs, bad values, missing nodes, lost lines) and compares 1, 2 and 3
+// threads. The values pinned are the generator's own doubles, printed with 17 digits, so
+// reading them back exactly is an independent check.
+#include <doctest/doctest.h>
+#include <rapidcheck.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "certify/io/file_data.h"
+#include "certify/io/input_error.h"
+#include "certify/io/msh_file.h"
+#include "certify/io/msh_lines.h"
+
+namespace {
+
+constexpr int kGrid = 21;            // kGrid^3 nodes: two node blocks of more than 4096 each
+constexpr int kSurfaceNodes = 4500;  // the first block: a surface entity, parametric (u, v)
+constexpr int kTriangles = 4500;     // an element block of surface triangles (not kept)
+constexpr int kTet4 = 4, kTriangle3 = 2;
+
+int node_count() { return kGrid * kGrid * kGrid; }
+
+// Node i (0-based) of a jittered grid: coordinates that need all 53 bits.
+std::array<double, 3> node_xyz(int i) {
+  const int x = i % kGrid, y = (i / kGrid) % kGrid, z = i / (kGrid * kGrid);
+  return {x + 0.1 / (1 + y), y + 1.0 / 3.0 + 1e-3 * z, z - 1.0 / 7.0 + 1e-9 * x};
+}
+
+int node_index(int x, int y, int z) { return x + kGrid * (y + kGrid * z); }
+
+// Six tetrahedra per grid cube (the Kuhn split), as 1-based node tags.
+std::vector<std::array<int, 4>> grid_tetrahedra() {
+  std::vector<std::array<int, 4>> out;
+  const int paths[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int z = 0; z + 1 < kGrid; ++z)
+    for (int y = 0; y + 1 < kGrid; ++y)
+      for (int x = 0; x + 1 < kGrid; ++x)
+        for (const auto& path : paths) {
+          std::array<int, 3> p{x, y, z};
+          std::array<int, 4> tet{};
+          tet[0] = node_index(p[0], p[1], p[2]) + 1;
+          for (int k = 0; k < 3; ++k) {
+            ++p[static_cast<std::size_t>(path[k])];
+            tet[static_cast<std::size_t>(k + 1)] = node_index(p[0], p[1], p[2]) + 1;
+          }
+          out.push_back(tet);
+        }
+  return out;
+}
+
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+// The large file, laid out as Gmsh writes it: one record per line.
+std::string large_v41() {
+  const int n = node_count();
+  const auto tets = grid_tetrahedra();
+  const int elements = kTriangles + static_cast<int>(tets.size());
+  std::string s = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n";
+  s += "2 " + std::to_string(n) + " 1 " + std::to_string(n) + "\n";
+  const auto block = [&](int dim, int first, int last, bool parametric) {
+    s += std::to_string(dim) + " 1 " + (parametric ? "1 " : "0 ") + std::to_string(last - first) + "\n";
+    for (int i = first; i < last; ++i) s += std::to_string(i + 1) + "\n";
+    for (int i = first; i < last; ++i) {
+      const auto p = node_xyz(i);
+      s += number(p[0]) + " " + number(p[1]) + " " + number(p[2]);
+      if (parametric) s += " 0.25 " + number(i / 3.0);
+      s += "\n";
+    }
+  };
+  block(2, 0, kSurfaceNodes, true);
+  block(3, kSurfaceNodes, n, false);
+  s += "$EndNodes\n$Elements\n2 " + std::to_string(elements) + " 1 " + std::to_string(elements) + "\n";
+  s += "2 1 " + std::to_string(kTriangle3) + " " + std::to_string(kTriangles) + "\n";
+  for (int t = 0; t < kTriangles; ++t)
+    s += std::to_string(t + 1) + " " + std::to_string(t + 1) + " " + std::to_string(t + 2) + " " +
+         std::to_string(t + 3) + "\n";
+  s += "3 1 " + std::to_string(kTet4) + " " + std::to_string(tets.size()) + "\n";
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    s += std::to_string(kTriangles + 1 + static_cast<int>(t));
+    for (int v : tets[t]) s += " " + std::to_string(v);
+    s += "\n";
+  }
+  return s + "$EndElements\n";
+}
+
+std::string write_temp(const std::string& bytes) {
+  const std::string path = std::filesystem::temp_directory_path().string() + "/bzg_msh_threads_" +
+                           std::to_string(::getpid()) + ".msh";
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+// What a read gives: the error message, or everything read, as comparable text.
+std::string outcome(const std::string& path, unsigned threads, bzg::MshFile* kept = nullptr) {
+  try {
+    bzg::MshFile m = bzg::read_msh(path, threads);
+    std::string out = "nodes " + std::to_string(m.coordinates.size()) + " triangles " +
+                      std::to_string(m.surface_triangles) + "\n";
+    for (const auto& p : m.coordinates)
+      out.append(reinterpret_cast<const char*>(p.data()), sizeof p);
+    for (const auto& b : m.tetrahedra) {
+      out += "\nblock " + std::to_string(b.type.gmsh_type) + "\n";
+      for (std::size_t t : b.tags) out += std::to_string(t) + " ";
+      for (std::size_t v : b.nodes) out += std::to_string(v) + " ";
+    }
+    if (kept) *kept = std::move(m);
+    return out;
+  } catch (const bzg::InputError& e) {
+    return std::string("error: ") + e.what();
+  }
+}
+
+// The generator's values, read back exactly.
+void check_the_large_mesh(const bzg::MshFile& m) {
+  REQUIRE(m.coordinates.size() == static_cast<std::size_t>(node_count()));
+  for (int i = 0; i < node_count(); ++i) CHECK(m.coordinates[static_cast<std::size_t>(i)] == node_xyz(i));
+  CHECK(m.surface_triangles == static_cast<std::size_t>(kTriangles));
+  const auto tets = grid_tetrahedra();
+  REQUIRE(m.tetrahedra.size() == 1);
+  const bzg::MshTetrahedra& b = m.tetrahedra[0];
+  REQUIRE(b.tags.size() == tets.size());
+  REQUIRE(b.nodes.size() == 4 * tets.size());
+  bool same = true;
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    same = same && b.tags[t] == kTriangles + 1 + t;
+    for (std::size_t k = 0; k < 4; ++k)
+      same = same && b.nodes[4 * t + k] == static_cast<std::size_t>(tets[t][k] - 1);
+  }
+  CHECK(same);
+}
+
+
+}  // namespace
+
+TEST_CASE("a large 4.1 ASCII .msh reads the same on 1, 2 and 3 threads, block by block in parallel") {
+  const std::string bytes = large_v41();
+  REQUIRE(bytes.size() > (std::size_t{1} << 20));  // large enough to be read in parts
+  const std::string path = write_temp(bytes);
+  bzg::MshFile one, two, three;
+  const std::string a = outcome(path, 1, &one), b = outcome(path, 2, &two),
+                    c = outcome(path, 3, &three);
+  check_the_large_mesh(one);
+  CHECK(a == b);
+  CHECK(a == c);
+  // The parallel path ran on every large block (two of nodes, two of elements).
+  CHECK(one.blocks_read_by_lines == 0);
+  CHECK(two.blocks_read_by_lines == 4);
+  CHECK(three.blocks_read_by_lines == 4);
+  // CRLF line ends (as written on Windows): still line by line, the same values.
+  std::string crlf;
+  for (char ch : bytes) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+  const std::string crlf_path = write_temp(crlf);
+  bzg::MshFile from_crlf;
+  CHECK(outcome(crlf_path, 2, &from_crlf) == a);
+  CHECK(from_crlf.blocks_read_by_lines == 4);
+  std::filesystem::remove(path);
+  std::filesystem::remove(crlf_path);
+}
+
+TEST_CASE("split_lines finds the lines of a block across chunks, as a count of newlines does") {
+  // Lines of lengths 1..200 (some empty), over several 64 KiB chunks, the last unterminated.
+  std::string data;
+  for (int i = 0; data.size() < 5 * bzg::kLineChunk; ++i) data += std::string(static_cast<std::size_t>((i * 37) % 200), 'x') + "\n";
+  data += "tail";
+  std::vector<std::uint32_t> counts((data.size() + bzg::kLineChunk - 1) / bzg::kLineChunk, 0);
+  for (std::size_t i = 0; i < data.size(); ++i) counts[i / bzg::kLineChunk] += data[i] == '\n';
+  std::vector<std::size_t> starts{0};  // every line's start, the naive way
+  for (std::size_t i = 0; i < data.size(); ++i)
+    if (data[i] == '\n') starts.push_back(i + 1);
+  const std::size_t lines = starts.size();  // the last, "tail", has no newline
+  starts.push_back(data.size());            // just past it
+  for (unsigned threads : {2u, 3u, 7u}) {
+    const bzg::LineIndex index{data, &counts, threads};
+    for (std::size_t first : {std::size_t{0}, std::size_t{1}, std::size_t{777}, lines - 2 * threads}) {
+      for (std::size_t n : {std::size_t{2} * threads, (lines - first) / 2, lines - first}) {
+        const auto split = bzg::split_lines(index, starts[first], n);
+        REQUIRE(split);
+        REQUIRE(split->size() == threads + 1);
+        for (unsigned k = 0; k <= threads; ++k) CHECK((*split)[k] == starts[first + k * n / threads]);
+      }
+      CHECK_FALSE(bzg::split_lines(index, starts[first], lines - first + 1));  // one line too many
+    }
+  }
+}
+
+TEST_CASE("every layout and every error reads the same on 1, 2 and 3 threads") {
+  const std::string base = large_v41();
+  // Mutations at a random byte of the node and element data (from the $Nodes header to the
+  // last element line, so that a space and a newline follow).
+  const std::size_t data_start = base.find("$Nodes\n") + 7;
+  const std::size_t data_end = base.rfind('\n', base.rfind("$EndElements") - 2);
+  CHECK(rc::check("outcome(1 thread) == outcome(2) == outcome(3) on a mutated large file", [&] {
+    std::string s = base;
+    // Full size: positions and kinds uniform from the first case on.
+    const auto at = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange<std::size_t>(data_start, data_end));
+    const int kind = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(0, 10));
+    static const char* const kNames[] = {"record split over two lines", "two records on a line",
+                                         "blank line",  "\\r before a newline", "tab for a space",
+                                         "bad digit",   "missing node",        "lost line",
+                                         "inf",         "out of range"};
+    const std::size_t space = s.find(' ', at), newline = s.find('\n', at);
+    switch (kind) {
+      case 0: s[space] = '\n'; break;
+      case 1: s[newline] = ' '; break;
+      case 2: s.insert(newline, "\n"); break;
+      case 3: s.insert(newline, "\r"); break;
+      case 4: s[space] = '\t'; break;
+      case 5: s[space + 1] = 'x'; break;
+      case 6: s.insert(space + 1, "9"); break;  // a tag or index that is not in the file
+      case 7: s.erase(newline, s.find('\n', newline + 1) - newline); break;
+      default:  // the next value replaced
+        s.replace(space + 1, s.find_first_of(" \n", space + 1) - space - 1, kind == 8 ? "inf" : "1e999");
+    }
+    const std::string path = write_temp(s);
+    const std::string a = outcome(path, 1), b = outcome(path, 2), c = outcome(path, 3);
+    std::filesystem::remove(path);
+    RC_TAG(kNames[kind], a.rfind("error: ", 0) == 0 ? "refused" : "read");
+    RC_ASSERT(a == b);
+    RC_ASSERT(a == c);
+  }));
+}
