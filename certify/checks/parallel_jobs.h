@@ -12,7 +12,9 @@
 #include <cstddef>
 #include <exception>
 #include <functional>
+#include <future>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -106,6 +108,39 @@ void parallel_sort(It first, It last, unsigned threads, Less less) {
   half.join();
   if (failure) std::rethrow_exception(failure);
   std::inplace_merge(first, middle, last, less);
+}
+
+// regularity() and geometry(), geometry's result returned. With `beside`, geometry runs on a
+// thread of its own beside regularity (issue 14: neither needs the other's result until the
+// verdict, and each has serial stretches, reading the mesh's structure or waiting for its
+// slowest element, that the other fills). An exception in either reaches the caller once
+// both have stopped.
+template <class Regularity, class Geometry>
+auto run_beside(bool beside, Regularity&& regularity, Geometry&& geometry) {
+  using Result = decltype(geometry());
+  std::future<Result> checks;
+  if (beside) {
+    try {
+      checks = std::async(std::launch::async, [&] {
+        struct FlintCache {  // this thread's FLINT cache, freed as it ends (as in parallel_map)
+          ~FlintCache() { flint_cleanup(); }
+        } cache;
+        return geometry();
+      });
+    } catch (const std::system_error&) {  // no thread to be had: one after the other
+    }
+  }
+  if (!checks.valid()) {
+    regularity();
+    return geometry();
+  }
+  try {
+    regularity();
+  } catch (...) {
+    checks.wait();
+    throw;
+  }
+  return checks.get();
 }
 
 }  // namespace bzg::certify

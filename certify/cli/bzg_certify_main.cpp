@@ -5,21 +5,18 @@
 // inconclusive elements stand between the mesh and a certificate.
 #include <CLI/CLI.hpp>
 
-#include <flint/flint.h>
-
 #include <chrono>
 #include <fstream>
 #include <functional>
-#include <future>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <system_error>
 #include <thread>
 
 #include "certify/checks/conformance.h"
 #include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_view.h"
+#include "certify/checks/parallel_jobs.h"
 #include "certify/cli/report.h"
 #include "certify/io/exact_mesh.h"
 #include "certify/io/exit_code.h"
@@ -62,39 +59,6 @@ double seconds_of(F&& f) {
   const auto start = std::chrono::steady_clock::now();
   f();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// regularity() and geometry(), geometry's result returned. With `beside`, geometry runs on a
-// thread of its own beside regularity (issue 14: neither needs the other's result until the
-// verdict, and each has serial stretches, reading the mesh's structure or waiting for its
-// slowest element, that the other fills). An exception in either reaches the caller once
-// both have stopped.
-template <class Regularity, class Geometry>
-auto run_beside(bool beside, Regularity&& regularity, Geometry&& geometry) {
-  using Result = decltype(geometry());
-  std::future<Result> checks;
-  if (beside) {
-    try {
-      checks = std::async(std::launch::async, [&] {
-        struct FlintCache {  // this thread's FLINT cache, freed as it ends (parallel_jobs.h)
-          ~FlintCache() { flint_cleanup(); }
-        } cache;
-        return geometry();
-      });
-    } catch (const std::system_error&) {  // no thread to be had: one after the other
-    }
-  }
-  if (!checks.valid()) {
-    regularity();
-    return geometry();
-  }
-  try {
-    regularity();
-  } catch (...) {
-    checks.wait();
-    throw;
-  }
-  return checks.get();
 }
 
 int run(const Options& o) {
@@ -157,7 +121,7 @@ int run(const Options& o) {
     }
     report.stages.read = lap();
     double conversion = 0;  // node ids and straightness for the mesh checks
-    bzg::certify::MeshCheckResult checks = run_beside(
+    bzg::certify::MeshCheckResult checks = bzg::certify::run_beside(
         o.threads > 1, [&] { report.stages.regularity = seconds_of(regularity); },
         [&] {
           conversion = seconds_of([&] { view = make_view(); });

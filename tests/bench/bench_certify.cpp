@@ -21,12 +21,14 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <thread>
 
 #include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_regularity.h"
 #include "certify/checks/mesh_view.h"
+#include "certify/checks/parallel_jobs.h"
 #include "certify/io/msh_gmsh.h"
 #include "tests/bench/gmsh_core.h"
 #include "tests/certify/gmsh_meshes.h"
@@ -117,6 +119,7 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
   bzg::test::write_msh(path, 4.1, false);
 
   bzg::MshFile mesh;
+  const Timing read_all = best_of(s.repeat, [&] { mesh = bzg::read_msh(path, s.threads); });
   const Timing read = best_of(s.repeat, [&] { mesh = bzg::read_msh(path); });
   bzg::certify::MeshRegularity regularity;
   const auto regularity_on = [&](unsigned threads) {
@@ -130,10 +133,18 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
   const auto full_on = [&](unsigned threads) {
     bzg::certify::MeshRegularityOptions options;
     options.threads = threads;
+    // As bzg-certify does it: the mesh checks beside the regularity check on two or more.
     return best_of(s.repeat, [&] {
-      const auto r = bzg::certify::certify_mesh_regularity(mesh, options);
-      const bzg::certify::MshView view(mesh, threads);
-      injectivity = bzg::certify::check_mesh(view, r.regular == r.elements, threads).injectivity;
+      bzg::certify::MeshRegularity r;
+      std::unique_ptr<bzg::certify::MshView> view;
+      auto checks = bzg::certify::run_beside(
+          threads > 1, [&] { r = bzg::certify::certify_mesh_regularity(mesh, options); },
+          [&] {
+            view = std::make_unique<bzg::certify::MshView>(mesh, threads);
+            return bzg::certify::check_mesh_geometry(*view, threads);
+          });
+      bzg::certify::set_injectivity(checks, *view, r.regular == r.elements);
+      injectivity = checks.injectivity;
     });
   };
   const Timing full_1 = full_on(1), full_all = full_on(s.threads);
@@ -165,6 +176,7 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
       {"regularity_1_thread_vs_gmsh_core", ratio(gmsh_core, regularity_1, 2)},
       {"regularity_speedup_all_threads", speedup(regularity_1, regularity_all, 1.7)},
       {"full_certificate_speedup_all_threads", speedup(full_1, full_all, 1.7)},
+      {"read_speedup_all_threads", speedup(read, read_all, 1.7)},
       {"process_speedup_all_threads", speedup(process_1, process_all, 1.7)}};
   if (shape == Shape::Sphere && order == 3)
     ratios["regularity_1_thread_vs_interval_peer"] =
@@ -180,6 +192,7 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
           {"gmsh_nonpositive_lower_bound", gmsh.nonpositive},
           {"gmsh_check_exit", gmsh_exit},
           {"read", rate(n, read)},
+          {"read_all_threads", rate(n, read_all)},
           {"regularity_1_thread", rate(n, regularity_1)},
           {"regularity_all_threads", rate(n, regularity_all)},
           {"full_certificate_1_thread", rate(n, full_1)},
