@@ -4,6 +4,8 @@
 #include <flint/fmpz.h>
 
 #include <algorithm>
+#include <atomic>
+#include <memory>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -41,30 +43,46 @@ struct KeyHash {
 
 // One id per distinct point, numbered in order of first appearance: open addressing over the
 // node indices (a node-based std::unordered_map spent most of MshView's construction walking
-// its chains).
-std::vector<std::uint32_t> canonical_ids(const BulkVector<std::array<double, 3>>& xyz) {
+// its chains). On `threads` threads: each node is inserted with compare-and-swap, a slot
+// keeping the least node index with its key (a key, once in a slot, stays there: linear
+// probing without deletion, so equal keys meet in one slot); then each node looks up its
+// slot's least index, and the numbering by first appearance is a serial pass. The ids are
+// those of the one-thread insertion order on any number of threads.
+std::vector<std::uint32_t> canonical_ids(const BulkVector<std::array<double, 3>>& xyz,
+                                         unsigned threads) {
   constexpr std::uint32_t kEmpty = ~std::uint32_t{0};
   if (xyz.size() >= kEmpty) throw std::invalid_argument("more than 2^32 - 1 nodes");
   std::size_t capacity = 16;
   while (capacity < 2 * xyz.size()) capacity <<= 1;
-  std::vector<std::uint32_t> slot(capacity, kEmpty), id(xyz.size());
-  std::uint32_t next = 0;
-  for (std::size_t i = 0; i < xyz.size(); ++i) {
-    const Key key = key_of(xyz[i][0], xyz[i][1], xyz[i][2]);
-    std::size_t h = key_hash(key) & (capacity - 1);
-    for (;; h = (h + 1) & (capacity - 1)) {
-      const std::uint32_t j = slot[h];
-      if (j == kEmpty) {
-        slot[h] = static_cast<std::uint32_t>(i);
-        id[i] = next++;
-        break;
+  const std::size_t mask = capacity - 1;
+  std::unique_ptr<std::atomic<std::uint32_t>[]> slot(new std::atomic<std::uint32_t>[capacity]);
+  for (std::size_t h = 0; h < capacity; ++h) slot[h].store(kEmpty, std::memory_order_relaxed);
+  const auto key = [&](std::size_t i) { return key_of(xyz[i][0], xyz[i][1], xyz[i][2]); };
+  // The slot holding node i's key once i is inserted (or any node with its key is).
+  const auto find = [&](const Key& k) {
+    std::size_t h = key_hash(k) & mask;
+    for (std::uint32_t j = slot[h].load(); j != kEmpty && key(j) != k; j = slot[h].load())
+      h = (h + 1) & mask;
+    return h;
+  };
+  parallel_map<char>(xyz.size(), threads, {}, [&](std::size_t i) -> char {
+    const Key k = key(i);
+    for (std::size_t h = key_hash(k) & mask;; h = (h + 1) & mask) {
+      std::uint32_t j = slot[h].load();
+      if (j == kEmpty && slot[h].compare_exchange_strong(j, static_cast<std::uint32_t>(i))) return 0;
+      if (j == kEmpty || key(j) != k) continue;  // j: what another thread just put there
+      while (i < j && !slot[h].compare_exchange_weak(j, static_cast<std::uint32_t>(i))) {
       }
-      if (key_of(xyz[j][0], xyz[j][1], xyz[j][2]) == key) {
-        id[i] = id[j];
-        break;
-      }
+      return 0;
     }
-  }
+  });
+  std::vector<std::uint32_t> first(xyz.size()), id(xyz.size());
+  parallel_map<char>(xyz.size(), threads, {}, [&](std::size_t i) -> char {
+    first[i] = slot[find(key(i))].load();
+    return 0;
+  });
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < xyz.size(); ++i) id[i] = first[i] == i ? next++ : id[first[i]];
   return id;
 }
 
@@ -163,7 +181,7 @@ std::optional<std::vector<BoundedPoint>> NetsView::bounded(std::size_t e) const 
 
 MshView::MshView(const MshFile& mesh, unsigned threads) : mesh_(mesh) {
   // Node coordinates are exact doubles: equal doubles, equal points.
-  const std::vector<std::uint32_t> node_id = canonical_ids(mesh.coordinates);
+  const std::vector<std::uint32_t> node_id = canonical_ids(mesh.coordinates, threads);
   for (std::size_t b = 0; b < mesh.tetrahedra.size(); ++b) {
     const MshTetrahedra& block = mesh.tetrahedra[b];
     conversions_.push_back(lagrange_conversion(block.type));
@@ -172,17 +190,18 @@ MshView::MshView(const MshFile& mesh, unsigned threads) : mesh_(mesh) {
     const std::size_t count = conversion.num_nodes();
     std::vector<std::size_t> position(count);  // node k -> its control point's storage index
     for (std::size_t k = 0; k < count; ++k) position[k] = simplex3_index(n, conversion.lattice(k));
-    elements_.reserve(elements_.size() + block.tags.size());
-    offsets_.reserve(offsets_.size() + block.tags.size());
-    ids_.reserve(ids_.size() + block.tags.size() * count);
-    for (std::size_t e = 0; e < block.tags.size(); ++e) {
-      elements_.push_back(Element{b, e});
-      offsets_.push_back(ids_.size());
-      ids_.resize(ids_.size() + count);
-      std::uint32_t* out = &ids_[offsets_.back()];
+    const std::size_t m = block.tags.size(), first_element = elements_.size(), first_id = ids_.size();
+    elements_.resize(first_element + m);
+    offsets_.resize(first_element + m);
+    ids_.resize(first_id + m * count);
+    parallel_map<char>(m, threads, {}, [&](std::size_t e) -> char {
+      elements_[first_element + e] = Element{b, e};
+      offsets_[first_element + e] = first_id + e * count;
+      std::uint32_t* out = &ids_[first_id + e * count];
       const std::size_t* nodes = &block.nodes[e * count];
       for (std::size_t k = 0; k < count; ++k) out[position[k]] = node_id[nodes[k]];
-    }
+      return 0;
+    });
   }
   // Per element: bit 0 straight, bit 1 called not straight by the filter.
   const auto flags = parallel_map<unsigned char>(elements_.size(), threads, {}, [&](std::size_t e) {

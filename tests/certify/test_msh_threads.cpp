@@ -15,9 +15,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "certify/checks/mesh_view.h"
 #include "certify/io/file_data.h"
 #include "certify/io/input_error.h"
 #include "certify/io/msh_file.h"
@@ -233,5 +236,54 @@ TEST_CASE("every layout and every error reads the same on 1, 2 and 3 threads") {
     RC_TAG(kNames[kind], a.rfind("error: ", 0) == 0 ? "refused" : "read");
     RC_ASSERT(a == b);
     RC_ASSERT(a == c);
+  }));
+}
+
+TEST_CASE("MshView's node ids on 1, 2 and 3 threads: equal points, equal ids, in order of first use") {
+  CHECK(rc::check("ids(e) are the first-appearance numbers of e's points on any thread count", [] {
+    // Nodes drawn from fewer points (so most repeat), zeros signed at random (-0.0 and 0.0
+    // are the same point), in meshes large enough for every thread to claim several chunks,
+    // with points first used late (so that threads race to insert them).
+    const auto seed = *rc::gen::arbitrary<std::uint32_t>();
+    const int points = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(1, 8000));
+    const int nodes = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(4, 40000));
+    std::mt19937 random(seed);
+    // Point p: (p / 7, 0 or 1/3, 0), distinct for distinct p.
+    const auto value = [&](int p, int c) {
+      const double x = c == 0 ? p / 7.0 : c == 1 && p % 2 == 0 ? 1 / 3.0 : 0.0;
+      return x == 0 && (random() & 1) ? -0.0 : x;
+    };
+    bzg::MshFile m;
+    std::vector<int> point_of(static_cast<std::size_t>(nodes));
+    for (int& p : point_of) {
+      p = static_cast<int>(random() % static_cast<unsigned>(points));
+      m.coordinates.push_back({value(p, 0), value(p, 1), value(p, 2)});
+    }
+    bzg::MshTetrahedra block;
+    block.type = bzg::MshElementType{kTet4, "Tetrahedron 4", 1, 4, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1}};
+    for (int e = 0; 4 * e + 3 < nodes; ++e) {
+      block.tags.push_back(static_cast<std::size_t>(e + 1));
+      for (int k = 0; k < 4; ++k) block.nodes.push_back(static_cast<std::size_t>(4 * e + k));
+    }
+    m.tetrahedra.push_back(block);
+    // The expected ids: each point numbered by its first node.
+    std::map<int, std::uint32_t> id_of_point;
+    std::vector<std::uint32_t> expected;
+    for (int p : point_of)
+      expected.push_back(id_of_point.emplace(p, static_cast<std::uint32_t>(id_of_point.size())).first->second);
+    for (unsigned threads : {1u, 2u, 3u}) {
+      const bzg::certify::MshView view(m, threads);
+      for (std::size_t e = 0; e < view.size(); ++e) {
+        std::array<std::uint32_t, 4> got{}, want{};
+        for (std::size_t k = 0; k < 4; ++k) {
+          got[k] = view.ids(e)[k];
+          want[k] = expected[4 * e + k];
+        }
+        std::sort(got.begin(), got.end());
+        std::sort(want.begin(), want.end());
+        RC_ASSERT(got == want);
+      }
+    }
+    RC_TAG(points < 100 ? "under 100 points" : "100 points or more", nodes >= 4096 ? "large" : "small");
   }));
 }
