@@ -166,7 +166,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-depth", o.max_depth, "bisection levels per element before Inconclusive")
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
-  app.add_option("--threads", o.threads, "worker threads")
+  app.add_option("--threads", o.threads,
+                 "worker threads per stage (with 2 or more, the mesh checks run beside the "
+                 "regularity check, each stage on this many)")
       ->check(CLI::Range(1u, 256u))
       ->capture_default_str();
   app.add_flag("--quiet", o.quiet, "no progress messages on stderr");
