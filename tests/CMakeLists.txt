@@ -85,6 +85,10 @@ doctest_discover_tests(test_certify TEST_PREFIX "test_certify:")
 
 # Against Gmsh: meshes made with the Gmsh SDK in the test itself. Labelled slow.
 find_library(GMSH_LIB gmsh REQUIRED)
+# LD_PRELOAD shim that makes thread starts fail (tests/cli/check_thread_failure.sh).
+add_library(bzg_fail_thread_start MODULE support/fail_thread_start.cpp)
+target_link_libraries(bzg_fail_thread_start PRIVATE ${CMAKE_DL_LIBS})
+
 add_library(bzg_test_gmsh STATIC certify/gmsh_meshes.cpp)
 bzg_project_target(bzg_test_gmsh)
 target_link_libraries(bzg_test_gmsh PUBLIC bzg_gmsh_io ${GMSH_LIB})

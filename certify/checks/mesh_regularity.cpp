@@ -102,10 +102,7 @@ std::vector<ElementNet> exact_nets(const MshFile& mesh, std::vector<std::size_t>
   return out;
 }
 
-MeshRegularity certify_nets(const std::vector<ElementNet>& nets,
-                            const std::vector<std::size_t>& tags,
-                            const MeshRegularityOptions& options) {
-  std::set<int> orders;
+void check_certifiable(const std::vector<ElementNet>& nets, const std::vector<std::size_t>& tags) {
   for (std::size_t i = 0; i < nets.size(); ++i) {
     const ElementNet& e = nets[i];
     if (e.degree < 1 || e.degree > kMaxCertifyDegree)
@@ -117,15 +114,22 @@ MeshRegularity certify_nets(const std::vector<ElementNet>& nets,
                                   std::to_string(e.points.size()) + " control points, degree " +
                                   std::to_string(e.degree) + " needs " +
                                   std::to_string(simplex3_count(e.degree)));
-    orders.insert(e.degree);
   }
+}
+
+MeshRegularity certify_nets(const std::vector<ElementNet>& nets,
+                            const std::vector<std::size_t>& tags,
+                            const MeshRegularityOptions& options) {
+  check_certifiable(nets, tags);
+  std::set<int> orders;
+  for (const ElementNet& e : nets) orders.insert(e.degree);
   const auto results = parallel_map<RegularityResult>(
       nets.size(), options.threads, options.progress,
       [&](std::size_t i) { return certify_regularity(nets[i], options.element); });
   return summarize(results, tags, std::vector<int>(orders.begin(), orders.end()));
 }
 
-MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularityOptions& options) {
+void check_certifiable(const MshFile& mesh, const MeshRegularityOptions& options) {
   if (!mesh.other_volume_elements.empty() && !options.tetrahedra_only) {
     std::string others;
     for (const auto& [type, count] : mesh.other_volume_elements)
@@ -134,6 +138,11 @@ MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularity
         "3-D elements other than tetrahedra (" + others +
         ") cannot be certified; --tetrahedra-only checks the tetrahedra alone");
   }
+  for (const MshTetrahedra& block : mesh.tetrahedra) require_supported(block.type);
+}
+
+MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularityOptions& options) {
+  check_certifiable(mesh, options);
   std::vector<std::unique_ptr<LagrangeToBernstein>> conversions;
   std::vector<std::unique_ptr<LagrangeJacobianFilter>> filters;
   std::vector<Job> jobs;

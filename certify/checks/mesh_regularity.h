@@ -47,6 +47,12 @@ struct MeshRegularityOptions {
 // checking (in any worker thread, std::bad_alloc included) reach the caller.
 MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularityOptions& options);
 
+// The refusals above on their own, before any work (cheap: the element types and degrees):
+// bzg-certify makes them before it starts the mesh checks beside the regularity check, so
+// that a refused input is refused at once.
+void check_certifiable(const MshFile& mesh, const MeshRegularityOptions& options);
+void check_certifiable(const std::vector<ElementNet>& nets, const std::vector<std::size_t>& tags);
+
 // Every tetrahedron of the mesh as an exact Bezier net, with its tag (same order).
 std::vector<ElementNet> exact_nets(const MshFile& mesh, std::vector<std::size_t>& tags);
 

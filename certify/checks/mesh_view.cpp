@@ -123,7 +123,7 @@ bool is_zero_combination(const std::array<double, 5>& v, const std::array<long, 
 
 }  // namespace
 
-std::unique_ptr<LagrangeToBernstein> lagrange_conversion(const MshElementType& t) {
+void require_supported(const MshElementType& t) {
   if (t.order > kMaxCertifyDegree)
     throw std::invalid_argument("Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
                                 ") has order " + std::to_string(t.order) +
@@ -134,6 +134,10 @@ std::unique_ptr<LagrangeToBernstein> lagrange_conversion(const MshElementType& t
         "Gmsh element type " + std::to_string(t.gmsh_type) + " (" + t.name +
         ") is an incomplete (serendipity) tetrahedron; only complete Lagrange "
         "tetrahedra are supported");
+}
+
+std::unique_ptr<LagrangeToBernstein> lagrange_conversion(const MshElementType& t) {
+  require_supported(t);
   try {
     return std::make_unique<LagrangeToBernstein>(t.order, t.local_coords);
   } catch (const std::invalid_argument& e) {

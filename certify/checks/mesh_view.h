@@ -93,7 +93,9 @@ class MshView final : public MeshView {
 };
 
 // The Lagrange-to-Bernstein conversion of a Gmsh tetrahedron type; std::invalid_argument,
-// naming the type, for an order above kMaxCertifyDegree or an incomplete element.
+// naming the type, for an order above kMaxCertifyDegree or an incomplete element (those two
+// checked alone by require_supported, at no cost), or reference nodes off the lattice.
 std::unique_ptr<LagrangeToBernstein> lagrange_conversion(const MshElementType& t);
+void require_supported(const MshElementType& t);
 
 }  // namespace bzg::certify

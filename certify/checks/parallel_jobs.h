@@ -66,10 +66,25 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
     worker();
     flint_cleanup();
   };
+  // A thread that cannot be started (std::system_error) is done without: the workers that
+  // run claim its jobs.
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < std::max(1u, threads); ++t) pool.emplace_back(spawned);
+  pool.reserve(std::max(1u, threads) - 1);
+  for (unsigned t = 1; t < std::max(1u, threads); ++t) {
+    try {
+      pool.emplace_back(spawned);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
+  std::thread main_worker;
   if (progress) {
-    std::thread main_worker(spawned);
+    try {
+      main_worker = std::thread(spawned);
+    } catch (const std::system_error&) {  // then no progress: this thread works instead
+    }
+  }
+  if (main_worker.joinable()) {
     auto last = std::chrono::steady_clock::now();
     while (done < count && !failed) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -97,13 +112,19 @@ void parallel_sort(It first, It last, unsigned threads, Less less) {
   }
   const It middle = first + (last - first) / 2;
   std::exception_ptr failure;
-  std::thread half([&] {
-    try {
-      std::sort(first, middle, less);
-    } catch (...) {
-      failure = std::current_exception();
-    }
-  });
+  std::thread half;
+  try {
+    half = std::thread([&] {
+      try {
+        std::sort(first, middle, less);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+    });
+  } catch (const std::system_error&) {  // no thread to be had: one sort
+    std::sort(first, last, less);
+    return;
+  }
   std::sort(middle, last, less);
   half.join();
   if (failure) std::rethrow_exception(failure);

@@ -105,6 +105,7 @@ int run(const Options& o) {
       }
       // Face, edge and straight elements: their union is that of their linear versions.
       pairwise.assign(nets.size(), true);
+      bzg::certify::check_certifiable(nets, tags);
       regularity = [&] {
         report.regularity = bzg::certify::certify_nets(nets, tags, options);
         if (o.patches.empty()) return;
@@ -116,6 +117,7 @@ int run(const Options& o) {
       make_view = [&] { return std::make_unique<bzg::certify::NetsView>(nets, tags, pairwise); };
     } else {
       mesh = bzg::read_msh(o.mesh, o.threads);
+      bzg::certify::check_certifiable(mesh, options);
       regularity = [&] { report.regularity = bzg::certify::certify_mesh_regularity(mesh, options); };
       make_view = [&] { return std::make_unique<bzg::certify::MshView>(mesh, o.threads); };
     }

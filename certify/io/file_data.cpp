@@ -76,6 +76,22 @@ FileData::FileData(const std::string& path, unsigned threads) {
     throw std::bad_alloc();
   }
   data_ = static_cast<char*>(mapped);
+  try {
+    read_all(fd, file_size, threads);
+  } catch (...) {  // std::bad_alloc included: neither the mapping nor the file is left open
+    ::close(fd);
+    ::munmap(data_, capacity_);
+    throw;
+  }
+  ::close(fd);
+  const bool unreadable = size_ == kUnreadable;
+  if (unreadable || view().find_first_not_of(" \t\r\n") == std::string_view::npos) {
+    ::munmap(data_, capacity_);
+    throw InputError(path, 0, unreadable ? "cannot read the file" : "empty file");
+  }
+}
+
+void FileData::read_all(int fd, std::size_t file_size, unsigned threads) {
   // Parts of whole chunks, one per thread; newlines counted only for parallel parsing.
   const bool parallel = file_size >= kMinParallelBytes && threads > 1;
   const std::size_t parts = parallel ? threads : 1;
@@ -88,6 +104,7 @@ FileData::FileData(const std::string& path, unsigned threads) {
   };
   {
     std::vector<std::thread> readers;
+    readers.reserve(parts - 1);
     for (std::size_t k = 1; k < parts; ++k) {
       try {
         readers.emplace_back(part, k);
@@ -98,21 +115,16 @@ FileData::FileData(const std::string& path, unsigned threads) {
     part(0);
     for (std::thread& t : readers) t.join();
   }
-  ::close(fd);
   // The bytes read without a gap: up to the first part that came back short.
-  bool unreadable = false;
   for (std::size_t k = 0; k < parts; ++k) {
-    unreadable = got[k] < 0;
-    if (unreadable) break;
+    if (got[k] < 0) {
+      size_ = kUnreadable;
+      return;
+    }
     size_ = bound(k) + static_cast<std::size_t>(got[k]);
     if (size_ < bound(k + 1)) break;
   }
   if (size_ < file_size) newlines_.clear();  // cut while read: no counts for the parts lost
-  const bool empty = view().find_first_not_of(" \t\r\n") == std::string_view::npos;
-  if (unreadable || empty) {
-    ::munmap(data_, capacity_);
-    throw InputError(path, 0, unreadable ? "cannot read the file" : "empty file");
-  }
 }
 
 FileData::~FileData() { ::munmap(data_, capacity_); }

@@ -31,6 +31,9 @@ class FileData {
   const std::vector<std::uint32_t>& newlines_per_chunk() const { return newlines_; }
 
  private:
+  static constexpr std::size_t kUnreadable = ~std::size_t{0};  // size_ after a read error
+  void read_all(int fd, std::size_t file_size, unsigned threads);
+
   char* data_ = nullptr;
   std::size_t capacity_ = 0;  // bytes mapped
   std::size_t size_ = 0;      // bytes read

@@ -77,11 +77,20 @@ Header read_header(MshCursor& in) {
   return h;
 }
 
-// A count from the file as a reservation hint, capped (a corrupt count must not allocate):
-// every item takes at least a byte of what is left of the file.
-std::size_t capped(std::uint64_t count, const MshCursor& in) {
+// A count from the file as a reservation hint, capped: a corrupt count must not allocate (the
+// reader's arrays are populated mappings, bulk_vector.h, so what is reserved is memory used).
+// Every record takes at least `record_bytes` of what is left of the file, so what an honest
+// file's hint asks for is what its records need: at most 4 bytes of memory per byte of file.
+std::size_t capped(std::uint64_t count, const MshCursor& in, std::size_t record_bytes) {
   constexpr std::uint64_t kMaxHint = std::uint64_t{1} << 24;
-  return static_cast<std::size_t>(std::min({count, kMaxHint, std::uint64_t{in.remaining()}}));
+  return static_cast<std::size_t>(std::min({count, kMaxHint, std::uint64_t{in.remaining() / record_bytes}}));
+}
+
+// The fewest bytes a node takes in the file: "t\nx y z\n" in ASCII (2 + 6; its tag and
+// coordinates, 32 bytes, are kept), a tag and three doubles in binary.
+std::size_t node_bytes(bool binary, std::size_t tag_bytes) {
+  constexpr std::size_t kAsciiNode = 8;
+  return binary ? tag_bytes + 3 * sizeof(double) : kAsciiNode;
 }
 
 BlocksHeader read_blocks_header(MshCursor& in, bool binary) {
@@ -108,8 +117,9 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh, const LineIndex& l
   using Size = std::uint64_t;
   const BlocksHeader header = read_blocks_header(in, binary);
   const auto [blocks, total, min_tag, max_tag] = header;
-  mesh.node_tags.reserve(capped(total, in));
-  mesh.coordinates.reserve(capped(total, in));
+  const std::size_t hint = capped(total, in, node_bytes(binary, sizeof(std::uint64_t)));
+  mesh.node_tags.reserve(hint);
+  mesh.coordinates.reserve(hint);
   std::vector<std::size_t> tags;
   for (Size b = 0; b < blocks; ++b) {
     const auto dim = in.value<std::int32_t>(binary, "an entity dimension");
@@ -148,8 +158,9 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh, const LineIndex& l
 void read_nodes_v2(MshCursor& in, bool binary, RawMesh& mesh) {
   const auto total = in.number<std::uint64_t>("the number of nodes");
   if (binary) in.line();  // the binary records start on the next line
-  mesh.node_tags.reserve(capped(total, in));
-  mesh.coordinates.reserve(capped(total, in));
+  const std::size_t hint = capped(total, in, node_bytes(binary, sizeof(std::int32_t)));
+  mesh.node_tags.reserve(hint);
+  mesh.coordinates.reserve(hint);
   for (std::uint64_t i = 0; i < total; ++i) {
     const std::int64_t tag = binary ? in.binary<std::int32_t>()
                                     : static_cast<std::int64_t>(in.number<std::uint32_t>("a node tag"));
@@ -194,7 +205,8 @@ void add_element(MshCursor& in, const GmshElementType& t, RawMesh& mesh, Next&& 
 void reserve(const GmshElementType& t, RawMesh& mesh, std::uint64_t count, const MshCursor& in) {
   if (!is_tetrahedron(t)) return;
   auto& [tags, nodes] = mesh.tetrahedra[t.type];
-  const std::size_t n = capped(count, in) / static_cast<std::size_t>(t.num_nodes);
+  // Its tag and nodes, each at least two bytes ("v "; more in binary), 8 bytes each kept.
+  const std::size_t n = capped(count, in, 2 * (1 + static_cast<std::size_t>(t.num_nodes)));
   tags.reserve(tags.size() + n);
   nodes.reserve(nodes.size() + n * static_cast<std::size_t>(t.num_nodes));
 }

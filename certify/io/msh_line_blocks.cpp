@@ -20,6 +20,13 @@ std::optional<std::size_t> next_line_start(std::string_view data, std::size_t po
   return pos + 1;
 }
 
+// Room in the split's bytes for `fields` values, each a character and a separator (the last
+// perhaps without its newline, at the end of the file): a block that passes this check asks
+// for no more memory than its values need (8 bytes each, 4 per byte of file).
+bool holds_fields(const std::vector<std::size_t>& split, std::uint64_t fields) {
+  return split.back() - split.front() + 1 >= 2 * fields;
+}
+
 bool in_range(std::uint64_t tag, const BlocksHeader& range) {
   return tag >= range.min_tag && tag <= range.max_tag;
 }
@@ -33,8 +40,8 @@ bool read_node_block_by_lines(MshCursor& in, RawMesh& mesh, std::uint64_t count,
   const auto tag_lines = split_lines(lines, *start, count);
   if (!tag_lines) return false;
   const auto xyz_lines = split_lines(lines, tag_lines->back(), count);
-  // Each value takes at least a byte: what is allocated below is bounded by the file's size.
-  if (!xyz_lines || xyz_lines->back() - xyz_lines->front() < count * (3 + skipped)) return false;
+  if (!xyz_lines || !holds_fields(*xyz_lines, count * static_cast<std::uint64_t>(3 + skipped)))
+    return false;
   const std::size_t first = mesh.node_tags.size();
   mesh.node_tags.resize(first + count);
   mesh.coordinates.resize(first + count);
@@ -77,8 +84,7 @@ bool read_element_block_by_lines(MshCursor& in, const GmshElementType& t, RawMes
   if (!start) return false;
   const auto split = split_lines(lines, *start, count);
   const auto nodes = static_cast<std::size_t>(t.num_nodes);
-  // Each value takes at least a byte: what is allocated below is bounded by the file's size.
-  if (!split || split->back() - split->front() < count * (1 + nodes)) return false;
+  if (!split || !holds_fields(*split, count * (1 + nodes))) return false;
   auto* kept = is_tetrahedron(t) ? &mesh.tetrahedra[t.type] : nullptr;
   const std::size_t first = kept ? kept->first.size() : 0;
   if (kept) {

@@ -109,6 +109,7 @@ bool parse_split_lines(std::string_view data, const std::vector<std::size_t>& sp
     }
   };
   std::vector<std::thread> threads;
+  threads.reserve(parts - 1);  // std::bad_alloc here, before any thread runs
   for (std::size_t k = 1; k < parts; ++k) {
     try {
       threads.emplace_back(run, k);

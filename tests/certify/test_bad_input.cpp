@@ -49,6 +49,12 @@ TEST_CASE("a net of an unsupported degree is refused before any work, naming the
   ElementNet short_net{2, std::vector<bzg::RawPoint>(7)};
   CHECK_THROWS_WITH_AS(certify_nets({short_net}, {5}, options),
                        doctest::Contains("element 5 has 7 control points"), std::invalid_argument);
+  // The same refusals alone, as bzg-certify makes them before the mesh checks start.
+  CHECK_THROWS_WITH_AS(check_certifiable({net}, {42}), doctest::Contains("element 42 has degree 8"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(check_certifiable({short_net}, {5}),
+                       doctest::Contains("element 5 has 7 control points"), std::invalid_argument);
+  CHECK_NOTHROW(check_certifiable({ElementNet{2, std::vector<bzg::RawPoint>(10)}}, {5}));
 }
 
 TEST_CASE("reference nodes must be lattice points up to rounding, not within half a step") {
@@ -95,7 +101,10 @@ TEST_CASE("3-D elements other than tetrahedra are refused unless only tetrahedra
   MeshRegularityOptions options;
   CHECK_THROWS_WITH_AS(certify_mesh_regularity(mesh, options), doctest::Contains("1 Hexahedron 8"),
                        std::invalid_argument);
+  CHECK_THROWS_WITH_AS(check_certifiable(mesh, options), doctest::Contains("1 Hexahedron 8"),
+                       std::invalid_argument);
   options.tetrahedra_only = true;
+  CHECK_NOTHROW(check_certifiable(mesh, options));
   const MeshRegularity r = certify_mesh_regularity(mesh, options);
   CHECK(r.elements == 1);
   CHECK(r.regular == 1);

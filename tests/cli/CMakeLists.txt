@@ -346,6 +346,17 @@ bzg_certify_test(no_input 2 "MESH is required")
 bzg_certify_test(version 0 "bzg-certify ${PROJECT_VERSION}" --version)
 bzg_certify_test(unwritable_report 2 "cannot write the report" ${gm}/torus_order3_optimized.msh --report /nonexistent/dir/r.json)
 
+# Threads that cannot be started (pthread_create failing from its n-th call) are done without.
+add_test(NAME cli:certify_thread_start_failure
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_thread_failure.sh $<TARGET_FILE:bzg-certify>
+                 $<TARGET_FILE:bzg_fail_thread_start> ${gm}/torus_order3_optimized.msh)
+set_tests_properties(cli:certify_thread_start_failure PROPERTIES FIXTURES_REQUIRED gmsh_meshes)
+
+# A lying count reserves no more than the file could hold (within 192 MiB of address space).
+add_test(NAME cli:certify_lying_count
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_lying_count.sh $<TARGET_FILE:bzg-certify>
+                 ${CMAKE_CURRENT_BINARY_DIR}/lying_count)
+
 # The JSON report lists failures by element tag.
 add_test(NAME cli:certify_report_json
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_report.sh $<TARGET_FILE:bzg-certify> ${gm}/torus_order3.msh
