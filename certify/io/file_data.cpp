@@ -26,7 +26,7 @@ namespace bzg {
 
 namespace {
 constexpr std::size_t kMinParallelBytes = std::size_t{1} << 20;  // below 1 MiB, one read
-constexpr std::size_t kPieceChunks = 16;  // chunks per read(2) call while counting newlines
+constexpr std::size_t kPieceChunks = 1;  // chunks per read(2) call while counting newlines
 
 std::uint32_t count_newlines(const char* data, std::size_t n) {
   std::uint32_t newlines = 0;  // a loop the compiler vectorizes
