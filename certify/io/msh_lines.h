@@ -76,9 +76,10 @@ struct LineIndex {
   }
 };
 
-// The next `lines` lines of the data from pos, cut into `parts` parts: parts + 1 positions,
-// part k being lines [k * lines / parts, (k + 1) * lines / parts), the last position just
-// past the last line. nullopt when the data holds fewer lines (the token reader says why).
+// The next `lines` lines of the data from pos, cut into parts (index.threads of them, one when
+// there are fewer lines): parts + 1 positions, part k being lines [k * lines / parts,
+// (k + 1) * lines / parts), the last position just past the last line. nullopt when the data
+// holds fewer lines (the token reader then says why).
 std::optional<std::vector<std::size_t>> split_lines(const LineIndex& index, std::size_t pos,
                                                     std::uint64_t lines);
 
