@@ -28,6 +28,11 @@ namespace {
 constexpr std::size_t kMinParallelBytes = std::size_t{1} << 20;  // below 1 MiB, one read
 constexpr std::size_t kPieceChunks = 1;  // chunks per read(2) call while counting newlines
 
+// Read in parts on threads: large enough, and threads to read with.
+bool in_parts(std::size_t file_size, unsigned threads) {
+  return file_size >= kMinParallelBytes && threads > 1;
+}
+
 std::uint32_t count_newlines(const char* data, std::size_t n) {
   std::uint32_t newlines = 0;  // a loop the compiler vectorizes
   for (std::size_t i = 0; i < n; ++i) newlines += data[i] == '\n' ? 1 : 0;
@@ -69,8 +74,11 @@ FileData::FileData(const std::string& path, unsigned threads) {
   }
   const auto file_size = static_cast<std::size_t>(st.st_size);
   capacity_ = file_size + 1;
+  // Read in parts, each thread has the kernel fill its own part (MADV_POPULATE_WRITE; where
+  // the kernel does not know it, read(2) faults the pages in, as before).
+  const bool parallel = in_parts(file_size, threads);
   void* mapped = ::mmap(nullptr, capacity_, PROT_READ | PROT_WRITE,
-                        MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
+                        MAP_PRIVATE | MAP_ANONYMOUS | (parallel ? 0 : MAP_POPULATE), -1, 0);
   if (mapped == MAP_FAILED) {
     ::close(fd);
     throw std::bad_alloc();
@@ -93,13 +101,15 @@ FileData::FileData(const std::string& path, unsigned threads) {
 
 void FileData::read_all(int fd, std::size_t file_size, unsigned threads) {
   // Parts of whole chunks, one per thread; newlines counted only for parallel parsing.
-  const bool parallel = file_size >= kMinParallelBytes && threads > 1;
+  const bool parallel = in_parts(file_size, threads);
   const std::size_t parts = parallel ? threads : 1;
   const std::size_t chunks = (file_size + kLineChunk - 1) / kLineChunk;
   if (parallel) newlines_.assign(chunks, 0);
   const auto bound = [&](std::size_t k) { return std::min(file_size, k * chunks / parts * kLineChunk); };
   std::vector<long long> got(parts, 0);
   const auto part = [&](std::size_t k) {
+    if (parallel && bound(k + 1) > bound(k))
+      ::madvise(data_ + bound(k), bound(k + 1) - bound(k), MADV_POPULATE_WRITE);
     got[k] = read_range(fd, data_, bound(k), bound(k + 1), parallel ? &newlines_ : nullptr);
   };
   {
