@@ -16,11 +16,10 @@
 #include <cerrno>
 #include <exception>
 #include <new>
-#include <system_error>
-#include <thread>
 #include <vector>
 
 #include "certify/io/input_error.h"
+#include "certify/io/run_parts.h"
 
 namespace bzg {
 
@@ -112,19 +111,7 @@ void FileData::read_all(int fd, std::size_t file_size, unsigned threads) {
       ::madvise(data_ + bound(k), bound(k + 1) - bound(k), MADV_POPULATE_WRITE);
     got[k] = read_range(fd, data_, bound(k), bound(k + 1), parallel ? &newlines_ : nullptr);
   };
-  {
-    std::vector<std::thread> readers;
-    readers.reserve(parts - 1);
-    for (std::size_t k = 1; k < parts; ++k) {
-      try {
-        readers.emplace_back(part, k);
-      } catch (const std::system_error&) {  // no thread to be had: read that part here
-        part(k);
-      }
-    }
-    part(0);
-    for (std::thread& t : readers) t.join();
-  }
+  run_parts(parts, part);
   // The bytes read without a gap: up to the first part that came back short.
   for (std::size_t k = 0; k < parts; ++k) {
     if (got[k] < 0) {

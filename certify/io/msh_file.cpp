@@ -198,7 +198,7 @@ void add_element(MshCursor& in, const GmshElementType& t, RawMesh& mesh, Next&& 
               ", which is not in the file");
     if (kept) kept->second.push_back(i);
   }
-  if (!tetrahedron) count_other_element(t, mesh, 1);
+  count_other_element(t, mesh, 1);
 }
 
 // Room for `count` more elements of type t (a hint from the file, capped: it may lie).

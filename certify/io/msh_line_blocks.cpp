@@ -115,7 +115,7 @@ bool read_element_block_by_lines(MshCursor& in, const GmshElementType& t, RawMes
     }
     return false;
   }
-  if (!kept) count_other_element(t, mesh, count);
+  count_other_element(t, mesh, count);
   in.seek(end);
   ++mesh.blocks_read_by_lines;
   return true;

@@ -18,10 +18,10 @@
 #include <optional>
 #include <string_view>
 #include <system_error>
-#include <thread>
 #include <vector>
 
 #include "certify/io/file_data.h"
+#include "certify/io/run_parts.h"
 
 namespace bzg {
 
@@ -109,17 +109,7 @@ bool parse_split_lines(std::string_view data, const std::vector<std::size_t>& sp
       failures[k] = std::current_exception();
     }
   };
-  std::vector<std::thread> threads;
-  threads.reserve(parts - 1);  // std::bad_alloc here, before any thread runs
-  for (std::size_t k = 1; k < parts; ++k) {
-    try {
-      threads.emplace_back(run, k);
-    } catch (const std::system_error&) {  // no thread to be had: that part runs here
-      run(k);
-    }
-  }
-  run(0);
-  for (std::thread& t : threads) t.join();
+  run_parts(parts, run);
   for (const auto& f : failures)
     if (f) std::rethrow_exception(f);
   for (char k : ok)

@@ -78,8 +78,8 @@ struct BlocksHeader {
   std::uint64_t blocks, total, min_tag, max_tag;
 };
 
-// Counts an element of type t that is not kept as a tetrahedron (3-D elements of other
-// types, surface triangles), `count` times.
+// Counts `count` elements of type t if it is one of those counted but not kept: 3-D elements
+// other than tetrahedra, surface triangles (nothing for a tetrahedron).
 void count_other_element(const GmshElementType& t, RawMesh& mesh, std::size_t count);
 
 bool is_tetrahedron(const GmshElementType& t);
