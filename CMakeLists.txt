@@ -45,6 +45,7 @@ add_library(bzg_io STATIC
   certify/io/msh_lines.cpp
   certify/io/msh_line_blocks.cpp
   certify/io/file_data.cpp
+  certify/io/fresh_memory.cpp
   certify/io/vtu_writer.cpp
   certify/io/exact_mesh.cpp)
 bzg_project_target(bzg_io)
@@ -85,6 +86,7 @@ target_link_libraries(bzg_certify PUBLIC bzg_io ${FLINT_LIBRARY} Threads::Thread
 
 add_executable(bzg-certify
   certify/cli/bzg_certify_main.cpp
+  certify/cli/heap_setup.cpp
   certify/cli/report.cpp)
 bzg_project_target(bzg-certify)
 target_compile_definitions(bzg-certify PRIVATE BZG_VERSION="${PROJECT_VERSION}")

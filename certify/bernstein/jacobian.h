@@ -17,6 +17,7 @@
 
 #include <array>
 #include <cstdint>
+#include <mutex>
 #include <stdexcept>
 #include <vector>
 
@@ -68,6 +69,7 @@ using ProductTable = std::vector<std::array<std::uint32_t, 3>>;
 
 inline ProductTable make_product_table(int p, int q) {
   ProductTable t;
+  t.reserve(simplex3_count(p) * simplex3_count(q));
   std::uint32_t a = 0;
   for_each_index4(p, [&](const Index4& alpha) {
     std::uint32_t b = 0;
@@ -80,17 +82,20 @@ inline ProductTable make_product_table(int p, int q) {
   return t;
 }
 
-// Tables for (m, m) and (m, 2m), m = n - 1 < kMaxCertifyDegree.
+// Tables for (m, m) and (m, 2m), m = n - 1 < kMaxCertifyDegree, each pair built on first use
+// (issue 14: building every degree's, some 700 KB, cost a quadratic mesh's check about 2 ms).
 inline const ProductTable& product_table(int m, bool twice) {
-  static const auto tables = [] {
-    std::array<std::array<ProductTable, 2>, kMaxCertifyDegree> t;
-    for (int k = 0; k < kMaxCertifyDegree; ++k) {
-      t[static_cast<std::size_t>(k)][0] = make_product_table(k, k);
-      t[static_cast<std::size_t>(k)][1] = make_product_table(k, 2 * k);
-    }
-    return t;
-  }();
-  return tables[static_cast<std::size_t>(m)][twice ? 1 : 0];
+  struct Tables {
+    std::array<std::once_flag, kMaxCertifyDegree> built;
+    std::array<std::array<ProductTable, 2>, kMaxCertifyDegree> table;
+  };
+  static Tables tables;
+  const auto k = static_cast<std::size_t>(m);
+  std::call_once(tables.built[k], [&] {
+    tables.table[k][0] = make_product_table(m, m);
+    tables.table[k][1] = make_product_table(m, 2 * m);
+  });
+  return tables.table[k][twice ? 1 : 0];
 }
 
 template <class Num>

@@ -131,37 +131,38 @@ void parallel_sort(It first, It last, unsigned threads, Less less) {
   std::inplace_merge(first, middle, last, less);
 }
 
-// regularity() and geometry(), geometry's result returned. With `beside`, geometry runs on a
-// thread of its own beside regularity (issue 14: neither needs the other's result until the
+// regularity() and geometry(), geometry's result returned. With `beside`, regularity runs on
+// a thread of its own beside geometry (issue 14: neither needs the other's result until the
 // verdict, and each has serial stretches, reading the mesh's structure or waiting for its
-// slowest element, that the other fills). An exception in either reaches the caller once
-// both have stopped.
+// slowest element, that the other fills). Geometry, which allocates the large arrays (the
+// view's ids, the facets, the boundary's tables), stays on the calling thread and so in the
+// main malloc arena. An exception in either reaches the caller once both have stopped.
 template <class Regularity, class Geometry>
 auto run_beside(bool beside, Regularity&& regularity, Geometry&& geometry) {
-  using Result = decltype(geometry());
-  std::future<Result> checks;
+  std::future<void> elements;
   if (beside) {
     try {
-      checks = std::async(std::launch::async, [&] {
+      elements = std::async(std::launch::async, [&] {
         struct FlintCache {  // this thread's FLINT cache, freed as it ends (as in parallel_map)
           ~FlintCache() { flint_cleanup(); }
         } cache;
-        return geometry();
+        regularity();
       });
     } catch (const std::system_error&) {  // no thread to be had: one after the other
     }
   }
-  if (!checks.valid()) {
+  if (!elements.valid()) {
     regularity();
     return geometry();
   }
   try {
-    regularity();
+    auto result = geometry();
+    elements.get();
+    return result;
   } catch (...) {
-    checks.wait();
+    if (elements.valid()) elements.wait();
     throw;
   }
-  return checks.get();
 }
 
 }  // namespace bzg::certify

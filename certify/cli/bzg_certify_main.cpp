@@ -17,6 +17,7 @@
 #include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_view.h"
 #include "certify/checks/parallel_jobs.h"
+#include "certify/cli/heap_setup.h"
 #include "certify/cli/report.h"
 #include "certify/io/exact_mesh.h"
 #include "certify/io/exit_code.h"
@@ -157,6 +158,7 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bzg::certify::prepare_heap();
   CLI::App app{"bzg-certify: exact certificate of a curved tetrahedral mesh (Gmsh .msh)"};
   app.set_version_flag("--version", std::string("bzg-certify ") + BZG_VERSION);
   Options o;

@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // BulkVector: a std::vector for the reader's large arrays (node coordinates, element nodes).
-// Issue 14: on this kind of (virtual) machine a page fault costs microseconds, and reading a
-// 20 MB mesh touched some 15,000 fresh 4 KiB pages one fault at a time. Blocks of kBulkBytes
-// and more are anonymous mappings the kernel fills in one call (MAP_POPULATE); elements are
-// default-initialised, so resize() does not first write zeros over what the reader's
-// threads then write.
+// Issue 14: on this kind of (virtual) machine fresh memory is slow to touch (fresh_memory.h),
+// and reading a 20 MB mesh touched some 15,000 fresh 4 KiB pages one fault at a time. Blocks
+// of kFreshMemoryBytes and more come from map_fresh (huge pages, populated in one call);
+// elements are default-initialised, so resize() does not first write zeros over what the
+// reader's threads then write.
 #pragma once
-
-#include <sys/mman.h>
 
 #include <cstddef>
 #include <limits>
@@ -17,9 +15,9 @@
 #include <utility>
 #include <vector>
 
-namespace bzg {
+#include "certify/io/fresh_memory.h"
 
-constexpr std::size_t kBulkBytes = std::size_t{1} << 20;
+namespace bzg {
 
 template <class T>
 struct BulkAllocator {
@@ -30,17 +28,14 @@ struct BulkAllocator {
 
   T* allocate(std::size_t n) {
     if (n > std::numeric_limits<std::size_t>::max() / sizeof(T)) throw std::bad_array_new_length();
-    if (n * sizeof(T) < kBulkBytes) return std::allocator<T>().allocate(n);
-    void* p = ::mmap(nullptr, n * sizeof(T), PROT_READ | PROT_WRITE,
-                     MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
-    if (p == MAP_FAILED) throw std::bad_alloc();
-    return static_cast<T*>(p);
+    if (n * sizeof(T) < kFreshMemoryBytes) return std::allocator<T>().allocate(n);
+    return static_cast<T*>(map_fresh(n * sizeof(T)));
   }
   void deallocate(T* p, std::size_t n) noexcept {
-    if (n * sizeof(T) < kBulkBytes)
+    if (n * sizeof(T) < kFreshMemoryBytes)
       std::allocator<T>().deallocate(p, n);
     else
-      ::munmap(p, n * sizeof(T));
+      unmap_fresh(p, n * sizeof(T));
   }
   // resize(n) default-initialises: trivial elements are left as they are.
   template <class U>

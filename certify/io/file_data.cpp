@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Reading a 20 MB .msh on this kind of (virtual) machine was dominated by page faults, one
-// per 4 KiB page of fresh memory (issue 14): the buffer is an anonymous mapping populated by
-// the kernel in one call (MAP_POPULATE), then filled by read(2) calls, in parallel parts
-// when asked. Not a mapping of the file itself: a file cut by another process while mapped
-// would end this one with SIGBUS.
+// Reading a 20 MB .msh on this kind of (virtual) machine was dominated by touching fresh
+// memory (issue 14, fresh_memory.h): the buffer comes from map_fresh (huge pages, populated
+// in one call), then read(2) calls fill it, in parallel parts when asked. Not a mapping of the
+// file itself: a file cut by another process while mapped would end this one with SIGBUS.
 #include "certify/io/file_data.h"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -18,6 +16,7 @@
 #include <new>
 #include <vector>
 
+#include "certify/io/fresh_memory.h"
 #include "certify/io/input_error.h"
 #include "certify/io/run_parts.h"
 
@@ -73,27 +72,23 @@ FileData::FileData(const std::string& path, unsigned threads) {
   }
   const auto file_size = static_cast<std::size_t>(st.st_size);
   capacity_ = file_size + 1;
-  // Read in parts, each thread has the kernel fill its own part (MADV_POPULATE_WRITE; where
-  // the kernel does not know it, read(2) faults the pages in, as before).
-  const bool parallel = in_parts(file_size, threads);
-  void* mapped = ::mmap(nullptr, capacity_, PROT_READ | PROT_WRITE,
-                        MAP_PRIVATE | MAP_ANONYMOUS | (parallel ? 0 : MAP_POPULATE), -1, 0);
-  if (mapped == MAP_FAILED) {
+  try {
+    data_ = static_cast<char*>(map_fresh(capacity_));
+  } catch (...) {
     ::close(fd);
-    throw std::bad_alloc();
+    throw;
   }
-  data_ = static_cast<char*>(mapped);
   try {
     read_all(fd, file_size, threads);
   } catch (...) {  // std::bad_alloc included: neither the mapping nor the file is left open
     ::close(fd);
-    ::munmap(data_, capacity_);
+    unmap_fresh(data_, capacity_);
     throw;
   }
   ::close(fd);
   const bool unreadable = size_ == kUnreadable;
   if (unreadable || view().find_first_not_of(" \t\r\n") == std::string_view::npos) {
-    ::munmap(data_, capacity_);
+    unmap_fresh(data_, capacity_);
     throw InputError(path, 0, unreadable ? "cannot read the file" : "empty file");
   }
 }
@@ -107,8 +102,6 @@ void FileData::read_all(int fd, std::size_t file_size, unsigned threads) {
   const auto bound = [&](std::size_t k) { return std::min(file_size, k * chunks / parts * kLineChunk); };
   std::vector<long long> got(parts, 0);
   const auto part = [&](std::size_t k) {
-    if (parallel && bound(k + 1) > bound(k))
-      ::madvise(data_ + bound(k), bound(k + 1) - bound(k), MADV_POPULATE_WRITE);
     got[k] = read_range(fd, data_, bound(k), bound(k + 1), parallel ? &newlines_ : nullptr);
   };
   run_parts(parts, part);
@@ -124,6 +117,6 @@ void FileData::read_all(int fd, std::size_t file_size, unsigned threads) {
   if (size_ < file_size) newlines_.clear();  // cut while read: no counts for the parts lost
 }
 
-FileData::~FileData() { ::munmap(data_, capacity_); }
+FileData::~FileData() { unmap_fresh(data_, capacity_); }
 
 }  // namespace bzg

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Fresh memory for the reader's buffers (certify/io/fresh_memory.h) and the certifier's heap
+// (certify/cli/heap_setup.h): aligned, zeroed, writable to the end, and advised to use huge
+// pages wherever the kernel has them.
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <fstream>
+#include <new>
+#include <sstream>
+#include <string>
+
+#include "certify/cli/heap_setup.h"
+#include "certify/io/fresh_memory.h"
+
+namespace {
+
+constexpr std::size_t kPage = 4096;
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+// The kernel's transparent huge page mode: "always", "madvise" or "never" (empty if unknown).
+std::string thp_mode() {
+  std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string line;
+  std::getline(in, line);
+  const auto open = line.find('['), close = line.find(']');
+  return open == std::string::npos || close == std::string::npos
+             ? std::string()
+             : line.substr(open + 1, close - open - 1);
+}
+
+// Whether a mapping of /proc/self/smaps chosen by `chosen` (its header line and its address
+// range) has "THPeligible: 1".
+template <class Chosen>
+bool any_thp_eligible(Chosen&& chosen) {
+  std::ifstream in("/proc/self/smaps");
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    std::uintptr_t lo = 0, hi = 0;
+    char dash = 0;
+    std::istringstream head(line);
+    if (head >> std::hex >> lo >> dash >> hi && dash == '-') {
+      inside = chosen(line, lo, hi);
+      continue;
+    }
+    if (inside && line.rfind("THPeligible:", 0) == 0 && line.find('1') != std::string::npos)
+      return true;
+  }
+  return false;
+}
+
+bool thp_eligible(const void* p) {
+  const auto at = reinterpret_cast<std::uintptr_t>(p);
+  return any_thp_eligible([at](const std::string&, std::uintptr_t lo, std::uintptr_t hi) {
+    return lo <= at && at < hi;
+  });
+}
+
+}  // namespace
+
+TEST_CASE("map_fresh: aligned, zeroed and writable to the end; huge-page aligned from 1 MiB") {
+  for (std::size_t bytes : {std::size_t{1}, kPage - 1, kPage, bzg::kFreshMemoryBytes - 1,
+                            bzg::kFreshMemoryBytes, 3 * kHugePage + 5, std::size_t{20} << 20}) {
+    CAPTURE(bytes);
+    auto* p = static_cast<unsigned char*>(bzg::map_fresh(bytes));
+    const auto at = reinterpret_cast<std::uintptr_t>(p);
+    CHECK(at % kPage == 0);
+    if (bytes >= bzg::kFreshMemoryBytes) CHECK(at % kHugePage == 0);
+    std::size_t nonzero = 0;
+    for (std::size_t i = 0; i < bytes; ++i) nonzero += p[i] != 0 ? 1 : 0;
+    CHECK(nonzero == 0);
+    p[0] = 1;
+    p[bytes - 1] = 2;
+    CHECK(p[bytes - 1] == 2);
+    bzg::unmap_fresh(p, bytes);
+  }
+}
+
+TEST_CASE("map_fresh refuses what cannot be mapped with std::bad_alloc") {
+  CHECK_THROWS_AS(bzg::map_fresh(0), std::bad_alloc);
+  CHECK_THROWS_AS(bzg::map_fresh(SIZE_MAX), std::bad_alloc);
+  CHECK_THROWS_AS(bzg::map_fresh(SIZE_MAX / 2), std::bad_alloc);  // more than any address space
+}
+
+TEST_CASE("map_fresh and prepare_heap ask for huge pages where the kernel has them") {
+  const std::string mode = thp_mode();
+  MESSAGE("transparent huge pages: '" << mode << "'");
+  if (mode != "always" && mode != "madvise") return;  // nothing to ask for (reported above)
+  const std::size_t bytes = 4 * kHugePage;
+  void* p = bzg::map_fresh(bytes);
+  CHECK(thp_eligible(p));
+  bzg::unmap_fresh(p, bytes);
+#if defined(__GLIBC__) && defined(__linux__)
+  const auto heap = [](const std::string& header, std::uintptr_t, std::uintptr_t) {
+    return header.find("[heap]") != std::string::npos;
+  };
+  if (mode == "madvise") CHECK_FALSE(any_thp_eligible(heap));  // nothing else advised it
+  bzg::certify::prepare_heap();
+  CHECK(any_thp_eligible(heap));
+#endif
+}
