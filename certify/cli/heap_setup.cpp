@@ -38,12 +38,16 @@ void prepare_heap() {
   if (free_top >= kMmapThresholdBytes - kProbeBytes) return;
   void* probe = std::malloc(free_top + kProbeBytes);
   if (probe == nullptr) return;
-  const auto lo = (reinterpret_cast<std::uintptr_t>(probe) + kHugePage - 1) / kHugePage * kHugePage;
+  const auto at = reinterpret_cast<std::uintptr_t>(probe);
   void* top = ::sbrk(0);
-  if (top != reinterpret_cast<void*>(-1)) {
-    const auto hi = reinterpret_cast<std::uintptr_t>(top) / kHugePage * kHugePage;
-    if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
-  }
+  const auto end = reinterpret_cast<std::uintptr_t>(top);
+  // Only a probe just below the break lies in the heap glibc grew: another allocator (a
+  // sanitizer's) keeps its blocks elsewhere, and nothing else is advised then.
+  const bool in_heap = top != reinterpret_cast<void*>(-1) && at < end &&
+                       end - at <= free_top + kProbeBytes + kHeapPadBytes + kHugePage;
+  const std::uintptr_t lo = (at + kHugePage - 1) / kHugePage * kHugePage;
+  const std::uintptr_t hi = end / kHugePage * kHugePage;
+  if (in_heap && hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
   std::free(probe);
 #endif
 }
