@@ -94,16 +94,21 @@ bool parse_split_lines(std::string_view data, const std::vector<std::size_t>& sp
   std::vector<char> ok(parts, 0);
   std::vector<std::exception_ptr> failures(parts);
   std::size_t last_end = 0;
+  // Each part writes what it shares with the others once, at its end: the last part writing
+  // last_end on every line put it in the cache line of what the other parts read on every
+  // line, and two threads parsed no faster than one (issue 14).
   const auto run = [&](std::size_t k) {
     try {
       const char* stop = data.data() + split[k + 1];
       const char* at = data.data() + split[k];
+      const char* fields_end = at;
       for (std::uint64_t i = k * lines / parts; at != stop; ++i) {
         LineFields fields(at, stop);
         if (!parse_line(i, fields) || !fields.done()) return;
-        if (k + 1 == parts) last_end = static_cast<std::size_t>(fields.end_of_fields() - data.data());
+        fields_end = fields.end_of_fields();
         at = fields.next_line();
       }
+      if (k + 1 == parts) last_end = static_cast<std::size_t>(fields_end - data.data());
       ok[k] = 1;
     } catch (...) {
       failures[k] = std::current_exception();
