@@ -87,6 +87,7 @@ target_link_libraries(bzg_certify PUBLIC bzg_io ${FLINT_LIBRARY} Threads::Thread
 add_executable(bzg-certify
   certify/cli/bzg_certify_main.cpp
   certify/cli/heap_setup.cpp
+  certify/cli/out_of_memory.cpp
   certify/cli/report.cpp)
 bzg_project_target(bzg-certify)
 target_compile_definitions(bzg-certify PRIVATE BZG_VERSION="${PROJECT_VERSION}")

@@ -72,7 +72,9 @@ add_executable(test_certify
   certify/test_msh_reader.cpp
   certify/test_msh_threads.cpp
   certify/test_fresh_memory.cpp
+  certify/test_out_of_memory.cpp
   ${PROJECT_SOURCE_DIR}/certify/cli/heap_setup.cpp
+  ${PROJECT_SOURCE_DIR}/certify/cli/out_of_memory.cpp
   certify/test_boundary_embedding.cpp
   certify/test_irregularity_kind.cpp
   certify/test_filters.cpp

@@ -14,6 +14,7 @@
 #include <functional>
 #include <future>
 #include <mutex>
+#include <optional>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -155,14 +156,17 @@ auto run_beside(bool beside, Regularity&& regularity, Geometry&& geometry) {
     regularity();
     return geometry();
   }
+  // Regularity's exception first when both throw, as when regularity ran on this thread.
+  std::optional<decltype(geometry())> result;
+  std::exception_ptr geometry_failure;
   try {
-    auto result = geometry();
-    elements.get();
-    return result;
+    result.emplace(geometry());
   } catch (...) {
-    if (elements.valid()) elements.wait();
-    throw;
+    geometry_failure = std::current_exception();
   }
+  elements.get();
+  if (geometry_failure) std::rethrow_exception(geometry_failure);
+  return std::move(*result);
 }
 
 }  // namespace bzg::certify

@@ -18,6 +18,7 @@
 #include "certify/checks/mesh_view.h"
 #include "certify/checks/parallel_jobs.h"
 #include "certify/cli/heap_setup.h"
+#include "certify/cli/out_of_memory.h"
 #include "certify/cli/report.h"
 #include "certify/io/exact_mesh.h"
 #include "certify/io/exit_code.h"
@@ -155,10 +156,7 @@ int run(const Options& o) {
   return bzg::to_int(exit_code(report));
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  bzg::certify::prepare_heap();
+int parse_and_run(int argc, char** argv) {
   CLI::App app{"bzg-certify: exact certificate of a curved tetrahedral mesh (Gmsh .msh)"};
   app.set_version_flag("--version", std::string("bzg-certify ") + BZG_VERSION);
   Options o;
@@ -186,8 +184,18 @@ int main(int argc, char** argv) {
     std::cerr << "bzg-certify: " << e.what() << " (see bzg-certify --help)\n";
     return bzg::to_int(bzg::ExitCode::Usage);
   }
+  return run(o);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bzg::certify::exit_when_arithmetic_runs_out_of_memory(
+      "bzg-certify", bzg::to_int(bzg::ExitCode::LimitReached));
+  bzg::certify::prepare_heap();
+  // Setting up and parsing the options allocate too (a long argument under a memory limit).
   try {
-    return run(o);
+    return parse_and_run(argc, argv);
   } catch (const std::bad_alloc&) {
     std::cerr << "bzg-certify: out of memory\n";
     return bzg::to_int(bzg::ExitCode::LimitReached);

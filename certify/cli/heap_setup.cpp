@@ -3,14 +3,18 @@
 
 #include <cstddef>
 
-#if defined(__GLIBC__) && defined(__linux__) && __GLIBC_PREREQ(2, 33)
+#if defined(__GLIBC__) && defined(__linux__)
+#if __GLIBC_PREREQ(2, 33)
 #define BZG_GLIBC_HEAP 1
 #include <malloc.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#endif
 #endif
 
 namespace bzg::certify {
@@ -23,32 +27,55 @@ constexpr std::size_t kHeapPadBytes = std::size_t{64} << 20;  // a 20 MB mesh's 
 constexpr std::size_t kMmapThresholdBytes = std::size_t{32} << 20;
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
 constexpr std::size_t kProbeBytes = std::size_t{64} << 10;
+// glibc's own defaults (DEFAULT_TOP_PAD, DEFAULT_MMAP_THRESHOLD_MIN).
+constexpr int kDefaultTopPad = 128 << 10;
+constexpr std::size_t kDefaultMmapThreshold = std::size_t{128} << 10;
+
+bool limited(int resource) {
+  rlimit r{};
+  return ::getrlimit(resource, &r) == 0 && r.rlim_cur != RLIM_INFINITY;
+}
+
+// The user tuned malloc, or the address space is limited (ulimit -v, -d): then the heap is
+// left as glibc sets it. Under a limit the 64 MB pad would take headroom that small inputs
+// need (the review of issue 14 found a tiny mesh needing 82 MiB instead of 20).
+bool leave_heap_alone() {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (tunables != nullptr && std::strstr(tunables, "glibc.malloc.") != nullptr) return true;
+  if (std::getenv("MALLOC_TOP_PAD_") != nullptr || std::getenv("MALLOC_MMAP_THRESHOLD_") != nullptr)
+    return true;
+  return limited(RLIMIT_AS) || limited(RLIMIT_DATA);
+}
+
 }  // namespace
 #endif
 
 void prepare_heap() {
 #ifdef BZG_GLIBC_HEAP
-  if (::mallopt(M_TOP_PAD, static_cast<int>(kHeapPadBytes)) == 0 ||
-      ::mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapThresholdBytes)) == 0)
-    return;
-  // A block larger than the heap's free top (keepcost) makes glibc grow the heap now, by the
-  // pad; the whole huge pages between the block and the new top are then advised. A failed
-  // sbrk (a memory limit) leaves glibc to its mmap fallback, and this to nothing.
+  if (leave_heap_alone() || ::mallopt(M_TOP_PAD, static_cast<int>(kHeapPadBytes)) == 0) return;
+  ::malloc_trim(0);  // what is free at the top goes back, so that a small block grows the heap
+  // A block larger than the heap's free top (keepcost), yet below glibc's smallest mmap
+  // threshold, makes glibc grow the heap now, by the pad; the whole huge pages between the
+  // block and the new top are then advised.
   const std::size_t free_top = ::mallinfo2().keepcost;
-  if (free_top >= kMmapThresholdBytes - kProbeBytes) return;
-  void* probe = std::malloc(free_top + kProbeBytes);
-  if (probe == nullptr) return;
+  void* probe = free_top + kProbeBytes < kDefaultMmapThreshold ? std::malloc(free_top + kProbeBytes)
+                                                               : nullptr;
   const auto at = reinterpret_cast<std::uintptr_t>(probe);
   void* top = ::sbrk(0);
   const auto end = reinterpret_cast<std::uintptr_t>(top);
   // Only a probe just below the break lies in the heap glibc grew: another allocator (a
-  // sanitizer's) keeps its blocks elsewhere, and nothing else is advised then.
-  const bool in_heap = top != reinterpret_cast<void*>(-1) && at < end &&
+  // sanitizer's, valgrind's) keeps its blocks elsewhere, and nothing is advised then.
+  const bool in_heap = probe != nullptr && top != reinterpret_cast<void*>(-1) && at < end &&
                        end - at <= free_top + kProbeBytes + kHeapPadBytes + kHugePage;
   const std::uintptr_t lo = (at + kHugePage - 1) / kHugePage * kHugePage;
   const std::uintptr_t hi = end / kHugePage * kHugePage;
-  if (in_heap && hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  const bool advised =
+      in_heap && hi > lo && ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE) == 0;
   std::free(probe);
+  if (advised)
+    ::mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapThresholdBytes));
+  else
+    ::mallopt(M_TOP_PAD, kDefaultTopPad);  // glibc's default again: nothing gained by the pad
 #endif
 }
 

@@ -9,7 +9,11 @@ namespace bzg::certify {
 // in steps of 64 MB, and the heap grown so far is advised to use transparent huge pages
 // (madvise MADV_HUGEPAGE; a no-op where the kernel has them off). Much what glibc's tunables
 // glibc.malloc.hugetlb=1, top_pad and mmap_threshold do, set from inside the process.
-// Elsewhere, nothing. Call it first thing in main(), before any thread starts.
+// Nothing when the user set malloc's tunables (GLIBC_TUNABLES glibc.malloc.*, MALLOC_TOP_PAD_,
+// MALLOC_MMAP_THRESHOLD_), when the address space or data segment is limited (ulimit -v, -d:
+// the pad would take the headroom small inputs need), or when the heap could not be grown
+// (glibc's defaults are then restored). Elsewhere, nothing. Call it first thing in main(),
+// before any thread starts.
 void prepare_heap();
 
 }  // namespace bzg::certify

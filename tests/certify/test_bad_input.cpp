@@ -4,6 +4,9 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
+#include <memory>
 #include <new>
 #include <stdexcept>
 
@@ -37,6 +40,41 @@ TEST_CASE("an exception in a worker thread reaches the caller, whatever the thre
   }
   const auto squares = parallel_map<std::size_t>(500, 3, {}, [](std::size_t i) { return i * i; });
   for (std::size_t i = 0; i < squares.size(); ++i) CHECK(squares[i] == i * i);
+}
+
+TEST_CASE("run_beside: either stage's exception reaches the caller once both have stopped") {
+  for (bool beside : {false, true}) {
+    CAPTURE(beside);
+    std::atomic<bool> regularity_done{false}, geometry_done{false};
+    const auto slow = [](std::atomic<bool>& done) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      done = true;
+    };
+    // Geometry throws at once, regularity is still running: the caller waits for it.
+    CHECK_THROWS_WITH_AS(run_beside(
+                             beside, [&] { slow(regularity_done); },
+                             [&]() -> int { throw std::invalid_argument("geometry"); }),
+                         "geometry", std::invalid_argument);
+    CHECK(regularity_done);
+    // Regularity throws at once, geometry is still running.
+    CHECK_THROWS_WITH_AS(run_beside(
+                             beside, [] { throw std::bad_alloc(); },
+                             [&] {
+                               slow(geometry_done);
+                               return 1;
+                             }),
+                         "std::bad_alloc", std::bad_alloc);
+    // Both throw: regularity's, as when the two ran one after the other on the caller.
+    CHECK_THROWS_AS(run_beside(
+                        beside, [] { throw std::bad_alloc(); },
+                        []() -> int { throw std::invalid_argument("geometry"); }),
+                    std::bad_alloc);
+    // A result that can only be moved comes back whole.
+    const auto result = run_beside(
+        beside, [] {}, [] { return std::make_unique<int>(7); });
+    REQUIRE(result != nullptr);
+    CHECK(*result == 7);
+  }
 }
 
 TEST_CASE("a net of an unsupported degree is refused before any work, naming the element") {

@@ -4,7 +4,11 @@
 // pages wherever the kernel has them.
 #include <doctest/doctest.h>
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <new>
 #include <sstream>
@@ -83,20 +87,62 @@ TEST_CASE("map_fresh refuses what cannot be mapped with std::bad_alloc") {
   CHECK_THROWS_AS(bzg::map_fresh(SIZE_MAX / 2), std::bad_alloc);  // more than any address space
 }
 
-TEST_CASE("map_fresh and prepare_heap ask for huge pages where the kernel has them") {
+// Whether this process may have huge pages: the kernel's mode is "always" or "madvise" and
+// they are not disabled for the process (prctl PR_SET_THP_DISABLE: "THP_enabled: 0").
+bool huge_pages_possible() {
   const std::string mode = thp_mode();
-  MESSAGE("transparent huge pages: '" << mode << "'");
-  if (mode != "always" && mode != "madvise") return;  // nothing to ask for (reported above)
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  bool disabled = false;
+  while (std::getline(status, line))
+    if (line.rfind("THP_enabled:", 0) == 0) disabled = line.find('0') != std::string::npos;
+  MESSAGE("transparent huge pages: '" << mode << "'" << std::string(disabled ? ", off for this process" : ""));
+  return (mode == "always" || mode == "madvise") && !disabled;
+}
+
+TEST_CASE("map_fresh asks for huge pages where the process may have them") {
+  if (!huge_pages_possible()) return;  // nothing to ask for (reported above)
   const std::size_t bytes = 4 * kHugePage;
   void* p = bzg::map_fresh(bytes);
   CHECK(thp_eligible(p));
   bzg::unmap_fresh(p, bytes);
+}
+
 #if defined(__GLIBC__) && defined(__linux__)
+TEST_CASE("prepare_heap advises glibc's heap, and leaves it alone under an address-space limit") {
+  // The malloc settings it makes hold for the rest of this process (ctest runs each case in a
+  // process of its own).
+  if (!huge_pages_possible() || thp_mode() != "madvise") return;  // "always": eligible anyway
   const auto heap = [](const std::string& header, std::uintptr_t, std::uintptr_t) {
     return header.find("[heap]") != std::string::npos;
   };
-  if (mode == "madvise") CHECK_FALSE(any_thp_eligible(heap));  // nothing else advised it
+  // The block lies in the [heap] mapping only when malloc is glibc's.
+  void* block = std::malloc(64);
+  const auto at = reinterpret_cast<std::uintptr_t>(block);
+  bool glibc_heap = false;
+  std::ifstream maps("/proc/self/maps");
+  for (std::string line; std::getline(maps, line);) {
+    std::uintptr_t lo = 0, hi = 0;
+    char dash = 0;
+    std::istringstream head(line);
+    if (head >> std::hex >> lo >> dash >> hi && line.find("[heap]") != std::string::npos)
+      glibc_heap = glibc_heap || (lo <= at && at < hi);
+  }
+  std::free(block);
+  if (!glibc_heap) {
+    MESSAGE("malloc is not glibc's (a sanitizer or valgrind): nothing to check");
+    return;
+  }
+  CHECK_FALSE(any_thp_eligible(heap));  // nothing else advised it
+  rlimit saved{};
+  REQUIRE(getrlimit(RLIMIT_AS, &saved) == 0);
+  rlimit tight = saved;
+  tight.rlim_cur = std::min<rlim_t>(saved.rlim_max, rlim_t{1} << 46);  // finite, ample
+  REQUIRE(setrlimit(RLIMIT_AS, &tight) == 0);
+  bzg::certify::prepare_heap();
+  CHECK_FALSE(any_thp_eligible(heap));  // a limit: left as glibc set it
+  REQUIRE(setrlimit(RLIMIT_AS, &saved) == 0);
   bzg::certify::prepare_heap();
   CHECK(any_thp_eligible(heap));
-#endif
 }
+#endif

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// bzg-certify's exit when exact arithmetic runs out of memory (certify/cli/out_of_memory.h):
+// one line on stderr and exit code 3, where GMP and FLINT would abort (exit 134). Each case
+// runs in a child process under an address-space limit, since the process ends.
+#include <doctest/doctest.h>
+#include <fcntl.h>
+#include <flint/flint.h>
+#include <flint/fmpz.h>
+#include <gmp.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstddef>
+#include <string>
+
+#include "certify/cli/out_of_memory.h"
+
+namespace {
+
+constexpr int kLimitReached = 3;
+constexpr rlim_t kAddressSpace = rlim_t{1} << 30;  // 1 GiB: an 8 GB number cannot fit
+constexpr mp_bitcnt_t kHugeBits = mp_bitcnt_t{1} << 36;
+
+struct Outcome {
+  bool exited = false;  // false: killed by a signal (an abort)
+  int code = 0;
+  std::string stderr_text;
+};
+
+// Runs body() in a child with the handler installed (or not) and the limit set.
+template <class Body>
+Outcome in_child(bool install, Body&& body) {
+  int pipe_fds[2];
+  REQUIRE(::pipe(pipe_fds) == 0);
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    std::signal(SIGABRT, SIG_DFL);  // not doctest's crash handler, inherited from the parent
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) ::dup2(null, STDOUT_FILENO);
+    ::dup2(pipe_fds[1], STDERR_FILENO);
+    ::close(pipe_fds[0]);
+    rlimit limit{kAddressSpace, kAddressSpace};
+    ::setrlimit(RLIMIT_AS, &limit);
+    if (install) bzg::certify::exit_when_arithmetic_runs_out_of_memory("probe", kLimitReached);
+    body();
+    ::_exit(0);
+  }
+  ::close(pipe_fds[1]);
+  Outcome out;
+  char buffer[512];
+  for (ssize_t got; (got = ::read(pipe_fds[0], buffer, sizeof buffer)) > 0;)
+    out.stderr_text.append(buffer, static_cast<std::size_t>(got));
+  ::close(pipe_fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  out.exited = WIFEXITED(status);
+  out.code = out.exited ? WEXITSTATUS(status) : WTERMSIG(status);
+  return out;
+}
+
+void huge_gmp_number() {
+  mpz_t z;
+  mpz_init(z);
+  mpz_realloc2(z, kHugeBits);
+  mpz_clear(z);
+}
+
+void huge_flint_number() {
+  fmpz_t f;
+  fmpz_init_set_ui(f, 1);
+  fmpz_mul_2exp(f, f, kHugeBits);
+  fmpz_clear(f);
+}
+
+void huge_flint_block() {
+  flint_free(flint_malloc(std::size_t{1} << 36));
+}
+
+}  // namespace
+
+TEST_CASE("without the handler GMP aborts when a number does not fit (what the handler fixes)") {
+  const Outcome o = in_child(false, huge_gmp_number);
+  CHECK_FALSE(o.exited);
+  MESSAGE("GMP alone: " << o.stderr_text);
+}
+
+TEST_CASE("with the handler, a GMP, FLINT integer or FLINT block that does not fit exits 3") {
+  for (const auto body : {huge_gmp_number, huge_flint_number, huge_flint_block}) {
+    const Outcome o = in_child(true, body);
+    CHECK(o.exited);
+    CHECK(o.code == kLimitReached);
+    CHECK(o.stderr_text == "probe: out of memory\n");
+  }
+}
+
+TEST_CASE("with the handler, numbers that fit are made and freed as before") {
+  const Outcome o = in_child(true, [] {
+    mpz_t z;
+    mpz_init_set_ui(z, 3);
+    mpz_pow_ui(z, z, 1000);
+    fmpz_t f;
+    fmpz_init(f);
+    fmpz_set_mpz(f, z);
+    fmpz_mul(f, f, f);
+    const bool right =
+        fmpz_bits(f) == 2 * mpz_sizeinbase(z, 2) - 1 || fmpz_bits(f) == 2 * mpz_sizeinbase(z, 2);
+    fmpz_clear(f);
+    mpz_clear(z);
+    ::_exit(right ? 0 : 1);
+  });
+  CHECK(o.exited);
+  CHECK(o.code == 0);
+  CHECK(o.stderr_text.empty());
+}
