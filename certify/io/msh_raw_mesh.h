@@ -27,35 +27,43 @@ constexpr std::size_t kNone = ~std::size_t{0};
 
 // Node tag -> index into the coordinates: a table when the tags are dense (Gmsh numbers nodes
 // 1..N), else a hash map. Tag 0 and repeated tags are refused: Gmsh itself would merge them.
+// The table holds 32-bit indices (fewer nodes than that, or the map): the element lines are
+// parsed on several threads, each looking up its nodes, and a table half the size is half
+// the memory traffic between the cores (issue 14).
 class NodeIndex {
  public:
   NodeIndex(const std::string& path, const BulkVector<std::size_t>& tags) {
     std::size_t max_tag = 0;
     for (std::size_t t : tags) max_tag = std::max(max_tag, t);
-    dense_ = max_tag <= 2 * tags.size() + kSlack;
+    dense_ = max_tag <= 2 * tags.size() + kSlack && tags.size() < kAbsent;
     if (dense_)
-      table_.assign(max_tag + 1, kNone);
+      table_.assign(max_tag + 1, kAbsent);
     else
       map_.reserve(tags.size());
     for (std::size_t i = 0; i < tags.size(); ++i) {
       if (tags[i] == 0)
         throw InputError(path, 0, "node tag 0 (outside the format: .msh node tags start at 1)");
-      const bool fresh = dense_ ? std::exchange(table_[tags[i]], i) == kNone
-                                : map_.emplace(tags[i], i).second;
+      const bool fresh =
+          dense_ ? std::exchange(table_[tags[i]], static_cast<std::uint32_t>(i)) == kAbsent
+                 : map_.emplace(tags[i], i).second;
       if (!fresh) throw InputError(path, 0, "node tag " + std::to_string(tags[i]) + " occurs twice");
     }
   }
   // The index of the node with this tag, or kNone.
   std::size_t find(std::size_t tag) const {
-    if (dense_) return tag < table_.size() ? table_[tag] : kNone;
+    if (dense_) {
+      const std::uint32_t i = tag < table_.size() ? table_[tag] : kAbsent;
+      return i == kAbsent ? kNone : i;
+    }
     const auto it = map_.find(tag);
     return it != map_.end() ? it->second : kNone;
   }
 
  private:
   static constexpr std::size_t kSlack = 16;
+  static constexpr std::uint32_t kAbsent = ~std::uint32_t{0};
   bool dense_ = true;
-  std::vector<std::size_t> table_;
+  std::vector<std::uint32_t> table_;
   std::unordered_map<std::size_t, std::size_t> map_;
 };
 
