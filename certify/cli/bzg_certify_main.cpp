@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include "certify/checks/conformance.h"
@@ -145,8 +146,11 @@ int run(const Options& o) {
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.report.empty()) {
+    // The whole text first: running out of memory while it is made leaves no file behind.
+    std::ostringstream text;
+    bzg::certify::write_json(text, report);
     std::ofstream out(o.report);
-    bzg::certify::write_json(out, report);
+    out << text.str();
     if (!out) {
       std::cerr << "bzg-certify: " << o.report << ": cannot write the report\n";
       return bzg::to_int(bzg::ExitCode::Usage);
@@ -190,8 +194,7 @@ int parse_and_run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bzg::certify::exit_when_arithmetic_runs_out_of_memory(
-      "bzg-certify", bzg::to_int(bzg::ExitCode::LimitReached));
+  bzg::certify::exit_when_out_of_memory("bzg-certify", bzg::to_int(bzg::ExitCode::LimitReached));
   bzg::certify::prepare_heap();
   // Setting up and parsing the options allocate too (a long argument under a memory limit).
   try {

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
-#include <string>
+#include <new>
 
 namespace bzg::certify {
 
@@ -67,14 +67,17 @@ void gmp_free(void* p, std::size_t) {
 
 }  // namespace
 
-void exit_when_arithmetic_runs_out_of_memory(const char* program, int exit_code) {
+void exit_when_out_of_memory(const char* program, int exit_code) {
   Exhaustion& e = exhaustion();
-  const std::string line = std::string(program) + ": out of memory\n";
-  e.length = std::min(line.size(), kMaxMessage);
-  std::memcpy(e.message, line.data(), e.length);
+  constexpr char kSuffix[] = ": out of memory\n";
+  const std::size_t name = std::min(std::strlen(program), kMaxMessage - sizeof kSuffix);
+  std::memcpy(e.message, program, name);
+  std::memcpy(e.message + name, kSuffix, sizeof kSuffix - 1);
+  e.length = name + sizeof kSuffix - 1;
   e.exit_code = exit_code;
   mp_set_memory_functions(allocate, gmp_reallocate, gmp_free);
   __flint_set_memory_functions(allocate, allocate_zeroed, reallocate, release);
+  std::set_new_handler(out_of_memory);
 }
 
 }  // namespace bzg::certify

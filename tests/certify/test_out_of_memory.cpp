@@ -13,6 +13,8 @@
 
 #include <csignal>
 #include <cstddef>
+#include <fstream>
+#include <new>
 #include <string>
 
 #include "certify/cli/out_of_memory.h"
@@ -20,8 +22,16 @@
 namespace {
 
 constexpr int kLimitReached = 3;
-constexpr rlim_t kAddressSpace = rlim_t{1} << 30;  // 1 GiB: an 8 GB number cannot fit
+constexpr rlim_t kMargin = rlim_t{1} << 30;  // 1 GiB beyond what the process maps: 8 GB cannot fit
 constexpr mp_bitcnt_t kHugeBits = mp_bitcnt_t{1} << 36;
+
+// The address space this process maps now (/proc/self/statm: its size in pages).
+rlim_t mapped_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  rlim_t pages = 0;
+  statm >> pages;
+  return pages * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
+}
 
 struct Outcome {
   bool exited = false;  // false: killed by a signal (an abort)
@@ -42,9 +52,11 @@ Outcome in_child(bool install, Body&& body) {
     if (null >= 0) ::dup2(null, STDOUT_FILENO);
     ::dup2(pipe_fds[1], STDERR_FILENO);
     ::close(pipe_fds[0]);
-    rlimit limit{kAddressSpace, kAddressSpace};
+    // The parent's whole address space came along (threads' arenas, the test runner): the
+    // limit is what is mapped now plus the margin.
+    rlimit limit{mapped_bytes() + kMargin, mapped_bytes() + kMargin};
     ::setrlimit(RLIMIT_AS, &limit);
-    if (install) bzg::certify::exit_when_arithmetic_runs_out_of_memory("probe", kLimitReached);
+    if (install) bzg::certify::exit_when_out_of_memory("probe", kLimitReached);
     body();
     ::_exit(0);
   }
@@ -75,8 +87,21 @@ void huge_flint_number() {
   fmpz_clear(f);
 }
 
+constexpr std::size_t kHugeBytes = std::size_t{1} << 33;  // 8 GB
+
 void huge_flint_block() {
-  flint_free(flint_malloc(std::size_t{1} << 36));
+  flint_free(flint_malloc(kHugeBytes));
+}
+void huge_flint_zeroed_block() {
+  flint_free(flint_calloc(kHugeBytes / 8, 8));
+}
+void huge_flint_grown_block() {
+  flint_free(flint_realloc(flint_malloc(16), kHugeBytes));
+}
+// operator new called directly: a new-expression paired with its delete may be elided.
+void huge_new_block() {
+  void* volatile block = ::operator new(kHugeBytes);
+  ::operator delete(block);
 }
 
 }  // namespace
@@ -87,8 +112,11 @@ TEST_CASE("without the handler GMP aborts when a number does not fit (what the h
   MESSAGE("GMP alone: " << o.stderr_text);
 }
 
-TEST_CASE("with the handler, a GMP, FLINT integer or FLINT block that does not fit exits 3") {
-  for (const auto body : {huge_gmp_number, huge_flint_number, huge_flint_block}) {
+TEST_CASE(
+    "with the handler, a GMP number, FLINT integer, FLINT block or new[] that does not fit exits "
+    "3") {
+  for (const auto body : {huge_gmp_number, huge_flint_number, huge_flint_block,
+                          huge_flint_zeroed_block, huge_flint_grown_block, huge_new_block}) {
     const Outcome o = in_child(true, body);
     CHECK(o.exited);
     CHECK(o.code == kLimitReached);
