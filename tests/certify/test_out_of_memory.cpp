@@ -19,6 +19,15 @@
 
 #include "certify/cli/out_of_memory.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer maps terabytes of shadow memory and reports a failed allocation itself
+// (it does not return null to the handler): nothing to check in that build.
+#define BZG_TEST_OUT_OF_MEMORY 0
+#else
+#define BZG_TEST_OUT_OF_MEMORY 1
+#endif
+
+#if BZG_TEST_OUT_OF_MEMORY
 namespace {
 
 constexpr int kLimitReached = 3;
@@ -143,3 +152,4 @@ TEST_CASE("with the handler, numbers that fit are made and freed as before") {
   CHECK(o.code == 0);
   CHECK(o.stderr_text.empty());
 }
+#endif
