@@ -17,6 +17,8 @@
 #endif
 #endif
 
+#include "certify/io/fresh_memory.h"
+
 namespace bzg::certify {
 
 #ifdef BZG_GLIBC_HEAP
@@ -25,7 +27,6 @@ constexpr std::size_t kHeapPadBytes = std::size_t{64} << 20;  // a 20 MB mesh's 
 // Blocks below this come from the heap (glibc's largest allowed threshold), so the view's and
 // the checks' large arrays land in advised memory rather than in fresh 4 KiB-page mappings.
 constexpr std::size_t kMmapThresholdBytes = std::size_t{32} << 20;
-constexpr std::size_t kHugePage = std::size_t{2} << 20;
 constexpr std::size_t kProbeBytes = std::size_t{64} << 10;
 // glibc's own defaults (DEFAULT_TOP_PAD, DEFAULT_MMAP_THRESHOLD_MIN).
 constexpr int kDefaultTopPad = 128 << 10;
@@ -66,9 +67,9 @@ void prepare_heap() {
   // Only a probe just below the break lies in the heap glibc grew: another allocator (a
   // sanitizer's, valgrind's) keeps its blocks elsewhere, and nothing is advised then.
   const bool in_heap = probe != nullptr && top != reinterpret_cast<void*>(-1) && at < end &&
-                       end - at <= free_top + kProbeBytes + kHeapPadBytes + kHugePage;
-  const std::uintptr_t lo = (at + kHugePage - 1) / kHugePage * kHugePage;
-  const std::uintptr_t hi = end / kHugePage * kHugePage;
+                       end - at <= free_top + kProbeBytes + kHeapPadBytes + kHugePageBytes;
+  const std::uintptr_t lo = huge_page_ceil(at);
+  const std::uintptr_t hi = end / kHugePageBytes * kHugePageBytes;
   const bool advised =
       in_heap && hi > lo && ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE) == 0;
   std::free(probe);

@@ -11,8 +11,6 @@ namespace bzg {
 
 namespace {
 
-constexpr std::size_t kHugePage = std::size_t{2} << 20;  // x86-64 and arm64 with 4 KiB pages
-
 // Below kFreshMemoryBytes, a plain mapping: a huge page would be mostly zeros written for
 // nothing.
 bool huge(std::size_t bytes) {
@@ -22,13 +20,13 @@ bool huge(std::size_t bytes) {
 // The length kept of map_fresh(bytes): with huge pages, whole ones, so the last one can be
 // huge too.
 std::size_t kept_length(std::size_t bytes) {
-  return huge(bytes) ? (bytes + kHugePage - 1) / kHugePage * kHugePage : bytes;
+  return huge(bytes) ? huge_page_ceil(bytes) : bytes;
 }
 
 }  // namespace
 
 void* map_fresh(std::size_t bytes) {
-  if (bytes == 0 || bytes > SIZE_MAX - 2 * kHugePage) throw std::bad_alloc();
+  if (bytes == 0 || bytes > SIZE_MAX - 2 * kHugePageBytes) throw std::bad_alloc();
   if (!huge(bytes)) {
     void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE,
                      MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
@@ -37,11 +35,11 @@ void* map_fresh(std::size_t bytes) {
   }
   const std::size_t kept = kept_length(bytes);
   // One huge page more than kept, so that an aligned start lies inside; the rest is given back.
-  const std::size_t mapped = kept + kHugePage;
+  const std::size_t mapped = kept + kHugePageBytes;
   void* raw = ::mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (raw == MAP_FAILED) throw std::bad_alloc();
   const auto start = reinterpret_cast<std::uintptr_t>(raw);
-  const std::uintptr_t aligned = (start + kHugePage - 1) / kHugePage * kHugePage;
+  const std::uintptr_t aligned = huge_page_ceil(start);
   if (aligned > start) ::munmap(raw, aligned - start);
   if (aligned + kept < start + mapped)
     ::munmap(reinterpret_cast<void*>(aligned + kept), start + mapped - (aligned + kept));

@@ -16,6 +16,15 @@ namespace bzg {
 // Buffers of this size and more are worth huge pages.
 constexpr std::size_t kFreshMemoryBytes = std::size_t{1} << 20;
 
+// A transparent huge page on x86-64 and on arm64 with 4 KiB pages (elsewhere the advice gains
+// nothing, and the alignment costs nothing).
+constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+
+// x rounded up to a whole number of huge pages (x <= SIZE_MAX - kHugePageBytes).
+constexpr std::size_t huge_page_ceil(std::size_t x) {
+  return (x + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+}
+
 // At least `bytes` (> 0) of zeroed, readable and writable memory, populated, page-aligned
 // (2 MiB-aligned from kFreshMemoryBytes on): throws
 // std::bad_alloc when the kernel refuses the mapping or cannot populate it.

@@ -5,10 +5,10 @@
 
 #include <atomic>
 #include <chrono>
-#include <thread>
 #include <memory>
 #include <new>
 #include <stdexcept>
+#include <thread>
 
 #include "certify/checks/lagrange.h"
 #include "certify/checks/mesh_regularity.h"

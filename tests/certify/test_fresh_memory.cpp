@@ -20,7 +20,7 @@
 namespace {
 
 constexpr std::size_t kPage = 4096;
-constexpr std::size_t kHugePage = std::size_t{2} << 20;
+constexpr std::size_t kHugePage = bzg::kHugePageBytes;
 
 // The kernel's transparent huge page mode: "always", "madvise" or "never" (empty if unknown).
 std::string thp_mode() {
@@ -33,6 +33,14 @@ std::string thp_mode() {
              : line.substr(open + 1, close - open - 1);
 }
 
+// The address range of a /proc/self/maps or smaps mapping's first line ("lo-hi perms ...");
+// false for smaps' field lines.
+bool mapping_range(const std::string& line, std::uintptr_t& lo, std::uintptr_t& hi) {
+  char dash = 0;
+  std::istringstream head(line);
+  return static_cast<bool>(head >> std::hex >> lo >> dash >> hi) && dash == '-';
+}
+
 // Whether a mapping of /proc/self/smaps chosen by `chosen` (its header line and its address
 // range) has "THPeligible: 1".
 template <class Chosen>
@@ -42,13 +50,24 @@ bool any_thp_eligible(Chosen&& chosen) {
   bool inside = false;
   while (std::getline(in, line)) {
     std::uintptr_t lo = 0, hi = 0;
-    char dash = 0;
-    std::istringstream head(line);
-    if (head >> std::hex >> lo >> dash >> hi && dash == '-') {
+    if (mapping_range(line, lo, hi)) {
       inside = chosen(line, lo, hi);
       continue;
     }
     if (inside && line.rfind("THPeligible:", 0) == 0 && line.find('1') != std::string::npos)
+      return true;
+  }
+  return false;
+}
+
+// Whether p lies in the [heap] mapping (the break's heap, glibc's malloc).
+[[maybe_unused]] bool in_brk_heap(const void* p) {
+  const auto at = reinterpret_cast<std::uintptr_t>(p);
+  std::ifstream maps("/proc/self/maps");
+  for (std::string line; std::getline(maps, line);) {
+    std::uintptr_t lo = 0, hi = 0;
+    if (mapping_range(line, lo, hi) && line.find("[heap]") != std::string::npos && lo <= at &&
+        at < hi)
       return true;
   }
   return false;
@@ -118,16 +137,7 @@ TEST_CASE("prepare_heap advises glibc's heap, and leaves it alone under an addre
   };
   // The block lies in the [heap] mapping only when malloc is glibc's.
   void* block = std::malloc(64);
-  const auto at = reinterpret_cast<std::uintptr_t>(block);
-  bool glibc_heap = false;
-  std::ifstream maps("/proc/self/maps");
-  for (std::string line; std::getline(maps, line);) {
-    std::uintptr_t lo = 0, hi = 0;
-    char dash = 0;
-    std::istringstream head(line);
-    if (head >> std::hex >> lo >> dash >> hi && line.find("[heap]") != std::string::npos)
-      glibc_heap = glibc_heap || (lo <= at && at < hi);
-  }
+  const bool glibc_heap = in_brk_heap(block);
   std::free(block);
   if (!glibc_heap) {
     MESSAGE("malloc is not glibc's (a sanitizer or valgrind): nothing to check");

@@ -352,10 +352,11 @@ add_test(NAME cli:certify_thread_start_failure
                  $<TARGET_FILE:bzg_fail_thread_start> ${gm}/torus_order3_optimized.msh)
 set_tests_properties(cli:certify_thread_start_failure PROPERTIES FIXTURES_REQUIRED gmsh_meshes)
 
-# A lying count reserves no more than the file could hold (within 192 MiB of address space).
+# Under address-space limits the exit codes hold: a tiny mesh within 40 MiB, usage errors.
 add_test(NAME cli:certify_memory_limits
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_memory_limits.sh $<TARGET_FILE:bzg-certify>
                  ${PROJECT_SOURCE_DIR}/fixtures)
+# A lying count reserves no more than the file could hold (within 192 MiB of address space).
 add_test(NAME cli:certify_lying_count
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_lying_count.sh $<TARGET_FILE:bzg-certify>
                  ${CMAKE_CURRENT_BINARY_DIR}/lying_count)
