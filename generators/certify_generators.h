@@ -8,12 +8,33 @@
 
 #include <rapidcheck.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
 #include <ostream>
+#include <vector>
 
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/element.h"
 
 namespace bzg::certify {
+
+// Tetrahedra given by point ids alone (the facet check's input, mesh_view.h): ids[e] holds
+// simplex3_count(degree) ids in storage order.
+struct IdMesh {
+  int degree = 1;
+  std::vector<std::vector<std::uint32_t>> ids;
+};
+
+inline std::ostream& operator<<(std::ostream& os, const IdMesh& m) {
+  os << "IdMesh(degree " << m.degree << ":";
+  for (const auto& e : m.ids) {
+    os << " [";
+    for (std::size_t k = 0; k < e.size(); ++k) os << (k ? " " : "") << e[k];
+    os << ']';
+  }
+  return os << ')';
+}
 
 inline std::ostream& operator<<(std::ostream& os, const ElementNet& e) {
   os << "ElementNet(degree " << e.degree << ":";
@@ -70,5 +91,67 @@ inline rc::Gen<ElementNet> perturbed_element(int min_degree, int max_degree) {
   });
 }
 
+// Facets shared in every way the facet check tells apart. Element 0 has fresh ids; each later
+// one is fresh, or a copy of an earlier element with its corners permuted (a random
+// re-indexing, either orientation) that keeps one facet and, unless it stays a whole copy,
+// takes fresh ids off that facet: a facet shared by two (or, for whole copies, three)
+// elements, on opposite sides or the same side. Sometimes a kept facet's non-corner id is
+// changed (not C0), sometimes a fresh element's first two corners share an id (a collapsed
+// facet, so that several re-indexings match its corners). Ids are dense (0, 1, ...) or spread
+// over the 32-bit range (the comparison-sort path of check_facets).
+inline rc::Gen<IdMesh> id_mesh() {
+  return rc::gen::exec([] {
+    IdMesh m;
+    m.degree = *rc::gen::inRange(1, 4);
+    const int n = m.degree;
+    const std::size_t count = simplex3_count(n);
+    const bool sparse = *rc::gen::arbitrary<bool>();
+    std::uint32_t next = 0;
+    const auto fresh = [&] { return sparse ? next++ * 0x0fffffffu + 7u : next++; };
+    const std::size_t elements = *rc::gen::inRange<std::size_t>(1, 16);
+    for (std::size_t e = 0; e < elements; ++e) {
+      std::vector<std::uint32_t> ids(count);
+      const int kind = e == 0 ? 0 : *rc::gen::inRange(0, 4);
+      if (kind == 0) {  // fresh, sometimes collapsed
+        for (auto& id : ids) id = fresh();
+        if (*rc::gen::inRange(0, 4) == 0) ids[simplex3_index(n, {n, 0, 0, 0})] = ids[0];
+        m.ids.push_back(ids);
+        continue;
+      }
+      const auto& from = m.ids[*rc::gen::inRange<std::size_t>(0, e)];
+      std::array<int, 4> perm{0, 1, 2, 3};
+      for (int k = 3; k > 0; --k) std::swap(perm[k], perm[*rc::gen::inRange(0, k + 1)]);
+      for_each_index4(n, [&](const Index4& a) {
+        Index4 b{};
+        for (std::size_t k = 0; k < 4; ++k) b[static_cast<std::size_t>(perm[k])] = a[k];
+        ids[simplex3_index(n, a)] = from[simplex3_index(n, b)];
+      });
+      if (kind != 1) {  // keep the facet with no weight on `keep` (storage a[keep] == 0)
+        const auto keep = static_cast<std::size_t>(*rc::gen::inRange(0, 4));
+        for_each_index4(n, [&](const Index4& a) {
+          if (a[keep] != 0) ids[simplex3_index(n, a)] = fresh();
+        });
+        if (kind == 3 && n > 1) {  // not C0: a non-corner id of the kept facet changed
+          std::vector<std::size_t> on_facet;
+          for_each_index4(n, [&](const Index4& a) {
+            if (a[keep] == 0 && std::count(a.begin(), a.end(), n) == 0)
+              on_facet.push_back(simplex3_index(n, a));
+          });
+          ids[on_facet[*rc::gen::inRange<std::size_t>(0, on_facet.size())]] = fresh();
+        }
+      }
+      m.ids.push_back(ids);
+    }
+    return m;
+  });
+}
+
 }  // namespace gen
 }  // namespace bzg::certify
+
+namespace rc {
+template <>
+struct Arbitrary<bzg::certify::IdMesh> {
+  static Gen<bzg::certify::IdMesh> arbitrary() { return bzg::certify::gen::id_mesh(); }
+};
+}  // namespace rc

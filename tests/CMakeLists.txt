@@ -114,13 +114,19 @@ add_executable(bzg_gmsh_check bench/gmsh_check_main.cpp)
 bzg_project_target(bzg_gmsh_check)
 target_link_libraries(bzg_gmsh_check PRIVATE bzg_bench_gmsh_core)
 
+# A perfectly parallel process: the ceiling for a whole process's speedup on the machine.
+add_executable(bzg_parallel_ceiling bench/parallel_ceiling_main.cpp)
+bzg_project_target(bzg_parallel_ceiling)
+target_link_libraries(bzg_parallel_ceiling PRIVATE Threads::Threads)
+
 add_executable(bzg_bench_certify bench/bench_certify.cpp)
 bzg_project_target(bzg_bench_certify)
 target_link_libraries(bzg_bench_certify PRIVATE bzg_certify bzg_test_gmsh bzg_bench_gmsh_core
                                                 nlohmann_json::nlohmann_json)
-add_dependencies(bzg_bench_certify bzg-certify bzg_gmsh_check)
+add_dependencies(bzg_bench_certify bzg-certify bzg_gmsh_check bzg_parallel_ceiling)
 target_compile_definitions(bzg_bench_certify PRIVATE
-  BZG_CERTIFY_EXE="$<TARGET_FILE:bzg-certify>" BZG_GMSH_CHECK_EXE="$<TARGET_FILE:bzg_gmsh_check>")
+  BZG_CERTIFY_EXE="$<TARGET_FILE:bzg-certify>" BZG_GMSH_CHECK_EXE="$<TARGET_FILE:bzg_gmsh_check>"
+  BZG_PARALLEL_CEILING_EXE="$<TARGET_FILE:bzg_parallel_ceiling>")
 
 # The installed header-only generators (bzg::generators): their own properties, with the
 # reference's validator and guardability tests as the oracle.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 #include "certify/bernstein/jacobian.h"
 #include "certify/bernstein/simplex.h"
@@ -109,6 +110,8 @@ namespace {
 // order, and every verdict, is the same on any number of threads.
 struct IdFacet {
   std::uint64_t corners01, rest;
+  std::uint32_t corner0() const { return static_cast<std::uint32_t>(corners01 >> 32); }
+  std::uint32_t corner1() const { return static_cast<std::uint32_t>(corners01 & 0xffffffffu); }
   std::uint32_t corner2() const { return static_cast<std::uint32_t>(rest >> 32); }
   std::uint32_t element() const { return static_cast<std::uint32_t>((rest & 0xffffffffu) >> 2); }
   int facet() const { return static_cast<int>(rest & 3u); }
@@ -132,22 +135,83 @@ void fill_facet_ids(const MeshView& mesh, std::size_t e, int f, FacetIds& out) {
   for (std::size_t i = 0; i < points.size(); ++i) out[i] = ids[points[i]];
 }
 
-int matching_sign_ids(const FacetIds& a, FacetIds b, int n) {
-  const std::size_t size = simplex2_count(n);
-  const auto equal = [&] { return std::equal(a.begin(), a.begin() + static_cast<long>(size), b.begin()); };
-  FacetIds scratch{};
-  for (int flip = 0; flip < 2; ++flip) {
-    for (int r = 0; r < 3; ++r) {
-      if (equal()) return flip ? -1 : 1;
-      for (int j = 0; j <= n; ++j)
-        for (int i = 0; i + j <= n; ++i) scratch[simplex2_index(n, i, j)] = b[simplex2_index(n, n - i - j, i)];
-      b = scratch;
+// The six re-indexings of a net of degree n, in matching_sign's order (three rotations, then
+// the reversal and its three rotations): entry k maps position i of the re-indexed net to the
+// position of the original it takes, so that a candidate is compared without being built.
+using Reindexing = std::array<std::uint8_t, simplex2_count(kMaxCertifyDegree)>;
+
+const std::array<Reindexing, 6>& reindexings(int n) {
+  static const auto tables = [] {
+    std::array<std::array<Reindexing, 6>, kMaxCertifyDegree + 1> t{};
+    for (int d = 1; d <= kMaxCertifyDegree; ++d) {
+      Reindexing b{};
+      for (std::size_t i = 0; i < simplex2_count(d); ++i) b[i] = static_cast<std::uint8_t>(i);
+      Reindexing scratch{};
+      for (int flip = 0; flip < 2; ++flip) {
+        for (int r = 0; r < 3; ++r) {
+          t[static_cast<std::size_t>(d)][static_cast<std::size_t>(3 * flip + r)] = b;
+          for (int j = 0; j <= d; ++j)
+            for (int i = 0; i + j <= d; ++i)
+              scratch[simplex2_index(d, i, j)] = b[simplex2_index(d, d - i - j, i)];
+          b = scratch;
+        }
+        for (int j = 0; j <= d; ++j)
+          for (int i = 0; i + j <= d; ++i)
+            scratch[simplex2_index(d, i, j)] = b[simplex2_index(d, j, i)];
+        b = scratch;
+      }
     }
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i + j <= n; ++i) scratch[simplex2_index(n, i, j)] = b[simplex2_index(n, j, i)];
-    b = scratch;
+    return t;
+  }();
+  return tables[static_cast<std::size_t>(n)];
+}
+
+// matching_sign on ids: the first re-indexing of b that equals a, +1 for a rotation and -1 for
+// a reversed one. The corners are compared first: two facets of one group have the same
+// corner ids, so for a facet with three distinct corners one candidate at most passes them.
+int matching_sign_ids(const FacetIds& a, const FacetIds& b, int n) {
+  const std::size_t size = simplex2_count(n);
+  const std::array<std::size_t, 3> corners{simplex2_index(n, 0, 0), simplex2_index(n, n, 0),
+                                           simplex2_index(n, 0, n)};
+  const auto& maps = reindexings(n);
+  for (std::size_t k = 0; k < maps.size(); ++k) {
+    const Reindexing& m = maps[k];
+    const auto same = [&](std::size_t i) { return a[i] == b[m[i]]; };
+    if (!std::all_of(corners.begin(), corners.end(), same)) continue;
+    bool all = true;
+    for (std::size_t i = 0; i < size && all; ++i) all = same(i);
+    if (all) return k < 3 ? 1 : -1;
   }
   return 0;
+}
+
+// all sorted by std::less<IdFacet>. The ids of a view are numbered from 0 (mesh_view.h), so
+// they are small integers: a radix sort with whole ids as digits, stable counting sorts by the
+// third, the second and then the least corner, three linear passes. `all` starts in (element,
+// facet) order, which is operator<'s tie-break, and stable passes keep it. As a comparison
+// sort this was the check's largest cost (5 ms of 11 on the 20,375-element order-2 sphere, one
+// thread). Sparse ids (a view of another numbering) take the comparison sort: the same order.
+void sort_by_corners(std::vector<IdFacet>& all, unsigned threads) {
+  std::uint32_t most = 0;
+  for (const IdFacet& f : all) most = std::max(most, f.corner2());
+  constexpr std::size_t kDenseFactor = 4;  // a table of at most this many counts a facet
+  if (most >= kDenseFactor * all.size()) {
+    parallel_sort(all.begin(), all.end(), threads, std::less<IdFacet>());
+    return;
+  }
+  std::vector<IdFacet> other(all.size());
+  std::vector<std::uint32_t> next(std::size_t{most} + 1);  // 4 * elements < 2^32 facets
+  const auto pass = [&](auto digit) {
+    std::fill(next.begin(), next.end(), 0);
+    for (const IdFacet& f : all) ++next[digit(f)];
+    std::uint32_t sum = 0;
+    for (std::uint32_t& c : next) sum += std::exchange(c, sum);
+    for (const IdFacet& f : all) other[next[digit(f)]++] = f;
+    all.swap(other);
+  };
+  pass([](const IdFacet& f) { return f.corner2(); });
+  pass([](const IdFacet& f) { return f.corner1(); });
+  pass([](const IdFacet& f) { return f.corner0(); });
 }
 
 PairVerdict pair_verdict(const MeshView& mesh, const IdFacet& a, const IdFacet& b) {
@@ -186,7 +250,7 @@ FacetCheck check_facets(const MeshView& mesh, unsigned threads) {
     }
     return 0;
   });
-  parallel_sort(all.begin(), all.end(), threads, std::less<IdFacet>());
+  sort_by_corners(all, threads);
   // Groups of equal corners; pairs are compared in parallel, in group order.
   std::vector<std::size_t> starts;
   for (std::size_t g = 0; g < all.size(); ++g)

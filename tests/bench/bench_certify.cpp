@@ -5,8 +5,10 @@
 // file is read), Gmsh's core routine jacobianBasedQuality::minMaxJacobianDeterminant
 // (gmsh_core.h, after the file is read), and whole processes: `bzg-certify --quiet FILE`
 // against bzg_gmsh_check (read with the Gmsh SDK, Gmsh's core check on every element). One
-// thread and all threads; wall and CPU time (the steadier one on a shared machine). JSON out
-// (--out), the ratios against issue 14's targets on stderr.
+// thread and all threads; wall and CPU time (the steadier one on a shared machine). Beside
+// them, the machine's ceiling: a perfectly parallel process (bzg_parallel_ceiling) as long as
+// bzg-certify's one-thread process, on one thread and all. JSON out (--out), the ratios
+// against issue 14's targets on stderr.
 // Timings, never assertions: nothing here fails on a slow machine.
 #include <gmsh.h>
 #include <sys/resource.h>
@@ -47,6 +49,7 @@ struct Settings {
   bool quick = false;  // --quick 1: the order-3 sphere only
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   std::string dir;
+  double ceiling_steps_per_second = 0;  // bzg_parallel_ceiling on one thread
 };
 
 // Wall and CPU seconds (this process's threads plus waited-for children: on a shared,
@@ -82,6 +85,20 @@ Timing best_of(int repeat, const std::function<void()>& f, Timing best = {}) {
 int run_command(const std::string& command) {
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string ceiling_command(double steps, unsigned threads) {
+  return std::string(BZG_PARALLEL_CEILING_EXE) + " " +
+         std::to_string(static_cast<unsigned long long>(steps)) + " " + std::to_string(threads) +
+         " > /dev/null";
+}
+
+// Steps a second of bzg_parallel_ceiling on one thread, from a run of about a fifth of a
+// second (its start-up included, as in the runs it sizes).
+double ceiling_rate() {
+  constexpr double kSteps = 2e8;
+  const Timing t = best_of(3, [] { run_command(ceiling_command(kSteps, 1)); });
+  return kSteps / t.wall;
 }
 
 std::string load_average() {
@@ -170,14 +187,24 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
         1, [&] { bzg_exit = run_command(bzg_command(s.threads)); }, process_all);
   }
 
+  // The ceiling: a perfectly parallel process as long as ours on one thread.
+  Timing ceiling_1, ceiling_all;
+  const double steps = s.ceiling_steps_per_second * process_1.wall;
+  for (int r = 0; r < s.repeat; ++r) {
+    ceiling_1 = best_of(1, [&] { run_command(ceiling_command(steps, 1)); }, ceiling_1);
+    ceiling_all = best_of(1, [&] { run_command(ceiling_command(steps, s.threads)); }, ceiling_all);
+  }
+
   const double n = static_cast<double>(regularity.elements);
+  nlohmann::ordered_json process_speedup = speedup(process_1, process_all, 1.7);
+  process_speedup["ceiling"] = ceiling_1.wall / ceiling_all.wall;
   nlohmann::ordered_json ratios = {
       {"full_process_1_thread_vs_gmsh_process", ratio(gmsh_process, process_1, 1)},
       {"regularity_1_thread_vs_gmsh_core", ratio(gmsh_core, regularity_1, 2)},
       {"regularity_speedup_all_threads", speedup(regularity_1, regularity_all, 1.7)},
       {"full_certificate_speedup_all_threads", speedup(full_1, full_all, 1.7)},
       {"read_speedup_all_threads", speedup(read, read_all, 1.7)},
-      {"process_speedup_all_threads", speedup(process_1, process_all, 1.7)}};
+      {"process_speedup_all_threads", process_speedup}};
   if (shape == Shape::Sphere && order == 3)
     ratios["regularity_1_thread_vs_interval_peer"] =
         ratio(Timing{n / kPeerSphereOrder3, n / kPeerSphereOrder3}, regularity_1, 1);
@@ -201,6 +228,8 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
           {"process_bzg_certify_1_thread", rate(n, process_1)},
           {"process_bzg_certify_all_threads", rate(n, process_all)},
           {"process_gmsh_check", rate(n, gmsh_process)},
+          {"process_parallel_ceiling_1_thread", rate(n, ceiling_1)},
+          {"process_parallel_ceiling_all_threads", rate(n, ceiling_all)},
           {"ratios", ratios}};
 }
 
@@ -213,6 +242,9 @@ void print_ratios(const nlohmann::ordered_json& results) {
         std::cerr << " (CPU time " << v["ratio_cpu"].get<double>() << ")";
       std::cerr << ", target " << v["target"].get<double>() << ": "
                 << (v["met"].get<bool>() ? "met" : "NOT met");
+      if (v.contains("ceiling"))
+        std::cerr << " (a perfectly parallel process as long: " << v["ceiling"].get<double>()
+                  << ")";
       if (v.contains("met_cpu"))
         std::cerr << " (CPU time: " << (v["met_cpu"].get<bool>() ? "met" : "NOT met") << ")";
       std::cerr << "\n";
@@ -237,6 +269,7 @@ int main(int argc, char** argv) {
   bzg::GmshSession session;
   gmsh::option::setNumber("General.NumThreads", 1);
   const std::string load_before = load_average();
+  s.ceiling_steps_per_second = ceiling_rate();
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
   for (Shape shape : {Shape::Sphere, Shape::SphericalShell})
     for (int order : {2, 3, 4})

@@ -189,3 +189,69 @@ TEST_CASE("facets are grouped by their full corner ids, up to 2^32 - 1") {
       CHECK(c.failures.empty());
     }
 }
+
+namespace {
+// An IdMesh as a view whose exact points are (id, 0, 0). The check on control points
+// (check_facets on nets: facets keyed by their sorted corner points, nets compared after
+// rotating and reversing them, written apart from the check on ids) then sees the same groups
+// in the same order, as points sort by x first.
+struct IdMeshView final : MeshView {
+  const IdMesh& m;
+  explicit IdMeshView(const IdMesh& mesh) : m(mesh) {}
+  std::size_t size() const override { return m.ids.size(); }
+  int degree(std::size_t) const override { return m.degree; }
+  std::size_t tag(std::size_t e) const override { return e + 1; }
+  const std::uint32_t* ids(std::size_t e) const override { return m.ids[e].data(); }
+  ElementNet exact(std::size_t e) const override {
+    ElementNet net{m.degree, {}};
+    for (std::uint32_t id : m.ids[e]) net.points.push_back(RawPoint{mpq_class(id), 0, 0});
+    return net;
+  }
+  std::optional<std::vector<BoundedPoint>> bounded(std::size_t) const override { return std::nullopt; }
+  bool pairwise(std::size_t) const override { return false; }
+};
+}  // namespace
+
+TEST_CASE("the facet check on ids gives the groups, order and verdicts of the check on points") {
+  // The ids' radix sort and the re-indexing tables (facets.cpp) against the exact version.
+  CHECK(rc::check("check_facets(view) == check_facets(nets)", [](const IdMesh& m) {
+    const IdMeshView view(m);
+    std::vector<ElementNet> nets;
+    std::vector<std::size_t> tags;
+    for (std::size_t e = 0; e < view.size(); ++e) {
+      nets.push_back(view.exact(e));
+      tags.push_back(view.tag(e));
+    }
+    const FacetCheck expected = check_facets(nets, tags);
+    for (unsigned threads : {1u, 2u}) {
+      const FacetCheck c = check_facets(view, threads);
+      RC_ASSERT(c.interior == expected.interior);
+      RC_ASSERT(c.boundary.size() == expected.boundary.size());
+      for (std::size_t i = 0; i < c.boundary.size(); ++i) {
+        RC_ASSERT(c.boundary[i].element_index == expected.boundary[i].element_index);
+        RC_ASSERT(c.boundary[i].facet == expected.boundary[i].facet);
+      }
+      RC_ASSERT(c.failures.size() == expected.failures.size());
+      for (std::size_t i = 0; i < c.failures.size(); ++i) {
+        RC_ASSERT(c.failures[i].element == expected.failures[i].element);
+        RC_ASSERT(c.failures[i].other == expected.failures[i].other);
+        RC_ASSERT(c.failures[i].facet == expected.failures[i].facet);
+        RC_ASSERT(c.failures[i].what == expected.failures[i].what);
+      }
+    }
+    std::uint32_t most = 0;
+    for (const auto& e : m.ids) most = std::max(most, *std::max_element(e.begin(), e.end()));
+    RC_CLASSIFY(most >= 4 * 4 * m.ids.size(), "sparse ids (comparison sort)");
+    RC_CLASSIFY(expected.interior > 0, "interior facets");
+    const int n = m.degree;
+    RC_CLASSIFY(std::any_of(m.ids.begin(), m.ids.end(), [&](const auto& e) {
+                  return e[0] == e[simplex3_index(n, {n, 0, 0, 0})];
+                }),
+                "a collapsed facet");
+    for (const char* what : {"not C0", "same side", "shared by"}) {
+      const bool seen = std::any_of(expected.failures.begin(), expected.failures.end(),
+                                    [&](const FacetFailure& f) { return f.what.find(what) != std::string::npos; });
+      RC_CLASSIFY(seen, what);
+    }
+  }));
+}

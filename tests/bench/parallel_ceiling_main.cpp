@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// bzg_parallel_ceiling STEPS THREADS: the best a whole process can do with threads on this
+// machine, for `./run bench certify`. STEPS steps of a pseudo-random sequence, split evenly
+// over THREADS threads that share nothing (no memory traffic, no locks, one start each): a
+// perfectly parallel program. Its speedup, measured as a process of the same length as
+// bzg-certify's, is the ceiling for bzg-certify's speedup on the same machine. On the
+// two-core virtual machine this project was measured on it is well below the thread count for
+// short processes: two threads gain little in the first tens of milliseconds after the
+// machine was idle (README, benchmark). Prints the checksum (so the work cannot be elided);
+// exit 0, or 2 on bad arguments.
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+#include <vector>
+
+namespace {
+
+// Knuth's MMIX linear congruential generator: one multiply-add a step, each step needing the
+// last, so the compiler can neither vectorize nor shorten it.
+std::uint64_t steps_of(std::uint64_t steps, std::uint64_t seed) {
+  std::uint64_t x = seed;
+  for (std::uint64_t i = 0; i < steps; ++i) x = x * 6364136223846793005ull + 1442695040888963407ull;
+  return x;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: bzg_parallel_ceiling STEPS THREADS\n");
+    return 2;
+  }
+  const std::uint64_t steps = std::strtoull(argv[1], nullptr, 10);
+  const long threads = std::strtol(argv[2], nullptr, 10);
+  if (threads < 1 || threads > 1024) {
+    std::fprintf(stderr, "bzg_parallel_ceiling: THREADS must be 1 to 1024\n");
+    return 2;
+  }
+  const auto count = static_cast<std::size_t>(threads);
+  std::vector<std::uint64_t> result(count);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < count; ++t)
+    pool.emplace_back([&, t] { result[t] = steps_of(steps / count, t); });
+  result[0] = steps_of(steps / count, 0);
+  for (std::thread& t : pool) t.join();
+  std::uint64_t sum = 0;
+  for (std::uint64_t r : result) sum ^= r;
+  std::printf("%llu\n", static_cast<unsigned long long>(sum));
+  return 0;
+}
