@@ -6,11 +6,13 @@
 #include <optional>
 #include <unordered_map>
 
+#include "certify/bernstein/jacobian.h"
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/aabb_tree.h"
 #include "certify/checks/boundary_embedding.h"
 #include "certify/checks/embedding_filter.h"
 #include "certify/checks/enclosed_volume.h"
+#include "certify/checks/fixed_vector.h"
 #include "certify/checks/mesh_view.h"
 #include "certify/checks/parallel_jobs.h"
 
@@ -19,6 +21,8 @@ namespace bzg::certify {
 namespace {
 
 using Ids = std::vector<std::uint32_t>;
+// The ids along a facet's side, in place (fixed_vector.h): the sides are sorted as keys.
+using EdgeIds = FixedVector<std::uint32_t, kMaxCertifyDegree + 1>;
 
 struct Facet {
   std::size_t element = 0;
@@ -37,9 +41,9 @@ std::uint32_t corner_id(const Facet& f, int c) {
 }
 
 // Side s of the facet's corner triangle as ids, oriented by its end ids (a canonical key).
-Ids side_ids(const Facet& f, int side) {
+EdgeIds side_ids(const Facet& f, int side) {
   const int n = f.degree;
-  Ids out;
+  EdgeIds out;
   for (int s = 0; s <= n; ++s) {
     if (side == 0) out.push_back(f.ids[simplex2_index(n, s, 0)]);
     if (side == 1) out.push_back(f.ids[simplex2_index(n, n - s, s)]);
@@ -49,10 +53,23 @@ Ids side_ids(const Facet& f, int side) {
   return out;
 }
 
+// The facets' sides grouped by their ids (canonical_ids): `sides` sorted by (ids, facet), and
+// where each group starts. A group is an edge of the boundary surface, its users the facets
+// that have it as a side, in facet order (as a std::map<Ids, ...> would hold them; a sorted
+// vector of ranges builds faster, with no list per edge).
+struct BoundaryEdges {
+  std::vector<std::pair<EdgeIds, std::size_t>> sides;
+  std::vector<std::size_t> starts;  // group k: sides[starts[k], starts[k + 1])
+  std::size_t size() const { return starts.size() - 1; }
+  const EdgeIds& ids(std::size_t k) const { return sides[starts[k]].first; }
+  std::size_t user_count(std::size_t k) const { return starts[k + 1] - starts[k]; }
+  std::size_t user(std::size_t k, std::size_t j) const { return sides[starts[k] + j].second; }
+};
+
 // The ids along corners from -> to (boundary_embedding.cpp's edge_points).
-Ids edge_ids(const Facet& f, int from, int to) {
+EdgeIds edge_ids(const Facet& f, int from, int to) {
   const int n = f.degree;
-  Ids out;
+  EdgeIds out;
   for (int s = 0; s <= n; ++s) {
     std::array<int, 3> x{0, 0, 0};
     x[static_cast<std::size_t>(from)] = n - s;
@@ -98,7 +115,7 @@ void make_exact(const MeshView& mesh, std::vector<Facet>& facets, std::vector<st
 // point form one fan, joined through the edges at that point. Two fans at one point (a pinch:
 // two parts of the boundary touching at a vertex) make the boundary not a closed surface.
 void check_vertex_fans(const MeshView& mesh, const std::vector<Facet>& facets,
-                       const std::vector<std::pair<Ids, std::vector<std::size_t>>>& edges,
+                       const BoundaryEdges& edges,
                        BoundaryCheck& out) {
   std::vector<std::size_t> parent(3 * facets.size());  // node 3 f + c: corner c of facet f
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
@@ -111,10 +128,10 @@ void check_vertex_fans(const MeshView& mesh, const std::vector<Facet>& facets,
       if (corner_id(facets[f], c) == id) return 3 * f + static_cast<std::size_t>(c);
     return 3 * f;  // not reached: an edge's endpoints are corners of its facets
   };
-  for (const auto& [edge, users] : edges)
-    for (std::uint32_t end : {edge.front(), edge.back()})
-      for (std::size_t u : users)
-        parent[root(corner_of(u, end))] = root(corner_of(users.front(), end));
+  for (std::size_t k = 0; k < edges.size(); ++k)
+    for (std::uint32_t end : {edges.ids(k).front(), edges.ids(k).back()})
+      for (std::size_t j = 0; j < edges.user_count(k); ++j)
+        parent[root(corner_of(edges.user(k, j), end))] = root(corner_of(edges.user(k, 0), end));
   std::unordered_map<std::uint32_t, std::size_t> fan;
   for (std::size_t f = 0; f < facets.size(); ++f)
     for (int c = 0; c < 3; ++c) {
@@ -247,10 +264,8 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
                              unsigned threads) {
   BoundaryCheck out;
   std::vector<Facet> facets(boundary.size());
-  // The facets' sides as canonical id sequences, grouped: (side, facets using it) in the
-  // sides' lexicographic order, each facet list in facet order (as a std::map<Ids, ...> would
-  // hold them; a sorted vector builds faster).
-  std::vector<std::pair<Ids, std::size_t>> sides;
+  BoundaryEdges edges;
+  std::vector<std::pair<EdgeIds, std::size_t>>& sides = edges.sides;
   sides.reserve(3 * boundary.size());
   for (std::size_t i = 0; i < boundary.size(); ++i) {
     Facet& f = facets[i];
@@ -261,12 +276,9 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
     for (int side = 0; side < 3; ++side) sides.emplace_back(side_ids(f, side), i);
   }
   std::sort(sides.begin(), sides.end());
-  std::vector<std::pair<Ids, std::vector<std::size_t>>> edges;
-  for (std::size_t k = 0; k < sides.size(); ++k) {
-    if (edges.empty() || sides[k].first != edges.back().first)
-      edges.emplace_back(std::move(sides[k].first), std::vector<std::size_t>{});
-    edges.back().second.push_back(sides[k].second);
-  }
+  for (std::size_t k = 0; k < sides.size(); ++k)
+    if (k == 0 || !(sides[k].first == sides[k - 1].first)) edges.starts.push_back(k);
+  edges.starts.push_back(sides.size());
   out.closed = !boundary.empty();
   std::vector<std::size_t> parent(facets.size());
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
@@ -274,13 +286,13 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
-  for (const auto& [edge, users] : edges) {
-    if (users.size() != 2 && out.closed) {
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const std::size_t users = edges.user_count(k);
+    if (users != 2 && out.closed) {
       out.closed = false;
-      out.problem =
-          "a boundary edge is used by " + std::to_string(users.size()) + " boundary facets";
+      out.problem = "a boundary edge is used by " + std::to_string(users) + " boundary facets";
     }
-    for (std::size_t u : users) parent[root(u)] = root(users.front());
+    for (std::size_t j = 0; j < users; ++j) parent[root(edges.user(k, j))] = root(edges.user(k, 0));
   }
   for (std::size_t i = 0; i < parent.size(); ++i) out.components += root(i) == i ? 1 : 0;
   if (out.closed) check_vertex_fans(mesh, facets, edges, out);

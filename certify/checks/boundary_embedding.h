@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "certify/checks/element.h"
+#include "certify/checks/fixed_vector.h"
 
 namespace bzg::certify {
 
@@ -32,7 +33,7 @@ struct TrianglePatch {
 // The structure the mesh makes two facets share: corner pairs and at most one edge, A's
 // corners a1 -> a2 carrying the same control points as B's b1 -> b2.
 struct FacetContact {
-  std::vector<std::array<int, 2>> vertices;  // (corner of A, corner of B) at the same point
+  FixedVector<std::array<int, 2>, 9> vertices;  // (corner of A, corner of B) at the same point
   std::optional<std::array<int, 4>> edge;    // a1, a2, b1, b2
 };
 

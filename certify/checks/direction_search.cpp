@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace bzg::certify::direction {
 
@@ -31,7 +32,7 @@ bool finite_nonzero(const V3& v) {
 
 namespace {
 
-V3 mean_direction(const std::vector<V3>& vs) {
+V3 mean_direction(std::span<const V3> vs) {
   V3 s{0, 0, 0};
   for (const V3& v : vs) s = add(s, unit(v));
   return unit(s);
@@ -39,10 +40,13 @@ V3 mean_direction(const std::vector<V3>& vs) {
 
 }  // namespace
 
-std::optional<V3> positive_direction(const std::vector<V3>& xs, bool thin_cones) {
-  std::vector<V3> us;
-  us.reserve(xs.size());
-  for (const V3& x : xs) us.push_back(unit(x));
+std::optional<V3> positive_direction(std::span<const V3> xs, bool thin_cones) {
+  // The unit vectors in place for the filter's sizes (no allocation on its hot path).
+  constexpr std::size_t kInPlace = 128;
+  std::array<V3, kInPlace> here;
+  std::vector<V3> heap(xs.size() > kInPlace ? xs.size() : 0);
+  const std::span<V3> us(xs.size() > kInPlace ? heap.data() : here.data(), xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) us[i] = unit(xs[i]);
   const auto worst = [&](const V3& m) {
     double w = INFINITY;
     for (const V3& u : us) w = std::min(w, dot(m, u));

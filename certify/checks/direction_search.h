@@ -6,7 +6,7 @@
 
 #include <array>
 #include <optional>
-#include <vector>
+#include <span>
 
 namespace bzg::certify::direction {
 
@@ -25,6 +25,6 @@ bool finite_nonzero(const V3& v);
 // thin cones (small margins) the extreme rays of the closed dual cone, which are among the
 // +-(x_i cross x_j), summed: the sum of all extreme rays lies in the interior when the interior
 // is not empty (O(k^2) for k vectors).
-std::optional<V3> positive_direction(const std::vector<V3>& xs, bool thin_cones = true);
+std::optional<V3> positive_direction(std::span<const V3> xs, bool thin_cones = true);
 
 }  // namespace bzg::certify::direction

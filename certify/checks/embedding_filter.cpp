@@ -3,9 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <span>
 
+#include "certify/bernstein/jacobian.h"
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/direction_search.h"
+#include "certify/checks/fixed_vector.h"
 
 namespace bzg::certify {
 
@@ -13,6 +17,14 @@ namespace {
 
 using direction::V3;
 using Net = std::vector<BoundedPoint>;
+using Points = std::span<const BoundedPoint>;
+
+// The temporaries' sizes, in place (fixed_vector.h): a facet's net, away_from_edge's n rows of
+// n + 1, and what one signs_verified call collects (two such differences and an edge's).
+constexpr std::size_t kMaxNet = simplex2_count(kMaxCertifyDegree);
+constexpr std::size_t kMaxAway = kMaxCertifyDegree * (kMaxCertifyDegree + 1);
+constexpr std::size_t kMaxDirections = 2 * kMaxAway + kMaxCertifyDegree;
+using NetHere = FixedVector<BoundedPoint, kMaxNet>;
 
 std::size_t corner_index(int n, int c) {
   return c == 0   ? simplex2_index(n, 0, 0)
@@ -51,7 +63,7 @@ BoundedDouble dot(const BoundedPoint& m, const BoundedPoint& p) {
 }
 
 // Every m.x certainly has the sign `sign`.
-bool all_signed(const BoundedPoint& m, const Net& xs, int sign) {
+bool all_signed(const BoundedPoint& m, Points xs, int sign) {
   for (const BoundedPoint& x : xs)
     if (dot(m, x).sign_if_certain() != sign) return false;
   return true;
@@ -59,16 +71,16 @@ bool all_signed(const BoundedPoint& m, const Net& xs, int sign) {
 
 // positive_direction on the approximate values of xs (each multiplied by its sign), verified by
 // the filter on the bounded values.
-bool signs_verified(const std::vector<std::pair<const Net*, int>>& groups) {
-  std::vector<V3> xs;
+bool signs_verified(std::initializer_list<std::pair<Points, int>> groups) {
+  FixedVector<V3, kMaxDirections> xs;
   for (const auto& [net, sign] : groups)
-    for (const BoundedPoint& x : *net) xs.push_back(direction::scale(approx(x), sign));
+    for (const BoundedPoint& x : net) xs.push_back(direction::scale(approx(x), sign));
   const auto c = direction::positive_direction(xs);
   if (!c) return false;
   const auto m = as_input(*c);
   if (!m) return false;
   for (const auto& [net, sign] : groups)
-    if (!all_signed(*m, *net, sign)) return false;
+    if (!all_signed(*m, net, sign)) return false;
   return true;
 }
 
@@ -85,14 +97,12 @@ bool separated(const Net& a, const Net& b, int n) {
   V3 ca{0, 0, 0}, cb{0, 0, 0};
   for (const BoundedPoint& p : a) ca = direction::add(ca, approx(p));
   for (const BoundedPoint& p : b) cb = direction::add(cb, approx(p));
-  std::vector<V3> candidates{
-      {1, 0, 0},
-      {0, 1, 0},
-      {0, 0, 1},
-      direction::cross(ea[0], ea[1]),
-      direction::cross(eb[0], eb[1]),
-      direction::sub(direction::scale(cb, 1.0 / static_cast<double>(b.size())),
-                     direction::scale(ca, 1.0 / static_cast<double>(a.size())))};
+  FixedVector<V3, 6 + 3 * 3> candidates;
+  for (const V3& c : {V3{1, 0, 0}, V3{0, 1, 0}, V3{0, 0, 1}, direction::cross(ea[0], ea[1]),
+                      direction::cross(eb[0], eb[1]),
+                      direction::sub(direction::scale(cb, 1.0 / static_cast<double>(b.size())),
+                                     direction::scale(ca, 1.0 / static_cast<double>(a.size())))})
+    candidates.push_back(c);
   for (const V3& x : ea)
     for (const V3& y : eb) candidates.push_back(direction::cross(x, y));
   for (const V3& c : candidates) {
@@ -119,19 +129,19 @@ bool separated(const Net& a, const Net& b, int n) {
 bool touch_only_at_corner(const Net& a, int ka, const Net& b, int kb, int n) {
   const auto spokes = [n](const Net& p, int corner) {
     const std::size_t c = corner_index(n, corner);
-    Net out;
+    NetHere out;
     for (std::size_t k = 0; k < p.size(); ++k)
       if (k != c) out.push_back(minus(p[k], p[c]));
     return out;
   };
-  const Net sa = spokes(a, ka), sb = spokes(b, kb);
-  return signs_verified({{&sa, 1}, {&sb, -1}});
+  const NetHere sa = spokes(a, ka), sb = spokes(b, kb);
+  return signs_verified({{sa, 1}, {sb, -1}});
 }
 
 // The net with corners (old perm[0], old perm[1], old perm[2]), as boundary_embedding.cpp's
 // permuted().
-Net permuted(const Net& net, int n, const std::array<int, 3>& perm) {
-  Net out(net.size());
+NetHere permuted(const Net& net, int n, const std::array<int, 3>& perm) {
+  NetHere out(net.size());
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i + j <= n; ++i) {
       const std::array<int, 3> y{n - i - j, i, j};
@@ -146,14 +156,15 @@ Net permuted(const Net& net, int n, const std::array<int, 3>& perm) {
 // division, so no rounding of weights): row j, of degree n - j, is elevated to degree n with
 // the weights k and (m + 1 - k) and no division by m + 1, which multiplies it by
 // f_j = n! / (n - j)!; the coefficients of DA become f_j (F_j - F_0), the same signs.
-Net away_from_edge(const Net& q, int n) {
-  Net out;
+FixedVector<BoundedPoint, kMaxAway> away_from_edge(const NetHere& q, int n) {
+  using Row = FixedVector<BoundedPoint, kMaxCertifyDegree + 1>;
+  FixedVector<BoundedPoint, kMaxAway> out;
   for (int j = 1; j <= n; ++j) {
-    Net row;
+    Row row;
     for (int i = 0; i + j <= n; ++i) row.push_back(q[simplex2_index(n, i, j)]);
     long factor = 1;
     for (int m = n - j; m < n; ++m) {
-      Net d(row.size() + 1);
+      Row d(row.size() + 1);
       for (int k = 0; k <= m + 1; ++k)
         for (std::size_t x = 0; x < 3; ++x) {
           BoundedDouble v(0);
@@ -161,7 +172,7 @@ Net away_from_edge(const Net& q, int n) {
           if (k <= m) v.add_product(BoundedDouble(m + 1 - k), row[static_cast<std::size_t>(k)][x]);
           d[static_cast<std::size_t>(k)][x] = v;
         }
-      row = std::move(d);
+      row = d;
       factor *= m + 1;
     }
     for (int k = 0; k <= n; ++k) {
@@ -178,14 +189,14 @@ Net away_from_edge(const Net& q, int n) {
 // boundary_embedding.cpp's meet_only_on_edge for the shared edge (a0 -> a1) = (b0 -> b1); the
 // edge nets are equal by the contact, so the edge's differences G come from a.
 bool meet_only_on_edge(const Net& a, int a0, int a1, const Net& b, int b0, int b1, int n) {
-  const Net qa = permuted(a, n, {a0, a1, 3 - a0 - a1});
-  const Net qb = permuted(b, n, {b0, b1, 3 - b0 - b1});
-  const Net da = away_from_edge(qa, n), db = away_from_edge(qb, n);
-  Net g;
+  const NetHere qa = permuted(a, n, {a0, a1, 3 - a0 - a1});
+  const NetHere qb = permuted(b, n, {b0, b1, 3 - b0 - b1});
+  const auto da = away_from_edge(qa, n), db = away_from_edge(qb, n);
+  FixedVector<BoundedPoint, kMaxCertifyDegree> g;
   for (int i = 0; i < n; ++i)
     g.push_back(minus(qa[simplex2_index(n, i + 1, 0)], qa[simplex2_index(n, i, 0)]));
-  return signs_verified({{&da, 1}, {&db, -1}, {&g, 1}}) &&
-         signs_verified({{&da, 1}, {&db, -1}, {&g, -1}});
+  return signs_verified({{da, 1}, {db, -1}, {g, 1}}) &&
+         signs_verified({{da, 1}, {db, -1}, {g, -1}});
 }
 
 }  // namespace
@@ -193,7 +204,7 @@ bool meet_only_on_edge(const Net& a, int a0, int a1, const Net& b, int b0, int b
 bool separate_by_filter(const Net& a, const Net& b, int n, const FacetContact& contact) {
   // The contact of the whole facets, as boundary_embedding.cpp's piece_contact at depth 0:
   // corner pairs, one per corner of a.
-  std::vector<std::array<int, 2>> points;
+  FixedVector<std::array<int, 2>, 3> points;
   for (const auto& v : contact.vertices)
     if (std::none_of(points.begin(), points.end(), [&](const auto& p) { return p[0] == v[0]; }))
       points.push_back(v);

@@ -86,25 +86,50 @@ std::vector<std::uint32_t> canonical_ids(const BulkVector<std::array<double, 3>>
   return id;
 }
 
+// A finite double as mantissa * 2^exponent exactly, |mantissa| < 2^53 (IEEE 754 binary64:
+// the significand with its hidden bit, or a subnormal's without).
+void split_double(double v, std::int64_t& mantissa, int& exponent) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  constexpr std::uint64_t kFraction = (std::uint64_t{1} << 52) - 1;
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+  const auto m = static_cast<std::int64_t>(biased == 0 ? bits & kFraction
+                                                       : (bits & kFraction) | (kFraction + 1));
+  mantissa = (bits >> 63) != 0 ? -m : m;
+  exponent = (biased == 0 ? 1 : biased) - 1075;
+}
+
 // sum factor_i v_i == 0 exactly, for doubles v_i and small integers factor_i: each nonzero
-// v_i is M_i 2^E_i with an integer |M_i| < 2^53 (frexp, then 53 bits up); with E the least
-// exponent, sum factor_i M_i 2^(E_i - E) is an integer (FLINT fmpz: no allocation while it is
-// small, exact however large it gets) that is zero iff the sum is.
+// v_i is M_i 2^E_i with an integer |M_i| < 2^53 (split_double); with E the least exponent,
+// sum factor_i M_i 2^(E_i - E) is an integer that is zero iff the sum is. While the exponents
+// span at most kSpan128 it fits a 128-bit integer (53 + kSpan128 bits a term, times
+// |factor_i| < 2^kFactorBits, five terms: below 2^127), the common case (the nodes of an
+// element have close magnitudes), about four times faster than FLINT; otherwise FLINT's fmpz,
+// exact however large it gets.
+constexpr int kSpan128 = 64;
+constexpr int kFactorBits = 7;
 bool is_zero_combination(const std::array<double, 5>& v, const std::array<long, 5>& factor) {
-  std::array<long, 5> mantissa{};
+  std::array<std::int64_t, 5> mantissa{};
   std::array<int, 5> exponent{};
-  int least = 0;
+  int least = 0, most = 0;
   bool any = false;
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (v[i] == 0 || factor[i] == 0) continue;
-    int e = 0;
-    const double f = std::frexp(v[i], &e);
-    mantissa[i] = static_cast<long>(std::ldexp(f, 53));
-    exponent[i] = e - 53;
+    if (factor[i] <= -(1L << kFactorBits) || factor[i] >= (1L << kFactorBits))
+      throw std::invalid_argument("is_zero_combination: factor out of range");
+    split_double(v[i], mantissa[i], exponent[i]);
     least = any ? std::min(least, exponent[i]) : exponent[i];
+    most = any ? std::max(most, exponent[i]) : exponent[i];
     any = true;
   }
   if (!any) return true;
+  if (most - least <= kSpan128) {
+    __int128 sum = 0;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (mantissa[i] != 0)
+        sum += (static_cast<__int128>(mantissa[i]) << (exponent[i] - least)) * factor[i];
+    return sum == 0;
+  }
   fmpz_t sum, term;
   fmpz_init(sum);
   fmpz_init(term);
@@ -207,17 +232,9 @@ MshView::MshView(const MshFile& mesh, unsigned threads) : mesh_(mesh) {
       return 0;
     });
   }
-  // Per element: bit 0 straight, bit 1 called not straight by the filter.
-  const auto flags = parallel_map<unsigned char>(elements_.size(), threads, {}, [&](std::size_t e) {
-    bool by_filter = false;
-    const bool s = straight(e, by_filter);
-    return static_cast<unsigned char>((s ? 1 : 0) | (by_filter ? 2 : 0));
+  straight_ = parallel_map<char>(elements_.size(), threads, {}, [&](std::size_t e) -> char {
+    return straight(e) ? 1 : 0;
   });
-  straight_.resize(elements_.size());
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    straight_[e] = (flags[e] & 1) != 0;
-    straight_by_filter_ += (flags[e] & 2) != 0 ? 1 : 0;
-  }
 }
 
 int MshView::degree(std::size_t e) const {
@@ -259,7 +276,12 @@ std::optional<std::vector<BoundedPoint>> MshView::bounded(std::size_t e) const {
 // c1 = p_n00, c2 = p_0n0, c3 = p_00n. The element is straight iff that holds for every node: then
 // the Lagrange interpolant is the affine map (both interpolate the same values), whose control
 // points are the affine lattice (is_straight in overlaps.h).
-bool MshView::straight(std::size_t e, bool& by_filter) const {
+// Exactly, with no filter in front: the 128-bit sum (is_zero_combination) costs less than the
+// bounded-double filter did, which could not decide Gmsh's interior elements (nodes at their
+// lattice points up to rounding) and so ran before the exact test on nearly every element.
+// The first coordinate off the lattice ends it (for a curved element, usually the first
+// non-corner node's).
+bool MshView::straight(std::size_t e) const {
   const LagrangeToBernstein& conversion = *conversions_[elements_[e].block];
   const int n = conversion.order();
   const std::size_t* ids = nodes(e);
@@ -269,34 +291,10 @@ bool MshView::straight(std::size_t e, bool& by_filter) const {
     for (std::size_t c = 0; c < 4; ++c)
       if (a[(c + 3) % 4] == n) corner[c] = ids[k];
   }
-  const auto weights = [&](std::size_t k) {
+  for (std::size_t k = 0; k < conversion.num_nodes(); ++k) {
     const Index4& a = conversion.lattice(k);
-    return std::array<long, 4>{a[3], a[0], a[1], a[2]};
-  };
-  for (std::size_t k = 0; k < conversion.num_nodes(); ++k) {
-    const auto w = weights(k);
-    for (std::size_t d = 0; d < 3; ++d) {
-      const double x = mesh_.coordinates[ids[k]][d];
-      if (!in_filter_range(x)) continue;
-      BoundedDouble r = BoundedDouble(static_cast<long>(n)) * BoundedDouble::exact(x);
-      bool in_range = true;
-      for (std::size_t c = 0; c < 4; ++c) {
-        const double y = mesh_.coordinates[corner[c]][d];
-        in_range = in_range && in_filter_range(y);
-        r -= BoundedDouble(w[c]) * BoundedDouble::exact(y);
-      }
-      if (in_range && r.sign_if_certain()) {
-        by_filter = true;
-        return false;
-      }
-    }
-  }
-  // Exactly: the corners hold trivially; the first non-corner coordinate off the lattice
-  // ends it (for Gmsh's interior elements, whose nodes are the lattice points rounded, usually
-  // the first one).
-  for (std::size_t k = 0; k < conversion.num_nodes(); ++k) {
-    const auto w = weights(k);
-    if (std::count(w.begin(), w.end(), 0L) == 3) continue;
+    const std::array<long, 4> w{a[3], a[0], a[1], a[2]};
+    if (std::count(w.begin(), w.end(), 0L) == 3) continue;  // a corner: holds trivially
     for (std::size_t d = 0; d < 3; ++d) {
       std::array<double, 5> v{mesh_.coordinates[ids[k]][d]};
       std::array<long, 5> factor{n};

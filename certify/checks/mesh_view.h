@@ -61,8 +61,8 @@ class NetsView final : public MeshView {
 
 // The tetrahedra of a .msh: ids of the nodes (equal doubles are equal exact values there),
 // control points converted from the nodes (lagrange.h) only when asked. Pairwise: the straight
-// elements, decided on the nodes (an element is straight iff every node lies at the affine
-// lattice point of its corners), by a filter first and exactly where it cannot tell.
+// elements, decided exactly on the nodes (an element is straight iff every node lies at the
+// affine lattice point of its corners).
 class MshView final : public MeshView {
  public:
   // Straightness is decided on `threads` threads. Throws std::invalid_argument as exact_nets.
@@ -73,23 +73,21 @@ class MshView final : public MeshView {
   const std::uint32_t* ids(std::size_t e) const override { return &ids_[offsets_[e]]; }
   ElementNet exact(std::size_t e) const override;
   std::optional<std::vector<BoundedPoint>> bounded(std::size_t e) const override;
-  bool pairwise(std::size_t e) const override { return straight_[e]; }
-  std::size_t straight_by_filter() const { return straight_by_filter_; }
+  bool pairwise(std::size_t e) const override { return straight_[e] != 0; }
 
  private:
   struct Element {
     std::size_t block, index;
   };
   const std::size_t* nodes(std::size_t e) const;
-  bool straight(std::size_t e, bool& by_filter) const;
+  bool straight(std::size_t e) const;
 
   const MshFile& mesh_;
   std::vector<std::unique_ptr<LagrangeToBernstein>> conversions_;  // one per block
   std::vector<Element> elements_;
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> ids_;
-  std::vector<bool> straight_;
-  std::size_t straight_by_filter_ = 0;  // elements the filter called not straight
+  std::vector<char> straight_;  // per element, 1: straight (one byte each: written in parallel)
 };
 
 // The Lagrange-to-Bernstein conversion of a Gmsh tetrahedron type; std::invalid_argument,

@@ -225,27 +225,57 @@ bzg::MshFile affine_order2(const std::array<std::array<double, 3>, 4>& c) {
 
 }  // namespace
 
-TEST_CASE("straightness on the nodes: exact where the filter cannot tell, as on the exact net") {
-  // Dyadic corners: every node is exactly its lattice point, the filter cannot call it curved
-  // and the exact test on the nodes finds it straight.
+TEST_CASE("straightness on the nodes, exactly, as on the exact net") {
+  // Dyadic corners: every node is exactly its lattice point, and the test on the nodes finds
+  // it straight.
   const bzg::MshFile dyadic = affine_order2({{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.25, 0.5, 1}}});
   const MshView a(dyadic);
   CHECK(a.pairwise(0));
   CHECK(is_straight(a.exact(0)));
-  CHECK(a.straight_by_filter() == 0);
-  // Corners 0.1, 0.7, ...: the midpoints are rounded (off the lattice by less than an ulp),
-  // below the filter's bound, so the exact test decides: not straight, as on the exact net.
+  // Corners 0.1, 0.7, ...: the midpoints are rounded (off the lattice by less than an ulp):
+  // not straight, as on the exact net.
   const bzg::MshFile rounded =
       affine_order2({{{0.1, 0.2, 0.3}, {0.7, 0.2, 0.3}, {0.1, 0.9, 0.3}, {0.1, 0.2, 1.3}}});
   const MshView b(rounded);
   CHECK_FALSE(b.pairwise(0));
   CHECK_FALSE(is_straight(b.exact(0)));
-  CHECK(b.straight_by_filter() == 0);
-  // A node moved by a visible amount: the filter decides alone.
+  // A node moved by a visible amount.
   bzg::MshFile moved = dyadic;
   moved.coordinates[4][2] += 0.125;
   const MshView c(moved);
   CHECK_FALSE(c.pairwise(0));
   CHECK_FALSE(is_straight(c.exact(0)));
-  CHECK(c.straight_by_filter() == 1);
+}
+
+TEST_CASE("straightness on the nodes agrees with the exact net at every magnitude") {
+  // The test on the nodes (mesh_view.cpp: a 128-bit sum while the nodes' exponents span at
+  // most 64, FLINT beyond) against is_straight on the exact Bernstein net (mpq). Corners
+  // are random integers scaled by 2^e: midpoints are exact (straight) unless the sum rounds,
+  // and wide exponent ranges within an element reach the FLINT path.
+  CHECK(rc::check("MshView straightness == is_straight(exact net)", [] {
+    const int base = *rc::gen::inRange(-1000, 1000);
+    const int spread = *rc::gen::element(0, 8, 60, 200);
+    const int bits = *rc::gen::element(4, 20, 53);  // mantissas: short ones add exactly
+    std::array<std::array<double, 3>, 4> c{};
+    for (auto& corner : c)
+      for (double& x : corner) {
+        const long m = *rc::gen::inRange(-(1L << bits) + 1, 1L << bits);
+        x = std::ldexp(static_cast<double>(m), base + *rc::gen::element(0, spread / 2, spread));
+      }
+    RC_PRE(std::all_of(c.begin(), c.end(), [](const auto& p) {
+      return std::all_of(p.begin(), p.end(), [](double x) { return std::isfinite(x); });
+    }));
+    bzg::MshFile mesh = affine_order2(c);
+    const bool moved = *rc::gen::element(false, false, false, true);
+    if (moved) {  // one mid-edge node one ulp off
+      auto& x = mesh.coordinates[*rc::gen::inRange<std::size_t>(4, 10)][0];
+      x = std::nextafter(x, INFINITY);
+    }
+    const MshView view(mesh);
+    const bool straight = is_straight(view.exact(0));
+    RC_ASSERT(view.pairwise(0) == straight);
+    RC_CLASSIFY(straight, "straight");
+    RC_CLASSIFY(spread > 64, "exponents spread over more than 64");
+    RC_CLASSIFY(moved, "a node moved by an ulp");
+  }));
 }
