@@ -14,6 +14,7 @@
 #include "certify/checks/aabb_tree.h"
 #include "certify/checks/boundary_embedding.h"
 #include "certify/checks/embedding_filter.h"
+#include "certify/checks/fixed_vector.h"
 #include "certify/checks/mesh_view.h"
 #include "certify/checks/overlaps.h"
 #include "generators/certify_generators.h"
@@ -277,5 +278,42 @@ TEST_CASE("straightness on the nodes agrees with the exact net at every magnitud
     RC_CLASSIFY(straight, "straight");
     RC_CLASSIFY(spread > 64, "exponents spread over more than 64");
     RC_CLASSIFY(moved, "a node moved by an ulp");
+  }));
+}
+
+TEST_CASE("FixedVector holds what a std::vector would, and refuses to grow past its capacity") {
+  CHECK(rc::check("pushes, resizes, copies and comparisons as std::vector's",
+                  [](const std::vector<int>& a, const std::vector<int>& b, std::uint8_t cut) {
+    constexpr std::size_t kCapacity = 12;
+    const auto fill = [](const std::vector<int>& v, FixedVector<int, kCapacity>& f) {
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i < kCapacity) {
+          f.push_back(v[i]);
+        } else {
+          RC_ASSERT_THROWS_AS(f.push_back(v[i]), std::length_error);
+          return std::vector<int>(v.begin(), v.begin() + static_cast<long>(kCapacity));
+        }
+      }
+      return v;
+    };
+    FixedVector<int, kCapacity> fa, fb;
+    const std::vector<int> va = fill(a, fa), vb = fill(b, fb);
+    RC_ASSERT(std::vector<int>(fa.begin(), fa.end()) == va);
+    RC_ASSERT((fa == fb) == (va == vb));
+    RC_ASSERT((fa < fb) == (va < vb));
+    const FixedVector<int, kCapacity> copy = fa;
+    RC_ASSERT(copy == fa);
+    const std::span<const int> view = fa;
+    RC_ASSERT(view.size() == va.size());
+    const std::size_t size = cut % (kCapacity + 2);
+    if (size > kCapacity) {
+      RC_ASSERT_THROWS_AS(fa.resize(size), std::length_error);
+    } else {
+      std::vector<int> grown = va;
+      grown.resize(size);
+      fa.resize(size);
+      RC_ASSERT(std::vector<int>(fa.begin(), fa.end()) == grown);
+    }
+    RC_CLASSIFY(a.size() > kCapacity, "past the capacity");
   }));
 }
