@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "certify/checks/enclosed_volume.h"
 
+#include <array>
+#include <mutex>
+
+#include "certify/bernstein/jacobian.h"
 #include "certify/bernstein/simplex.h"
 
 namespace bzg::certify {
@@ -32,6 +36,42 @@ long trinomial(int n, int i, int j) {  // n! / ((n-i-j)! i! j!), exact for n <= 
   return factorial(n) / (factorial(n - i - j) * factorial(i) * factorial(j));
 }
 
+// multiply()'s weight C(p,al) C(q,be) / C(p+q,al+be) for al = (i, j), be = (k, l).
+template <class Num>
+Num product_weight(int p, int q, int i, int j, int k, int l) {
+  return weight<Num>(trinomial(p, i, j) * trinomial(q, k, l), trinomial(p + q, i + k, j + l));
+}
+
+// The filter's weights: the same rounded quotients, made once per pair of degrees rather than
+// from factorials on every term, which was most of the volume filter's time (the order-4
+// sphere's volumes: about 30 -> 18 ms). The facets' degrees are at most kMaxCertifyDegree, so
+// p, q <= 2 kMaxCertifyDegree - 2 here; other degrees are computed as before. Entry
+// simplex2_index(p, i, j) * simplex2_count(q) + simplex2_index(q, k, l); thread-safe.
+constexpr int kMaxProductDegree = 2 * kMaxCertifyDegree - 2;
+template <>
+BoundedDouble product_weight(int p, int q, int i, int j, int k, int l) {
+  const auto direct = [](int p, int q, int i, int j, int k, int l) {
+    return weight<BoundedDouble>(trinomial(p, i, j) * trinomial(q, k, l),
+                                 trinomial(p + q, i + k, j + l));
+  };
+  if (p > kMaxProductDegree || q > kMaxProductDegree) return direct(p, q, i, j, k, l);
+  using Table = std::vector<BoundedDouble>;
+  static std::array<std::array<std::once_flag, kMaxProductDegree + 1>, kMaxProductDegree + 1> once;
+  static std::array<std::array<Table, kMaxProductDegree + 1>, kMaxProductDegree + 1> tables;
+  const auto up = static_cast<std::size_t>(p), uq = static_cast<std::size_t>(q);
+  std::call_once(once[up][uq], [&] {
+    Table& t = tables[up][uq];
+    t.resize(simplex2_count(p) * simplex2_count(q));
+    for (int b = 0; b <= p; ++b)
+      for (int a = 0; a + b <= p; ++a)
+        for (int d = 0; d <= q; ++d)
+          for (int c = 0; c + d <= q; ++c)
+            t[simplex2_index(p, a, b) * simplex2_count(q) + simplex2_index(q, c, d)] =
+                direct(p, q, a, b, c, d);
+  });
+  return tables[up][uq][simplex2_index(p, i, j) * simplex2_count(q) + simplex2_index(q, k, l)];
+}
+
 // (sum a_al B^p_al)(sum b_be B^q_be) = sum a_al b_be C(p,al) C(q,be) / C(p+q,al+be)
 // B^(p+q)_(al+be).
 template <class Num>
@@ -44,9 +84,7 @@ TriPoly<Num> multiply(const TriPoly<Num>& a, const TriPoly<Num>& b) {
       for (int l = 0; l <= q; ++l)
         for (int k = 0; k + l <= q; ++k) {
           const Num& y = b.c[simplex2_index(q, k, l)];
-          const Num w =
-              weight<Num>(trinomial(p, i, j) * trinomial(q, k, l), trinomial(m, i + k, j + l));
-          out.c[simplex2_index(m, i + k, j + l)] += x * y * w;
+          out.c[simplex2_index(m, i + k, j + l)] += x * y * product_weight<Num>(p, q, i, j, k, l);
         }
     }
   return out;

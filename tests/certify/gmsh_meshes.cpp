@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace bzg::test {
@@ -65,7 +66,16 @@ void make_mesh(const MeshSpec& spec) {
   gmsh::option::setNumber("Mesh.SecondOrderIncomplete", spec.incomplete ? 1 : 0);
   gmsh::model::mesh::generate(3);
   gmsh::model::mesh::setOrder(spec.order);
-  if (spec.optimize) gmsh::model::mesh::optimize("HighOrder");
+  if (!spec.optimize) return;
+  try {
+    gmsh::model::mesh::optimize("HighOrder");
+  } catch (const std::exception& e) {
+    // Gmsh's high-order optimizer now and then stops short of its target and throws ("Failed
+    // to reach critical value in pass 1 for measure(s): ScaledJac": the order-2 torus of
+    // test_gmsh, about one run in ten on a loaded machine). The mesh is then as far as the
+    // optimizer took it: still a mesh to compare verdicts on. Anything else is an error.
+    if (std::string(e.what()).find("Failed to reach critical value") == std::string::npos) throw;
+  }
 }
 
 void add_shifted_copy(double dx, double dy, double dz) {

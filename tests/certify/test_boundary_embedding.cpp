@@ -223,3 +223,20 @@ TEST_CASE("enclosed volume: a curved element encloses the integral of det J") {
   const ElementNet bump = LagrangeToBernstein(3, coords).convert(nodes);
   CHECK(boundary_volume(bump) == rational(3, 40));
 }
+
+TEST_CASE("the volume filter encloses the exact volume term, degrees 1 to 7") {
+  // facet_volume_filtered (bounded doubles, its product weights from per-degree tables) against
+  // facet_volume_term (mpq, weights from factorials): the exact value lies in the enclosure.
+  CHECK(rc::check("exact term in the filter's enclosure", [] {
+    const int n = *rc::gen::element(1, 2, 3, 4, 5, 6, 7);
+    TrianglePatch f{n, {}};
+    for (std::size_t k = 0; k < simplex2_count(n); ++k) f.net.push_back(*gen::small_point(64, 7));
+    const auto filtered = facet_volume_filtered(f);
+    RC_ASSERT(filtered.has_value());
+    const auto [lo, hi] = filtered->enclosure();
+    const mpq_class exact = facet_volume_term(f);
+    RC_ASSERT(mpq_class(lo) <= exact);
+    RC_ASSERT(exact <= mpq_class(hi));
+    RC_CLASSIFY(true, "degree " + std::to_string(n));
+  }));
+}
