@@ -102,7 +102,7 @@ inline rc::Gen<ElementNet> perturbed_element(int min_degree, int max_degree) {
 inline rc::Gen<IdMesh> id_mesh() {
   return rc::gen::exec([] {
     IdMesh m;
-    m.degree = *rc::gen::inRange(1, 4);
+    m.degree = *rc::gen::element(1, 2, 3, 4, 5, 6, 7);  // every degree the certifier supports
     const int n = m.degree;
     const std::size_t count = simplex3_count(n);
     const bool sparse = *rc::gen::arbitrary<bool>();

@@ -194,7 +194,9 @@ int matching_sign_ids(const FacetIds& a, const FacetIds& b, int n) {
 void sort_by_corners(std::vector<IdFacet>& all, unsigned threads) {
   std::uint32_t most = 0;
   for (const IdFacet& f : all) most = std::max(most, f.corner2());
-  constexpr std::size_t kDenseFactor = 4;  // a table of at most this many counts a facet
+  // A view's ids number its points: at most simplex3_count(kMaxCertifyDegree) = 120 per
+  // element, 30 per facet. Up to this many counts a facet, the table is worth it.
+  constexpr std::size_t kDenseFactor = simplex3_count(kMaxCertifyDegree) / 4 + 2;
   if (most >= kDenseFactor * all.size()) {
     parallel_sort(all.begin(), all.end(), threads, std::less<IdFacet>());
     return;

@@ -8,9 +8,11 @@
 // short processes: two threads gain little in the first tens of milliseconds after the
 // machine was idle (README, benchmark). Prints the checksum (so the work cannot be elided);
 // exit 0, or 2 on bad arguments.
+#include <charconv>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
+#include <cstring>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -31,10 +33,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bzg_parallel_ceiling STEPS THREADS\n");
     return 2;
   }
-  const std::uint64_t steps = std::strtoull(argv[1], nullptr, 10);
-  const long threads = std::strtol(argv[2], nullptr, 10);
-  if (threads < 1 || threads > 1024) {
-    std::fprintf(stderr, "bzg_parallel_ceiling: THREADS must be 1 to 1024\n");
+  // Whole arguments, digits only (from_chars takes no sign but '-', refused here too).
+  const auto whole = [](const char* text, std::uint64_t& out) {
+    const char* end = text + std::strlen(text);
+    const auto [last, error] = std::from_chars(text, end, out);
+    return error == std::errc() && last == end && text[0] != '-';
+  };
+  std::uint64_t steps = 0, threads = 0;
+  if (!whole(argv[1], steps) || !whole(argv[2], threads) || threads < 1 || threads > 1024) {
+    std::fprintf(stderr, "bzg_parallel_ceiling: STEPS must be a count, THREADS 1 to 1024\n");
     return 2;
   }
   const auto count = static_cast<std::size_t>(threads);

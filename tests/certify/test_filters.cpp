@@ -248,13 +248,30 @@ TEST_CASE("straightness on the nodes, exactly, as on the exact net") {
   CHECK_FALSE(is_straight(c.exact(0)));
 }
 
+TEST_CASE("straightness on the nodes across the subnormal boundary (from review)") {
+  // Coordinates on both sides of 2^-1022 within one axis: a subnormal's exponent read one off
+  // (split_double) would halve it against its normal neighbours and call this element curved.
+  const double a = std::ldexp(1, -1020), b = std::ldexp(1, -1024), c = std::ldexp(1, -1025);
+  const bzg::MshFile straight = affine_order2({{{0, 0, 0}, {a, 0, 0}, {0, a, 0}, {b, c, a}}});
+  REQUIRE(std::fpclassify(straight.coordinates[3][0]) == FP_SUBNORMAL);
+  const MshView s(straight);
+  CHECK(s.pairwise(0));
+  CHECK(is_straight(s.exact(0)));
+  bzg::MshFile nudged = straight;  // a mid-edge node one ulp off
+  nudged.coordinates[9][0] = std::nextafter(nudged.coordinates[9][0], 1.0);
+  const MshView t(nudged);
+  CHECK_FALSE(t.pairwise(0));
+  CHECK_FALSE(is_straight(t.exact(0)));
+}
+
 TEST_CASE("straightness on the nodes agrees with the exact net at every magnitude") {
   // The test on the nodes (mesh_view.cpp: a 128-bit sum while the nodes' exponents span at
   // most 64, FLINT beyond) against is_straight on the exact Bernstein net (mpq). Corners
   // are random integers scaled by 2^e: midpoints are exact (straight) unless the sum rounds,
   // and wide exponent ranges within an element reach the FLINT path.
   CHECK(rc::check("MshView straightness == is_straight(exact net)", [] {
-    const int base = *rc::gen::inRange(-1000, 1000);
+    // Down to subnormals (below 2^-1022) and underflow to zero, up to 2^1000 and more.
+    const int base = *rc::gen::element(-1090, -1060, -1030, -1000, -60, 0, 60, 900);
     const int spread = *rc::gen::element(0, 8, 60, 200);
     const int bits = *rc::gen::element(4, 20, 53);  // mantissas: short ones add exactly
     std::array<std::array<double, 3>, 4> c{};
@@ -277,6 +294,13 @@ TEST_CASE("straightness on the nodes agrees with the exact net at every magnitud
     RC_ASSERT(view.pairwise(0) == straight);
     RC_CLASSIFY(straight, "straight");
     RC_CLASSIFY(spread > 64, "exponents spread over more than 64");
+    RC_CLASSIFY(std::any_of(mesh.coordinates.begin(), mesh.coordinates.end(),
+                            [](const auto& p) {
+                              return std::any_of(p.begin(), p.end(), [](double x) {
+                                return x != 0 && std::fpclassify(x) == FP_SUBNORMAL;
+                              });
+                            }),
+                "a subnormal coordinate");
     RC_CLASSIFY(moved, "a node moved by an ulp");
   }));
 }
@@ -303,6 +327,11 @@ TEST_CASE("FixedVector holds what a std::vector would, and refuses to grow past 
     RC_ASSERT((fa < fb) == (va < vb));
     const FixedVector<int, kCapacity> copy = fa;
     RC_ASSERT(copy == fa);
+    FixedVector<int, kCapacity> assigned = fb;  // over a larger or a smaller one, and itself
+    assigned = fa;
+    RC_ASSERT(assigned == fa);
+    assigned = *&assigned;
+    RC_ASSERT(assigned == fa);
     const std::span<const int> view = fa;
     RC_ASSERT(view.size() == va.size());
     const std::size_t size = cut % (kCapacity + 2);

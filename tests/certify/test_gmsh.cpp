@@ -186,7 +186,7 @@ std::multiset<int> signs(const BoundaryCheck& b) { return {b.component_signs.beg
 // The mesh checks on the .msh's nodes (MshView: node ids, filters from the nodes' doubles)
 // against the same checks on the exact nets (NetsView: ids of exact control points, filters
 // from rounded exact values), the facet check against the exact control-point version, and the
-// straightness filter against the exact test on the converted nets.
+// straightness test on the nodes against the exact test on the converted nets.
 void compare_views(const std::string& what) {
   CAPTURE(what);
   const MshFile mesh = current_gmsh_model("m");

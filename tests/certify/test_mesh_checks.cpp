@@ -241,7 +241,8 @@ TEST_CASE("the facet check on ids gives the groups, order and verdicts of the ch
     }
     std::uint32_t most = 0;
     for (const auto& e : m.ids) most = std::max(most, *std::max_element(e.begin(), e.end()));
-    RC_CLASSIFY(most >= 4 * 4 * m.ids.size(), "sparse ids (comparison sort)");
+    RC_CLASSIFY(most >= (simplex3_count(kMaxCertifyDegree) / 4 + 2) * 4 * m.ids.size(),
+                "sparse ids (comparison sort)");
     RC_CLASSIFY(expected.interior > 0, "interior facets");
     const int n = m.degree;
     RC_CLASSIFY(std::any_of(m.ids.begin(), m.ids.end(), [&](const auto& e) {
