@@ -4,6 +4,7 @@
 // pages wherever the kernel has them.
 #include <doctest/doctest.h>
 
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -141,6 +142,17 @@ TEST_CASE("prepare_heap advises glibc's heap, and leaves it alone under an addre
   std::free(block);
   if (!glibc_heap) {
     MESSAGE("malloc is not glibc's (a sanitizer or valgrind): nothing to check");
+    return;
+  }
+  // prepare_heap is made for a fresh process (first thing in main). After other test cases in
+  // this process, free chunks inside the heap can serve its probe below the top, and nothing
+  // is advised: the check means something only where the heap has no such chunks (ctest runs
+  // this case alone, and there it always holds).
+  const struct mallinfo2 before = ::mallinfo2();
+  if (before.fordblks > before.keepcost + (std::size_t{64} << 10)) {
+    MESSAGE("the heap has " << before.fordblks - before.keepcost
+                            << " bytes free below its top (earlier test cases in this process): "
+                               "run this case alone, as ctest does");
     return;
   }
   CHECK_FALSE(any_thp_eligible(heap));  // nothing else advised it
