@@ -104,8 +104,8 @@ void split_double(double v, std::int64_t& mantissa, int& exponent) {
 // sum factor_i M_i 2^(E_i - E) is an integer that is zero iff the sum is. While the exponents
 // span at most kSpan128 it fits a 128-bit integer (53 + kSpan128 bits a term, times
 // |factor_i| < 2^kFactorBits, five terms: below 2^127), the common case (the nodes of an
-// element have close magnitudes), about four times faster than FLINT; otherwise FLINT's fmpz,
-// exact however large it gets.
+// element have close magnitudes), with no call into FLINT; otherwise FLINT's fmpz, exact
+// however large it gets. Non-finite inputs never get here: the readers refuse them.
 constexpr int kSpan128 = 64;
 constexpr int kFactorBits = 7;
 bool is_zero_combination(const std::array<double, 5>& v, const std::array<long, 5>& factor) {
