@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <initializer_list>
 #endif
 #endif
 
@@ -37,15 +38,13 @@ bool limited(int resource) {
   return ::getrlimit(resource, &r) == 0 && r.rlim_cur != RLIM_INFINITY;
 }
 
-// The user tuned malloc, or the address space is limited (ulimit -v, -d): then the heap is
-// left as glibc sets it. Under a limit the 64 MB pad would take headroom that small inputs
-// need (the review of issue 14 found a tiny mesh needing 82 MiB instead of 20).
-bool leave_heap_alone() {
+// The user tuned malloc: then the heap is left as glibc sets it.
+bool user_tuned() {
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (tunables != nullptr && std::strstr(tunables, "glibc.malloc.") != nullptr) return true;
-  if (std::getenv("MALLOC_TOP_PAD_") != nullptr || std::getenv("MALLOC_MMAP_THRESHOLD_") != nullptr)
-    return true;
-  return limited(RLIMIT_AS) || limited(RLIMIT_DATA);
+  for (const char* name : {"MALLOC_TOP_PAD_", "MALLOC_MMAP_THRESHOLD_", "MALLOC_ARENA_MAX"})
+    if (std::getenv(name) != nullptr) return true;
+  return false;
 }
 
 }  // namespace
@@ -53,7 +52,17 @@ bool leave_heap_alone() {
 
 void prepare_heap() {
 #ifdef BZG_GLIBC_HEAP
-  if (leave_heap_alone() || ::mallopt(M_TOP_PAD, static_cast<int>(kHeapPadBytes)) == 0) return;
+  if (user_tuned()) return;
+  if (limited(RLIMIT_AS) || limited(RLIMIT_DATA)) {
+    // No pad: it would take headroom that small inputs need (the review of issue 14 found a
+    // tiny mesh needing 82 MiB instead of 20). One arena: each thread arena glibc adds reserves
+    // 64 MiB of address space, and which threads add one depends on scheduling (that review
+    // saw the order-2 shell certified under 100 MiB, out of memory under 150, certified under
+    // 180). Contention on one arena costs a little speed, under a limit only.
+    ::mallopt(M_ARENA_MAX, 1);
+    return;
+  }
+  if (::mallopt(M_TOP_PAD, static_cast<int>(kHeapPadBytes)) == 0) return;
   ::malloc_trim(0);  // what is free at the top goes back, so that a small block grows the heap
   // A block larger than the heap's free top (keepcost), yet below glibc's smallest mmap
   // threshold, makes glibc grow the heap now, by the pad; the whole huge pages between the

@@ -9,11 +9,14 @@ namespace bzg::certify {
 // in steps of 64 MB, and the heap grown so far is advised to use transparent huge pages
 // (madvise MADV_HUGEPAGE; a no-op where the kernel has them off). Much what glibc's tunables
 // glibc.malloc.hugetlb=1, top_pad and mmap_threshold do, set from inside the process.
-// Nothing when the user set malloc's tunables (GLIBC_TUNABLES glibc.malloc.*, MALLOC_TOP_PAD_,
-// MALLOC_MMAP_THRESHOLD_), when the address space or data segment is limited (ulimit -v, -d:
-// the pad would take the headroom small inputs need), or when the heap could not be grown
-// (glibc's defaults are then restored). Elsewhere, nothing. Call it first thing in main(),
-// before any thread starts.
+// Nothing of that when the user set malloc's tunables (GLIBC_TUNABLES glibc.malloc.*,
+// MALLOC_TOP_PAD_, MALLOC_MMAP_THRESHOLD_, MALLOC_ARENA_MAX), or when the heap could not be
+// grown (glibc's defaults are then restored). When the address space or data segment is
+// limited (ulimit -v, -d), instead: no pad (it would take the headroom small inputs need), and
+// one malloc arena for all threads, since each further arena reserves 64 MiB of address space
+// and which threads make one depends on scheduling: whether a mesh fits a limit then no longer
+// changes from run to run. Elsewhere, nothing. Call it first thing in main(), before any thread
+// starts.
 void prepare_heap();
 
 }  // namespace bzg::certify

@@ -6,8 +6,13 @@
 
 #include <malloc.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <thread>
+#include <csignal>
+#include <atomic>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
@@ -166,5 +171,67 @@ TEST_CASE("prepare_heap advises glibc's heap, and leaves it alone under an addre
   REQUIRE(setrlimit(RLIMIT_AS, &saved) == 0);
   bzg::certify::prepare_heap();
   CHECK(any_thp_eligible(heap));
+}
+
+namespace {
+
+// Large reserved (PROT_NONE) mappings of this process: what each glibc thread arena keeps of
+// its 64 MiB reservation (thread stacks' guard pages are a page each).
+int reserved_regions() {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  int count = 0;
+  while (std::getline(maps, line)) {
+    std::uintptr_t lo = 0, hi = 0;
+    if (mapping_range(line, lo, hi) && line.find(" ---p ") != std::string::npos &&
+        hi - lo >= (std::uintptr_t{1} << 20))
+      ++count;
+  }
+  return count;
+}
+
+// In a child under an ample RLIMIT_AS: with or without prepare_heap, two threads allocate at
+// once; the exit status is the number of reserved regions that appeared.
+int arenas_added(bool prepare) {
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    std::signal(SIGABRT, SIG_DFL);  // not doctest's crash handler, inherited from the parent
+    rlimit limit{};
+    ::getrlimit(RLIMIT_AS, &limit);
+    limit.rlim_cur = std::min<rlim_t>(limit.rlim_max, rlim_t{1} << 46);  // finite, ample
+    ::setrlimit(RLIMIT_AS, &limit);
+    if (prepare) bzg::certify::prepare_heap();
+    const int before = reserved_regions();
+    std::atomic<int> arrived{0};
+    const auto allocate = [&] {
+      ++arrived;
+      while (arrived.load() < 2) {
+      }
+      void* block = std::malloc(1000);
+      std::free(block);
+    };
+    std::thread a(allocate), b(allocate);
+    a.join();
+    b.join();
+    ::_exit(std::clamp(reserved_regions() - before, 0, 100));
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("prepare_heap keeps one malloc arena under an address-space limit") {
+  // Each thread arena reserves 64 MiB of address space; under ulimit -v whether a mesh fits
+  // must not depend on which threads made one (heap_setup.h).
+  const int without = arenas_added(false);
+  if (without <= 0) {
+    MESSAGE("no thread arena seen without prepare_heap (not glibc's malloc, or arenas left free "
+            "by earlier cases in this process): nothing to compare");
+    return;
+  }
+  CHECK(arenas_added(true) == 0);
 }
 #endif
