@@ -277,7 +277,7 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
   }
   std::sort(sides.begin(), sides.end());
   for (std::size_t k = 0; k < sides.size(); ++k)
-    if (k == 0 || !(sides[k].first == sides[k - 1].first)) edges.starts.push_back(k);
+    if (k == 0 || sides[k].first != sides[k - 1].first) edges.starts.push_back(k);
   edges.starts.push_back(sides.size());
   out.closed = !boundary.empty();
   std::vector<std::size_t> parent(facets.size());

@@ -38,8 +38,12 @@ long trinomial(int n, int i, int j) {  // n! / ((n-i-j)! i! j!), exact for n <= 
 
 // multiply()'s weight C(p,al) C(q,be) / C(p+q,al+be) for al = (i, j), be = (k, l).
 template <class Num>
-Num product_weight(int p, int q, int i, int j, int k, int l) {
+Num computed_weight(int p, int q, int i, int j, int k, int l) {
   return weight<Num>(trinomial(p, i, j) * trinomial(q, k, l), trinomial(p + q, i + k, j + l));
+}
+template <class Num>
+Num product_weight(int p, int q, int i, int j, int k, int l) {
+  return computed_weight<Num>(p, q, i, j, k, l);
 }
 
 // The filter's weights: the same rounded quotients, made once per pair of degrees rather than
@@ -50,11 +54,8 @@ Num product_weight(int p, int q, int i, int j, int k, int l) {
 constexpr int kMaxProductDegree = 2 * kMaxCertifyDegree - 2;
 template <>
 BoundedDouble product_weight(int p, int q, int i, int j, int k, int l) {
-  const auto direct = [](int p, int q, int i, int j, int k, int l) {
-    return weight<BoundedDouble>(trinomial(p, i, j) * trinomial(q, k, l),
-                                 trinomial(p + q, i + k, j + l));
-  };
-  if (p > kMaxProductDegree || q > kMaxProductDegree) return direct(p, q, i, j, k, l);
+  if (p > kMaxProductDegree || q > kMaxProductDegree)
+    return computed_weight<BoundedDouble>(p, q, i, j, k, l);
   using Table = std::vector<BoundedDouble>;
   static std::array<std::array<std::once_flag, kMaxProductDegree + 1>, kMaxProductDegree + 1> once;
   static std::array<std::array<Table, kMaxProductDegree + 1>, kMaxProductDegree + 1> tables;
@@ -67,7 +68,7 @@ BoundedDouble product_weight(int p, int q, int i, int j, int k, int l) {
         for (int d = 0; d <= q; ++d)
           for (int c = 0; c + d <= q; ++c)
             t[simplex2_index(p, a, b) * simplex2_count(q) + simplex2_index(q, c, d)] =
-                direct(p, q, a, b, c, d);
+                computed_weight<BoundedDouble>(p, q, a, b, c, d);
   });
   return tables[up][uq][simplex2_index(p, i, j) * simplex2_count(q) + simplex2_index(q, k, l)];
 }
