@@ -4,7 +4,6 @@
 #include <flint/fmpz.h>
 
 #include <algorithm>
-#include <atomic>
 #include <memory>
 #include <cmath>
 #include <functional>
@@ -43,46 +42,69 @@ struct KeyHash {
 
 // One id per distinct point, numbered in order of first appearance: open addressing over the
 // node indices (a node-based std::unordered_map spent most of MshView's construction walking
-// its chains). On `threads` threads: each node is inserted with compare-and-swap, a slot
-// keeping the least node index with its key (a key, once in a slot, stays there: linear
-// probing without deletion, so equal keys meet in one slot); then each node looks up its
-// slot's least index, and the numbering by first appearance is a serial pass. The ids are
-// those of the one-thread insertion order on any number of threads.
+// its chains). The keys are hashed on `threads` threads; a hash's top bits pick one of
+// several tables (partitions, linear probing inside each), and each table is filled by one
+// thread with its nodes in index order, so its slots keep the first node of each key with no
+// atomics and no cache line shared between threads. (One table filled by compare-and-swap
+// from all threads was slower on two threads than on one: 1.3 against 1.0 ms for the
+// order-2 sphere's nodes, 4.3 against 3.3 ms for order 3.) The numbering by first appearance
+// is then a serial pass, so the ids do not depend on `threads`.
 std::vector<std::uint32_t> canonical_ids(const BulkVector<std::array<double, 3>>& xyz,
                                          unsigned threads) {
   constexpr std::uint32_t kEmpty = ~std::uint32_t{0};
-  if (xyz.size() >= kEmpty) throw std::invalid_argument("more than 2^32 - 1 nodes");
-  std::size_t capacity = 16;
-  while (capacity < 2 * xyz.size()) capacity <<= 1;
-  const std::size_t mask = capacity - 1;
-  std::unique_ptr<std::atomic<std::uint32_t>[]> slot(new std::atomic<std::uint32_t>[capacity]);
-  for (std::size_t h = 0; h < capacity; ++h) slot[h].store(kEmpty, std::memory_order_relaxed);
+  constexpr std::size_t kNodesPerPartition = 1024, kMaxPartitionBits = 8;
+  const std::size_t count = xyz.size();
+  if (count >= kEmpty) throw std::invalid_argument("more than 2^32 - 1 nodes");
   const auto key = [&](std::size_t i) { return key_of(xyz[i][0], xyz[i][1], xyz[i][2]); };
-  // The slot holding node i's key once i is inserted (or any node with its key is).
-  const auto find = [&](const Key& k) {
-    std::size_t h = key_hash(k) & mask;
-    for (std::uint32_t j = slot[h].load(); j != kEmpty && key(j) != k; j = slot[h].load())
-      h = (h + 1) & mask;
-    return h;
-  };
-  parallel_map<char>(xyz.size(), threads, {}, [&](std::size_t i) -> char {
-    const Key k = key(i);
-    for (std::size_t h = key_hash(k) & mask;; h = (h + 1) & mask) {
-      std::uint32_t j = slot[h].load();
-      if (j == kEmpty && slot[h].compare_exchange_strong(j, static_cast<std::uint32_t>(i))) return 0;
-      if (j == kEmpty || key(j) != k) continue;  // j: what another thread just put there
-      while (i < j && !slot[h].compare_exchange_weak(j, static_cast<std::uint32_t>(i))) {
-      }
-      return 0;
-    }
-  });
-  std::vector<std::uint32_t> first(xyz.size()), id(xyz.size());
-  parallel_map<char>(xyz.size(), threads, {}, [&](std::size_t i) -> char {
-    first[i] = slot[find(key(i))].load();
+  std::vector<std::uint64_t> hash(count);
+  parallel_map<char>(count, threads, {}, [&](std::size_t i) -> char {
+    hash[i] = key_hash(key(i));
     return 0;
   });
+  int bits = 0;
+  while (bits < static_cast<int>(kMaxPartitionBits) && (kNodesPerPartition << (bits + 1)) <= count)
+    ++bits;
+  const std::size_t partitions = std::size_t{1} << bits;
+  const auto partition = [&](std::size_t i) {
+    return bits == 0 ? std::size_t{0} : static_cast<std::size_t>(hash[i] >> (64 - bits));
+  };
+  // The nodes by partition, in index order within each (a stable counting sort).
+  std::vector<std::size_t> begin(partitions + 1, 0);
+  for (std::size_t i = 0; i < count; ++i) ++begin[partition(i) + 1];
+  for (std::size_t p = 0; p < partitions; ++p) begin[p + 1] += begin[p];
+  std::vector<std::uint32_t> order(count);
+  std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
+  for (std::size_t i = 0; i < count; ++i) order[fill[partition(i)]++] = static_cast<std::uint32_t>(i);
+  // Each partition's table: a power of two at least twice its nodes, so probes stay short.
+  std::vector<std::size_t> table_begin(partitions + 1, 0);
+  for (std::size_t p = 0; p < partitions; ++p) {
+    std::size_t capacity = 16;
+    while (capacity < 2 * (begin[p + 1] - begin[p])) capacity <<= 1;
+    table_begin[p + 1] = table_begin[p] + capacity;
+  }
+  std::vector<std::uint32_t> slot(table_begin.back(), kEmpty), first(count);
+  parallel_map<char>(partitions, threads, {}, [&](std::size_t p) -> char {
+    std::uint32_t* table = &slot[table_begin[p]];
+    const std::size_t mask = table_begin[p + 1] - table_begin[p] - 1;
+    for (std::size_t k = begin[p]; k < begin[p + 1]; ++k) {
+      const std::uint32_t i = order[k];
+      for (std::size_t h = hash[i] & mask;; h = (h + 1) & mask) {
+        const std::uint32_t j = table[h];
+        if (j == kEmpty) {
+          table[h] = first[i] = i;
+          break;
+        }
+        if (hash[j] == hash[i] && key(j) == key(i)) {
+          first[i] = j;
+          break;
+        }
+      }
+    }
+    return 0;
+  });
+  std::vector<std::uint32_t> id(count);
   std::uint32_t next = 0;
-  for (std::size_t i = 0; i < xyz.size(); ++i) id[i] = first[i] == i ? next++ : id[first[i]];
+  for (std::size_t i = 0; i < count; ++i) id[i] = first[i] == i ? next++ : id[first[i]];
   return id;
 }
 
