@@ -87,6 +87,12 @@ int AabbTree::build(std::size_t begin, std::size_t end) {
   return id;
 }
 
+bool AabbTree::splits_first(int a, int b) const {
+  const Node& na = nodes_[static_cast<std::size_t>(a)];
+  const Node& nb = nodes_[static_cast<std::size_t>(b)];
+  return nb.left < 0 || (na.left >= 0 && na.end - na.begin >= nb.end - nb.begin);
+}
+
 void AabbTree::pairs(int a, int b, std::vector<std::pair<std::size_t, std::size_t>>& out) const {
   const Node& na = nodes_[static_cast<std::size_t>(a)];
   const Node& nb = nodes_[static_cast<std::size_t>(b)];
@@ -98,7 +104,7 @@ void AabbTree::pairs(int a, int b, std::vector<std::pair<std::size_t, std::size_
           out.emplace_back(std::min(order_[i], order_[j]), std::max(order_[i], order_[j]));
     return;
   }
-  if (nb.left < 0 || (na.left >= 0 && na.end - na.begin >= nb.end - nb.begin)) {
+  if (splits_first(a, b)) {
     pairs(na.left, b, out);
     pairs(na.right, b, out);
   } else {
@@ -121,13 +127,69 @@ void AabbTree::self_pairs(int a, std::vector<std::pair<std::size_t, std::size_t>
   pairs(n.left, n.right, out);
 }
 
+void AabbTree::keep_exactly_meeting(std::vector<std::pair<std::size_t, std::size_t>>& pairs) const {
+  if (exact_.empty()) return;
+  pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
+                             [&](const auto& p) { return !boxes_meet(exact_[p.first], exact_[p.second]); }),
+              pairs.end());
+}
+
 std::vector<std::pair<std::size_t, std::size_t>> AabbTree::meeting_pairs() const {
   std::vector<std::pair<std::size_t, std::size_t>> out;
   if (!nodes_.empty()) self_pairs(0, out);
-  if (!exact_.empty())
-    out.erase(std::remove_if(out.begin(), out.end(),
-                             [&](const auto& p) { return !boxes_meet(exact_[p.first], exact_[p.second]); }),
-              out.end());
+  keep_exactly_meeting(out);
+  return out;
+}
+
+// Rounds of expansion, each part replaced by what self_pairs / pairs would recurse into, in
+// their order: a node's own pairs become its children's own pairs and the pairs between
+// them; a pair of nodes whose boxes do not meet is dropped, one that meets becomes the two
+// pairs of the split node's children. Leaves (and pairs of leaves) stay as they are.
+std::vector<AabbTree::Part> AabbTree::parts(std::size_t k) const {
+  std::vector<Part> out;
+  if (nodes_.empty()) return out;
+  out.push_back(Part{0, 0});
+  for (bool grew = true; grew && out.size() < k;) {
+    grew = false;
+    std::vector<Part> next;
+    for (const Part& p : out) {
+      const Node& na = nodes_[static_cast<std::size_t>(p.a)];
+      if (p.a == p.b) {
+        if (leaf(p.a)) {
+          next.push_back(p);
+          continue;
+        }
+        next.insert(next.end(), {Part{na.left, na.left}, Part{na.right, na.right}, Part{na.left, na.right}});
+        grew = true;
+        continue;
+      }
+      const Node& nb = nodes_[static_cast<std::size_t>(p.b)];
+      if (!boxes_meet(na.box, nb.box)) {
+        grew = true;
+        continue;
+      }
+      if (leaf(p.a) && leaf(p.b)) {
+        next.push_back(p);
+        continue;
+      }
+      if (splits_first(p.a, p.b))
+        next.insert(next.end(), {Part{na.left, p.b}, Part{na.right, p.b}});
+      else
+        next.insert(next.end(), {Part{p.a, nb.left}, Part{p.a, nb.right}});
+      grew = true;
+    }
+    out.swap(next);
+  }
+  return out;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> AabbTree::part_pairs(const Part& part) const {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  if (part.a == part.b)
+    self_pairs(part.a, out);
+  else
+    pairs(part.a, part.b, out);
+  keep_exactly_meeting(out);
   return out;
 }
 

@@ -39,6 +39,15 @@ class AabbTree {
   // Every pair (i, j), i < j, of input boxes that meet.
   std::vector<std::pair<std::size_t, std::size_t>> meeting_pairs() const;
 
+  // meeting_pairs' traversal cut into independent parts, for several threads: the pairs of
+  // parts(k)[0], then of parts(k)[1], ... (part_pairs) are meeting_pairs(), in its order. At
+  // least k parts where the tree has that many, fewer for a small tree.
+  struct Part {
+    int a = 0, b = 0;  // a == b: the pairs inside node a; otherwise pairs between a and b
+  };
+  std::vector<Part> parts(std::size_t k) const;
+  std::vector<std::pair<std::size_t, std::size_t>> part_pairs(const Part& part) const;
+
  private:
   struct Node {
     DoubleBox box;
@@ -48,6 +57,10 @@ class AabbTree {
   int build(std::size_t begin, std::size_t end);
   void pairs(int a, int b, std::vector<std::pair<std::size_t, std::size_t>>& out) const;
   void self_pairs(int a, std::vector<std::pair<std::size_t, std::size_t>>& out) const;
+  bool leaf(int a) const { return nodes_[static_cast<std::size_t>(a)].left < 0; }
+  // The node of a pair that pairs() splits (the larger one that is not a leaf).
+  bool splits_first(int a, int b) const;
+  void keep_exactly_meeting(std::vector<std::pair<std::size_t, std::size_t>>& pairs) const;
 
   std::vector<DoubleBox> boxes_;
   std::vector<Box> exact_;  // empty for double boxes

@@ -21,6 +21,10 @@ namespace bzg::certify {
 namespace {
 
 using Ids = std::vector<std::uint32_t>;
+// Parts of the box tree's traversal per thread: enough for the threads to balance the load.
+constexpr std::size_t kPartsPerThread = 32;
+// Sides sort by counting while the largest first id is below this many per side.
+constexpr std::size_t kDenseSidesFactor = 16;
 // The ids along a facet's side, in place (fixed_vector.h): the sides are sorted as keys.
 using EdgeIds = FixedVector<std::uint32_t, kMaxCertifyDegree + 1>;
 
@@ -109,6 +113,29 @@ void make_exact(const MeshView& mesh, std::vector<Facet>& facets, std::vector<st
     return TrianglePatch{f.degree, element_facet(mesh.exact(f.element), f.facet)};
   });
   for (std::size_t k = 0; k < which.size(); ++k) facets[which[k]].exact = nets[k];
+}
+
+// The sides sorted by (ids, facet), as std::sort would: a stable counting sort by the first id
+// (a view's ids are small integers, mesh_view.h), then each run of equal first ids sorted by
+// comparison (a few sides: the edges at one point). Sorting the 48-byte pairs by comparison
+// alone took 0.8 ms for the order-2 sphere's 9,498 sides. Sparse ids sort by comparison.
+void sort_sides(std::vector<std::pair<EdgeIds, std::size_t>>& sides) {
+  std::uint32_t most = 0;
+  for (const auto& side : sides) most = std::max(most, side.first.front());
+  if (most >= kDenseSidesFactor * sides.size()) {
+    std::sort(sides.begin(), sides.end());
+    return;
+  }
+  std::vector<std::uint32_t> start(std::size_t{most} + 2, 0);
+  for (const auto& side : sides) ++start[side.first.front() + 1];
+  for (std::size_t v = 0; v + 1 < start.size(); ++v) start[v + 1] += start[v];
+  std::vector<std::pair<EdgeIds, std::size_t>> out(sides.size());
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (auto& side : sides) out[fill[side.first.front()]++] = std::move(side);
+  for (std::size_t v = 0; v + 1 < start.size(); ++v)
+    if (start[v + 1] - start[v] > 1)
+      std::sort(out.begin() + start[v], out.begin() + start[v + 1]);
+  sides.swap(out);
 }
 
 // A closed surface is a 2-manifold at its vertices too: the boundary facets around each corner
@@ -227,25 +254,39 @@ void check_pairs(const MeshView& mesh, std::vector<Facet>& facets, unsigned thre
   for (std::size_t i = 0; i < facets.size(); ++i)
     if (!facets[i].bounded) no_filter.push_back(i);
   make_exact(mesh, facets, no_filter, threads);
-  std::vector<DoubleBox> boxes;
-  for (const Facet& f : facets) boxes.push_back(box_of(f));
-  const auto pairs = AabbTree(std::move(boxes)).meeting_pairs();
-  out.pairs_tested = pairs.size();
-  const auto by_filter = parallel_map<char>(pairs.size(), threads, {}, [&](std::size_t i) -> char {
-    const Facet& a = facets[pairs[i].first];
-    const Facet& b = facets[pairs[i].second];
-    return a.bounded && b.bounded && a.degree == b.degree &&
-           separate_by_filter(*a.bounded, *b.bounded, a.degree, contact_of(a, b));
+  const AabbTree tree(parallel_map<DoubleBox>(facets.size(), threads, {},
+                                              [&](std::size_t i) { return box_of(facets[i]); }));
+  // The pairs whose boxes meet, found and filtered part by part on `threads` threads (the
+  // tree's traversal was a serial 0.8 ms beside the filter's 7.6 on the order-2 sphere), and
+  // collected in the tree's pair order: the same list on any number of threads.
+  struct PartPairs {
+    std::size_t tested = 0;
+    std::vector<std::pair<std::size_t, std::size_t>> rest;  // the filter could not decide
+  };
+  const auto parts = tree.parts(kPartsPerThread * std::max(1u, threads));
+  const auto filtered = parallel_map<PartPairs>(parts.size(), threads, {}, [&](std::size_t k) {
+    PartPairs r;
+    for (const auto& [i, j] : tree.part_pairs(parts[k])) {
+      ++r.tested;
+      const Facet& a = facets[i];
+      const Facet& b = facets[j];
+      if (!(a.bounded && b.bounded && a.degree == b.degree &&
+            separate_by_filter(*a.bounded, *b.bounded, a.degree, contact_of(a, b))))
+        r.rest.emplace_back(i, j);
+    }
+    return r;
   });
   std::vector<std::pair<std::size_t, std::size_t>> rest;
   std::vector<std::size_t> need;
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    if (by_filter[i]) continue;
-    rest.push_back(pairs[i]);
-    need.push_back(pairs[i].first);
-    need.push_back(pairs[i].second);
+  for (const PartPairs& part : filtered) {
+    out.pairs_tested += part.tested;
+    for (const auto& pair : part.rest) {
+      rest.push_back(pair);
+      need.push_back(pair.first);
+      need.push_back(pair.second);
+    }
   }
-  out.pairs_by_filter = pairs.size() - rest.size();
+  out.pairs_by_filter = out.pairs_tested - rest.size();
   make_exact(mesh, facets, need, threads);
   const auto verdicts =
       parallel_map<EmbeddingVerdict>(rest.size(), threads, {}, [&](std::size_t i) {
@@ -266,16 +307,18 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
   std::vector<Facet> facets(boundary.size());
   BoundaryEdges edges;
   std::vector<std::pair<EdgeIds, std::size_t>>& sides = edges.sides;
-  sides.reserve(3 * boundary.size());
-  for (std::size_t i = 0; i < boundary.size(); ++i) {
+  sides.resize(3 * boundary.size());
+  parallel_map<char>(boundary.size(), threads, {}, [&](std::size_t i) -> char {
     Facet& f = facets[i];
     f.element = boundary[i].element_index;
     f.facet = boundary[i].facet;
     f.degree = mesh.degree(f.element);
     facet_ids(mesh, f.element, f.facet, f.ids);
-    for (int side = 0; side < 3; ++side) sides.emplace_back(side_ids(f, side), i);
-  }
-  std::sort(sides.begin(), sides.end());
+    for (int side = 0; side < 3; ++side)
+      sides[3 * i + static_cast<std::size_t>(side)] = {side_ids(f, side), i};
+    return 0;
+  });
+  sort_sides(sides);
   for (std::size_t k = 0; k < sides.size(); ++k)
     if (k == 0 || sides[k].first != sides[k - 1].first) edges.starts.push_back(k);
   edges.starts.push_back(sides.size());

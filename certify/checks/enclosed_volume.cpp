@@ -3,20 +3,39 @@
 
 #include <array>
 #include <mutex>
+#include <type_traits>
 
 #include "certify/bernstein/jacobian.h"
 #include "certify/bernstein/simplex.h"
+#include "certify/checks/fixed_vector.h"
 
 namespace bzg::certify {
 
 namespace {
 
 // A polynomial on the triangle in Bernstein form of degree n, coefficients simplex2_index order.
+// The largest product here: a coordinate (degree n) times a normal (2n - 2).
+constexpr int kMaxPolyDegree = 3 * kMaxCertifyDegree - 2;
+// Coefficients in place for the filter's doubles (an allocation per polynomial made the
+// volumes scale 1.4x on two threads); mpq_class, which is not trivially copyable, in a vector.
+template <class Num>
+using Coefficients = std::conditional_t<std::is_trivially_copyable_v<Num>,
+                                        FixedVector<Num, simplex2_count(kMaxPolyDegree)>,
+                                        std::vector<Num>>;
+
 template <class Num>
 struct TriPoly {
   int degree = 0;
-  std::vector<Num> c;
+  Coefficients<Num> c;
 };
+
+template <class Num>
+TriPoly<Num> zero_poly(int degree) {
+  TriPoly<Num> out{degree, {}};
+  out.c.resize(simplex2_count(degree));
+  for (Num& x : out.c) x = Num(0);
+  return out;
+}
 
 // The weight num / den (0 < num, den < 2^53, so exact as doubles; one rounding to divide).
 template <class Num>
@@ -78,7 +97,7 @@ BoundedDouble product_weight(int p, int q, int i, int j, int k, int l) {
 template <class Num>
 TriPoly<Num> multiply(const TriPoly<Num>& a, const TriPoly<Num>& b) {
   const int p = a.degree, q = b.degree, m = p + q;
-  TriPoly<Num> out{m, std::vector<Num>(simplex2_count(m), Num(0))};
+  TriPoly<Num> out = zero_poly<Num>(m);
   for (int j = 0; j <= p; ++j)
     for (int i = 0; i + j <= p; ++i) {
       const Num& x = a.c[simplex2_index(p, i, j)];
@@ -107,7 +126,7 @@ TriPoly<Num> coordinate(const std::vector<std::array<Num, 3>>& net, int n, std::
     for (const auto& p : net) out.c.push_back(p[axis]);
     return out;
   }
-  TriPoly<Num> out{n - 1, std::vector<Num>(simplex2_count(n - 1), Num(0))};
+  TriPoly<Num> out = zero_poly<Num>(n - 1);
   for (int j = 0; j <= n - 1; ++j)
     for (int i = 0; i + j <= n - 1; ++i) {
       const Num& base = net[simplex2_index(n, i, j)][axis];

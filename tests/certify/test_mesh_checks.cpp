@@ -160,6 +160,36 @@ TEST_CASE("the AABB tree finds exactly the pairs of boxes that meet") {
   }));
 }
 
+TEST_CASE("the AABB tree's parts give meeting_pairs' pairs in its order") {
+  CHECK(rc::check("concatenated part_pairs(parts(k)) == meeting_pairs, exact and double boxes", [] {
+    // Up to 400 boxes (a tree of depth 6), often clustered so that many boxes meet, and k
+    // from 1 (one part: the whole traversal) to more parts than the tree has.
+    const int count = *rc::gen::inRange(0, 400);
+    const int spread = *rc::gen::element(4, 16, 64);
+    std::vector<Box> boxes;
+    std::vector<DoubleBox> doubles;
+    for (int i = 0; i < count; ++i) {
+      const RawPoint lo = *gen::small_point(spread, 4);
+      RawPoint hi = lo;
+      for (auto& x : hi) x += gen::rational(*rc::gen::inRange(0, 8), 4);
+      boxes.push_back(Box{lo, hi});
+      doubles.push_back(enclosing(boxes.back()));
+    }
+    const std::size_t k = *rc::gen::inRange<std::size_t>(1, 200);
+    const AabbTree exact(boxes), rounded(doubles);
+    for (const AabbTree* tree : {&exact, &rounded}) {
+      std::vector<std::pair<std::size_t, std::size_t>> joined;
+      const auto parts = tree->parts(k);
+      for (const AabbTree::Part& part : parts) {
+        const auto some = tree->part_pairs(part);
+        joined.insert(joined.end(), some.begin(), some.end());
+      }
+      RC_ASSERT(joined == tree->meeting_pairs());
+      RC_TAG(parts.size() >= k ? "k parts or more" : "fewer than k parts (small tree)");
+    }
+  }));
+}
+
 namespace {
 // Two linear tetrahedra sharing only the edge (0, 1), their other corners' ids at an offset: a
 // MeshView of more than 2^30 distinct points (ids are 32-bit) must group facets as a small one.
