@@ -32,6 +32,13 @@ struct BoundedDouble {
   static BoundedDouble rounded(double v) { return BoundedDouble(v, std::fabs(v), 2); }
   // An input that is exactly this double (a node coordinate read as a double).
   static BoundedDouble exact(double v) { return BoundedDouble(v, std::fabs(v), 0); }
+  // An input known only to lie in [-bound, bound], 0 <= bound <= 2^-59 (below the filter's
+  // range, filter_input): value 0 and magnitude M = max(2^53 bound, 2^-60), so that
+  // |q - 0| <= bound <= u M <= gamma(depth) M for depth >= 1, with M in the range and the
+  // value 0, where nothing can underflow (proofs_notes/appendix_a_regularity.md).
+  static BoundedDouble near_zero(double bound, int depth) {
+    return BoundedDouble(0, std::max(std::ldexp(bound, 53), 0x1p-60), std::max(depth, 1));
+  }
 
   BoundedDouble& operator+=(const BoundedDouble& o) {
     value += o.value;
@@ -98,14 +105,38 @@ inline bool in_filter_range(double x) {
   return a == 0 || (a >= 0x1p-60 && a <= 0x1p60);
 }
 
-// A filter input from an exact rational (a .bzg coordinate): its double, rounded (below 1
-// ulp), when that is in the filter's range. Nothing for a nonzero value whose double is 0
-// (an underflow the bound would not cover).
+// Below the filter's range but not zero: such a value enters as BoundedDouble::near_zero.
+inline bool below_filter_range(double x) {
+  const double a = std::fabs(x);
+  return a != 0 && a < 0x1p-60;
+}
+
+// A double that is exactly the input (a node coordinate): itself in the filter's range, as
+// near_zero(|x|) below it (Gmsh writes points on a symmetry plane as 1e-32 and the like, and
+// each such node kept every facet and element at it off the filters); nothing above it.
+inline std::optional<BoundedDouble> exact_input(double x) {
+  if (in_filter_range(x)) return BoundedDouble::exact(x);
+  if (below_filter_range(x)) return BoundedDouble::near_zero(std::fabs(x), 1);
+  return std::nullopt;
+}
+
+// A double x within one ulp of the input q (a difference of two doubles rounded once, or a
+// truncated rational): rounded(x) in the filter's range; below it near_zero(2|x|), since
+// |q| < |x| + ulp(x) <= 2|x| there; nothing above it.
+inline std::optional<BoundedDouble> rounded_input(double x) {
+  if (in_filter_range(x)) return BoundedDouble::rounded(x);
+  if (below_filter_range(x)) return BoundedDouble::near_zero(2 * std::fabs(x), 2);
+  return std::nullopt;
+}
+
+// A filter input from an exact rational (a .bzg coordinate): its double, truncated towards
+// zero (get_d, below 1 ulp), through rounded_input. A nonzero value whose double is 0 is below
+// the smallest subnormal, 2^-1074: near_zero of that.
 template <class Rational>
 std::optional<BoundedDouble> bounded_input(const Rational& q) {
   const double x = q.get_d();
-  if (!in_filter_range(x) || (x == 0 && sgn(q) != 0)) return std::nullopt;
-  return BoundedDouble::rounded(x);
+  if (x == 0) return sgn(q) == 0 ? BoundedDouble(0) : BoundedDouble::near_zero(0x1p-1074, 2);
+  return rounded_input(x);
 }
 
 }  // namespace bzg::certify

@@ -19,6 +19,11 @@
 
 namespace bzg::certify {
 
+// The translated conversion uses only the differences of the nodes, each checked against the
+// filter's range; a node itself need only be finite and at most this, so that no difference
+// overflows (a node at 1e-32 beside one at 0.5 is fine).
+constexpr double kMaxTranslatedInput = 0x1p60;
+
 class LagrangeToBernstein {
  public:
   // local_coords: num_nodes by 3 reference coordinates (u, v, w) of the nodes, in the element's
@@ -44,8 +49,9 @@ class LagrangeToBernstein {
     for (std::size_t k = 0; k < lattice_.size(); ++k) {
       const std::array<double, 3>& x = node(k);
       for (std::size_t d = 0; d < 3; ++d) {
-        if (!in_filter_range(x[d])) return std::nullopt;
-        add_node_term(out[d], k, BoundedDouble::exact(x[d]));
+        const auto input = exact_input(x[d]);
+        if (!input) return std::nullopt;
+        add_node_term(out[d], k, *input);
       }
     }
     return out;
@@ -64,11 +70,12 @@ class LagrangeToBernstein {
     for (std::size_t k = 1; k < lattice_.size(); ++k) {
       const std::array<double, 3>& x = node(k);
       for (std::size_t d = 0; d < 3; ++d) {
-        if (!in_filter_range(x[d])) return std::nullopt;
+        if (!(std::fabs(x[d]) <= kMaxTranslatedInput)) return std::nullopt;
         const double difference = x[d] - origin[d];  // 0 only for equal doubles
-        if (!in_filter_range(difference)) return std::nullopt;
         if (difference == 0) continue;  // an exact zero term: neither value nor magnitude
-        add_node_term(out[d], k, BoundedDouble::rounded(difference));
+        const auto term = rounded_input(difference);  // tiny ones: near_zero
+        if (!term) return std::nullopt;
+        add_node_term(out[d], k, *term);
       }
     }
     return out;

@@ -75,22 +75,27 @@ bool LagrangeJacobianFilter::evaluate(const std::array<double, 3>* const* nodes,
   for (std::size_t r = 0; r < points_; ++r) p[r] = {VM{0, 0}, VM{0, 0}, VM{0, 0}};
   const std::array<double, 3>& origin = *nodes[0];
   std::uint32_t node = 0;
-  std::array<double, 3> diff{}, abs_diff{};
+  // Each difference as rounded_input makes it there: its value and magnitude (a tiny one is
+  // near_zero, value 0, at depth 2 as a rounded one, so D_gamma still bounds the depth).
+  std::array<double, 3> diff{}, term_value{}, term_magnitude{};
   for (const NodeTerm& t : node_terms_) {
     if (t.node != node) {
       node = t.node;
       const std::array<double, 3>& x = *nodes[node];
       for (std::size_t d = 0; d < 3; ++d) {
-        if (!in_filter_range(x[d])) return false;
+        if (!(std::fabs(x[d]) <= kMaxTranslatedInput)) return false;
         diff[d] = x[d] - origin[d];
-        if (!in_filter_range(diff[d])) return false;
-        abs_diff[d] = std::fabs(diff[d]);
+        if (diff[d] == 0) continue;
+        const auto term = rounded_input(diff[d]);
+        if (!term) return false;
+        term_value[d] = term->value;
+        term_magnitude[d] = term->magnitude;
       }
     }
     for (std::size_t d = 0; d < 3; ++d) {
       if (diff[d] == 0) continue;  // skipped, as there
-      p[t.row][d].v += t.value * diff[d];
-      p[t.row][d].m += t.magnitude * abs_diff[d];
+      p[t.row][d].v += t.value * term_value[d];
+      p[t.row][d].m += t.magnitude * term_magnitude[d];
     }
   }
   // Scaled derivative nets (jacobian.h, detail::scaled_derivative).

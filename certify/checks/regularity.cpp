@@ -105,9 +105,9 @@ std::optional<RegularityResult> filter_regularity(const ElementNet& e) {
   Coords<BoundedDouble> p;
   for (const RawPoint& q : e.points) {
     for (std::size_t c = 0; c < 3; ++c) {
-      const double x = q[c].get_d();
-      if (!in_filter_range(x)) return std::nullopt;
-      p[c].push_back(BoundedDouble::rounded(x));
+      const auto x = bounded_input(q[c]);
+      if (!x) return std::nullopt;
+      p[c].push_back(*x);
     }
   }
   const TetPoly<BoundedDouble> s = jacobian_scaled(p, e.degree);

@@ -97,6 +97,78 @@ TEST_CASE(
   for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
 }
 
+TEST_CASE("bounded doubles from inputs below the filter's range enclose the exact value") {
+  // Inputs of every kind the filters make (bounded_double.h): exact doubles (exact_input),
+  // doubles within one ulp of the quantity (rounded_input: a difference of two doubles rounded
+  // once) and truncated rationals (bounded_input), each drawn in the range or below it (down
+  // to subnormals, and rationals whose double is 0). Sums of products of them, against mpq.
+  std::map<std::string, int> branch;
+  const auto tiny = [] {
+    return rc::gen::exec([] {
+      const double m = *rc::gen::inRange(1, 1 << 20);
+      // m 2^e below 2^-60: half of them above 2^-114, where near_zero's magnitude is 2^53 |x|
+      // (Gmsh's -1.5e-32 is there), the others down to subnormals (magnitude 2^-60).
+      const int e = *rc::gen::arbitrary<bool>() ? *rc::gen::inRange(-134, -80)
+                                                : *rc::gen::inRange(-1094, -80);
+      return (*rc::gen::arbitrary<bool>() ? 1 : -1) * std::ldexp(m, e);
+    });
+  };
+  CHECK(rc::check("lo <= sum a_i b_i <= hi with inputs below the range", [&] {
+    const int terms = *rc::gen::inRange(1, 8);
+    BoundedDouble s(0);
+    mpq_class exact = 0;
+    for (int t = 0; t < terms; ++t) {
+      std::array<BoundedDouble, 2> in;
+      std::array<mpq_class, 2> q;
+      for (std::size_t k = 0; k < 2; ++k) {
+        const bool below = *rc::gen::arbitrary<bool>();
+        const double x = below ? *tiny() : *scaled_double();
+        switch (*rc::gen::inRange(0, 3)) {
+          case 0:  // exactly x
+            in[k] = *exact_input(x);
+            q[k] = mpq_class(x);
+            ++branch[below ? "exact input below the range" : "exact input"];
+            break;
+          case 1: {  // the difference of y and z = y - x, rounded once (both small if x is)
+            const double y = below ? *tiny() : *scaled_double(), z = y - x, d = y - z;
+            in[k] = *rounded_input(d);
+            q[k] = mpq_class(y) - mpq_class(z);
+            ++branch[below_filter_range(d) ? "difference below the range" : "difference"];
+            break;
+          }
+          default: {  // a rational: x plus a little, down to below the smallest subnormal
+            const mpq_class r = mpq_class(x) + mpq_class(x) / 1000 / *rc::gen::inRange(1, 1000);
+            const mpq_class value = *rc::gen::inRange(0, 5) == 0 ? r / mpq_class(mpz_class(1) << 1200) : r;
+            in[k] = *bounded_input(value);
+            q[k] = value;
+            ++branch[value.get_d() == 0 ? "rational under every double" : "rational"];
+          }
+        }
+      }
+      for (std::size_t k = 0; k < 2; ++k) {  // each input alone encloses its quantity
+        const auto one = in[k].enclosure();
+        RC_ASSERT(mpq_class(one[0]) <= q[k]);
+        RC_ASSERT(q[k] <= mpq_class(one[1]));
+      }
+      s.add_product(in[0], in[1]);
+      exact += q[0] * q[1];
+    }
+    const auto e = s.enclosure();
+    RC_ASSERT(mpq_class(e[0]) <= exact);
+    RC_ASSERT(exact <= mpq_class(e[1]));
+    const auto sign = s.sign_if_certain();
+    if (sign) RC_ASSERT(*sign == sgn(exact));
+    ++branch[sign ? "sign certain" : "sign left to the exact path"];
+  }));
+  for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
+  CHECK(branch["difference below the range"] > 0);
+  CHECK(branch["rational under every double"] > 0);
+  // A value above the range is still refused.
+  CHECK_FALSE(exact_input(0x1p61).has_value());
+  CHECK_FALSE(rounded_input(-0x1p61).has_value());
+  CHECK_FALSE(bounded_input(mpq_class(mpz_class(1) << 70)).has_value());
+}
+
 TEST_CASE("embedding filter: decides separate curved facets, as the exact test does") {
   // Two curved graphs over triangles sharing the edge (0,0)-(1,0), one above and one below it.
   const auto za = [](int i, int j) { return rational(i * j + 1, 8); };
@@ -177,13 +249,23 @@ TEST_CASE("embedding filter against the exact test on random pairs") {
   for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
 }
 
-TEST_CASE("filter inputs: an underflowing rational is refused, exact boxes are rounded outward") {
+TEST_CASE("filter inputs: an underflowing rational is not zero, exact boxes are rounded outward") {
+  // A rational whose double is 0 enters as near_zero: value 0 with a bound, never an exact 0.
   mpq_class tiny(1);
   tiny /= mpq_class(mpz_class(1) << 1100);  // 2^-1100: its double is 0
   CHECK(tiny.get_d() == 0);
-  CHECK_FALSE(bounded_input(tiny).has_value());
-  CHECK(bounded_input(mpq_class(0)).has_value());
-  CHECK_FALSE(bounded_input(mpq_class(mpq_class(1, 3) * tiny)).has_value());
+  for (const mpq_class& q : {tiny, mpq_class(-tiny), mpq_class(mpq_class(1, 3) * tiny)}) {
+    const auto b = bounded_input(q);
+    REQUIRE(b.has_value());
+    CHECK(b->value == 0);
+    CHECK_FALSE(b->sign_if_certain().has_value());
+    const auto e = b->enclosure();
+    CHECK(mpq_class(e[0]) < q);
+    CHECK(q < mpq_class(e[1]));
+  }
+  const auto zero = bounded_input(mpq_class(0));
+  REQUIRE(zero.has_value());
+  CHECK(zero->magnitude == 0);
   const auto third = bounded_input(mpq_class(1, 3));
   REQUIRE(third.has_value());
   const auto e = third->enclosure();

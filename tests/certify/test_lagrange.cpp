@@ -162,16 +162,20 @@ TEST_CASE("the fast Lagrange filter is the BoundedDouble filter, value for value
   // Curved elements of orders 1-7 (lattice nodes moved by up to `bend` of the element's size;
   // unmoved, nodes share coordinates with node 0), in a random node order, up to 2^20 from the
   // origin, some with node coordinates set equal to node 0's: a zero difference is a skipped
-  // term, where D_gamma may exceed the running depth. Checked: the same
+  // term, where D_gamma may exceed the running depth; some at the origin with coordinates
+  // below the filter's range where the lattice has 0 (as Gmsh writes points on a symmetry
+  // plane: -1.5e-32; also subnormals and values just below 2^-60), which enter as near_zero
+  // (bounded_double.h). Checked: the same
   // values and magnitudes bit for bit, D_gamma >= the running depth (equal when nothing is
   // skipped), "regular" only where the BoundedDouble filter says Regular (the same verdict when
   // nothing is skipped), and, up to order 4, the exact certificate agrees (use_filter off).
-  int regular = 0, not_proven = 0, skipped_terms = 0, exact_checked = 0;
+  int regular = 0, not_proven = 0, skipped_terms = 0, exact_checked = 0, tiny_elements = 0;
   CHECK(rc::check("fast filter == BoundedDouble filter", [&] {
     const int n = *rc::gen::inRange(1, kMaxCertifyDegree + 1);
     const LagrangeToBernstein conversion(n, lattice_coords(n, shuffled(simplex3_count(n), *rc::gen::inRange(0u, 1000u))));
     const LagrangeJacobianFilter filter(conversion);
-    const double offset = *rc::gen::inRange(-(1 << 20), 1 << 20) + 0.3;
+    const bool tiny = *rc::gen::inRange(0, 4) == 0;
+    const double offset = tiny ? 0.0 : *rc::gen::inRange(-(1 << 20), 1 << 20) + 0.3;
     const double bend = *rc::gen::element(0.0, 0.02, 0.2, 0.6);
     const bool equal_coordinates = *rc::gen::arbitrary<bool>();
     std::vector<std::array<double, 3>> nodes;
@@ -182,6 +186,9 @@ TEST_CASE("the fast Lagrange filter is the BoundedDouble filter, value for value
       for (std::size_t d = 0; d < 3; ++d) {
         const double jiggle = bend * (*rc::gen::inRange(-1000, 1001)) / 1000.0;
         x[d] = offset + (static_cast<double>(a[d]) / n + jiggle / n) * 0.37;
+        if (tiny && a[d] == 0 && *rc::gen::arbitrary<bool>())
+          x[d] = *rc::gen::element(-1.499759782661858e-32, 1e-32, 0x1p-1074, -0x1p-1060,
+                                   0x1.fffp-61, -1e-300);
       }
       if (k > 0 && equal_coordinates && *rc::gen::inRange(0, 4) == 0) x[1] = nodes[0][1];
       nodes.push_back(x);
@@ -212,6 +219,7 @@ TEST_CASE("the fast Lagrange filter is the BoundedDouble filter, value for value
     regular += fast;
     not_proven += !fast;
     skipped_terms += skipped;
+    tiny_elements += tiny;
     if (n <= 4) {
       std::vector<RawPoint> exact;
       for (const auto& x : nodes) exact.push_back({mpq_class(x[0]), mpq_class(x[1]), mpq_class(x[2])});
@@ -224,7 +232,9 @@ TEST_CASE("the fast Lagrange filter is the BoundedDouble filter, value for value
   }));
   MESSAGE("fast filter: proved regular " << regular << ", not proven " << not_proven
                                          << "; with skipped terms " << skipped_terms
-                                         << "; checked exactly " << exact_checked);
+                                         << "; checked exactly " << exact_checked
+                                         << "; with coordinates below the range " << tiny_elements);
+  CHECK(tiny_elements > 0);
   CHECK(regular > 0);
   CHECK(not_proven > 0);
   CHECK(skipped_terms > 0);
