@@ -159,12 +159,24 @@ void check_vertex_fans(const MeshView& mesh, const std::vector<Facet>& facets,
     for (std::uint32_t end : {edges.ids(k).front(), edges.ids(k).back()})
       for (std::size_t j = 0; j < edges.user_count(k); ++j)
         parent[root(corner_of(edges.user(k, j), end))] = root(corner_of(edges.user(k, 0), end));
-  std::unordered_map<std::uint32_t, std::size_t> fan;
+  // The first fan seen at each corner id: a table indexed by the id while ids are dense (a
+  // view's ids number its points), a hash map otherwise.
+  std::uint32_t most = 0;
+  for (const Facet& f : facets)
+    for (int c = 0; c < 3; ++c) most = std::max(most, corner_id(f, c));
+  const bool dense = most < kDenseSidesFactor * parent.size();
+  constexpr std::size_t kNone = ~std::size_t{0};
+  std::vector<std::size_t> table(dense ? std::size_t{most} + 1 : 0, kNone);
+  std::unordered_map<std::uint32_t, std::size_t> map;
+  const auto first_fan = [&](std::uint32_t id, std::size_t node) {
+    if (!dense) return map.emplace(id, root(node)).first->second;
+    if (table[id] == kNone) table[id] = root(node);
+    return table[id];
+  };
   for (std::size_t f = 0; f < facets.size(); ++f)
     for (int c = 0; c < 3; ++c) {
       const std::size_t node = 3 * f + static_cast<std::size_t>(c);
-      const auto [it, fresh] = fan.emplace(corner_id(facets[f], c), root(node));
-      if (fresh || root(it->second) == root(node)) continue;
+      if (root(first_fan(corner_id(facets[f], c), node)) == root(node)) continue;
       const int n = facets[f].degree;
       const auto net = element_facet(mesh.exact(facets[f].element), facets[f].facet);
       const RawPoint& p = net[c == 0   ? simplex2_index(n, 0, 0)
@@ -340,17 +352,15 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
   for (std::size_t i = 0; i < parent.size(); ++i) out.components += root(i) == i ? 1 : 0;
   if (out.closed) check_vertex_fans(mesh, facets, edges, out);
   // The control points in bounded doubles, each facet's element converted once per facet.
-  auto bounded = parallel_map<std::optional<std::vector<BoundedPoint>>>(
-      facets.size(), threads, {}, [&](std::size_t i) -> std::optional<std::vector<BoundedPoint>> {
-        const Facet& f = facets[i];
-        const auto all = mesh.bounded(f.element);
-        if (!all) return std::nullopt;
-        const std::vector<std::uint32_t>& points = facet_points(f.degree, f.facet);
-        std::vector<BoundedPoint> net(points.size());
-        for (std::size_t k = 0; k < points.size(); ++k) net[k] = (*all)[points[k]];
-        return net;
-      });
-  for (std::size_t i = 0; i < facets.size(); ++i) facets[i].bounded = std::move(bounded[i]);
+  parallel_map<char>(facets.size(), threads, {}, [&](std::size_t i) -> char {
+    Facet& f = facets[i];
+    std::array<BoundedPoint, simplex3_count(kMaxCertifyDegree)> all;
+    if (!mesh.bounded(f.element, all)) return 0;
+    const std::vector<std::uint32_t>& points = facet_points(f.degree, f.facet);
+    f.bounded.emplace(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k) (*f.bounded)[k] = all[points[k]];
+    return 0;
+  });
   out.planar = !facets.empty() && all_flat(facets, mesh, threads);
   if (!out.closed) {
     out.exact_facets = static_cast<std::size_t>(std::count_if(

@@ -45,16 +45,29 @@ class LagrangeToBernstein {
   // coordinate is outside the filter's range. node(k) returns local node k's coordinates.
   template <class NodeAt>
   std::optional<Coords<BoundedDouble>> convert_bounded(NodeAt&& node) const {
+    std::vector<std::array<BoundedDouble, 3>> points(lattice_.size());
+    if (!convert_bounded_into(node, points.data())) return std::nullopt;
     Coords<BoundedDouble> out = zero_coords();
-    for (std::size_t k = 0; k < lattice_.size(); ++k) {
+    for (std::size_t r = 0; r < points.size(); ++r)
+      for (std::size_t d = 0; d < 3; ++d) out[d][r] = points[r][d];
+    return out;
+  }
+  // The same into out[0, num_nodes()), control point r's coordinate d at out[r][d], with no
+  // allocation (the mesh checks convert each boundary facet's element); false where
+  // convert_bounded gives nothing. The same operations in the same order, so the same doubles.
+  template <class NodeAt>
+  bool convert_bounded_into(NodeAt&& node, std::array<BoundedDouble, 3>* out) const {
+    const std::size_t n = lattice_.size();
+    for (std::size_t r = 0; r < n; ++r) out[r] = {BoundedDouble(0), BoundedDouble(0), BoundedDouble(0)};
+    for (std::size_t k = 0; k < n; ++k) {
       const std::array<double, 3>& x = node(k);
       for (std::size_t d = 0; d < 3; ++d) {
         const auto input = exact_input(x[d]);
-        if (!input) return std::nullopt;
-        add_node_term(out[d], k, *input);
+        if (!input) return false;
+        for (std::size_t r : nonzero_rows_[k]) out[r][d].add_product(inverse_approx_[r * n + k], *input);
       }
     }
-    return out;
+    return true;
   }
   // convert_bounded of the nodes moved by -node(0): the control points minus node 0, with the
   // same det J (M^-1's rows sum to 1, so the translation commutes with the conversion). Each

@@ -42,25 +42,22 @@ struct KeyHash {
 
 // One id per distinct point, numbered in order of first appearance: open addressing over the
 // node indices (a node-based std::unordered_map spent most of MshView's construction walking
-// its chains). The keys are hashed on `threads` threads; a hash's top bits pick one of
-// several tables (partitions, linear probing inside each), and each table is filled by one
-// thread with its nodes in index order, so its slots keep the first node of each key with no
-// atomics and no cache line shared between threads. (One table filled by compare-and-swap
-// from all threads was slower on two threads than on one: 1.3 against 1.0 ms for the
-// order-2 sphere's nodes, 4.3 against 3.3 ms for order 3.) The numbering by first appearance
-// is then a serial pass, so the ids do not depend on `threads`.
-std::vector<std::uint32_t> canonical_ids(const BulkVector<std::array<double, 3>>& xyz,
-                                         unsigned threads) {
+// its chains). A hash's top bits pick one of several tables (partitions, linear probing inside
+// each), filled one after the other with their nodes in index order, so a slot keeps the first
+// node of its key; the small tables stay in cache (one table of all nodes took 1.0 ms for the
+// order-2 sphere's 30,149 nodes, these 0.3 ms). On one thread: the pass is light and memory-
+// bound, and on two threads (the hashes or the tables filled in parallel, with compare-and-swap
+// in one table or without it in partitions) it was slower on both meshes measured, 0.46-0.67
+// against 0.30 ms for that sphere and 1.25-1.52 against 0.9 ms for order 3, the data moving
+// between the cores. The numbering by first appearance is then a serial pass.
+std::vector<std::uint32_t> canonical_ids(const BulkVector<std::array<double, 3>>& xyz) {
   constexpr std::uint32_t kEmpty = ~std::uint32_t{0};
   constexpr std::size_t kNodesPerPartition = 1024, kMaxPartitionBits = 8;
   const std::size_t count = xyz.size();
   if (count >= kEmpty) throw std::invalid_argument("more than 2^32 - 1 nodes");
   const auto key = [&](std::size_t i) { return key_of(xyz[i][0], xyz[i][1], xyz[i][2]); };
   std::vector<std::uint64_t> hash(count);
-  parallel_map<char>(count, threads, {}, [&](std::size_t i) -> char {
-    hash[i] = key_hash(key(i));
-    return 0;
-  });
+  for (std::size_t i = 0; i < count; ++i) hash[i] = key_hash(key(i));
   int bits = 0;
   while (bits < static_cast<int>(kMaxPartitionBits) && (kNodesPerPartition << (bits + 1)) <= count)
     ++bits;
@@ -76,22 +73,18 @@ std::vector<std::uint32_t> canonical_ids(const BulkVector<std::array<double, 3>>
   std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
   for (std::size_t i = 0; i < count; ++i) order[fill[partition(i)]++] = static_cast<std::uint32_t>(i);
   // Each partition's table: a power of two at least twice its nodes, so probes stay short.
-  std::vector<std::size_t> table_begin(partitions + 1, 0);
+  std::vector<std::uint32_t> slot, first(count);
   for (std::size_t p = 0; p < partitions; ++p) {
     std::size_t capacity = 16;
     while (capacity < 2 * (begin[p + 1] - begin[p])) capacity <<= 1;
-    table_begin[p + 1] = table_begin[p] + capacity;
-  }
-  std::vector<std::uint32_t> slot(table_begin.back(), kEmpty), first(count);
-  parallel_map<char>(partitions, threads, {}, [&](std::size_t p) -> char {
-    std::uint32_t* table = &slot[table_begin[p]];
-    const std::size_t mask = table_begin[p + 1] - table_begin[p] - 1;
+    slot.assign(capacity, kEmpty);
+    const std::size_t mask = capacity - 1;
     for (std::size_t k = begin[p]; k < begin[p + 1]; ++k) {
       const std::uint32_t i = order[k];
       for (std::size_t h = hash[i] & mask;; h = (h + 1) & mask) {
-        const std::uint32_t j = table[h];
+        const std::uint32_t j = slot[h];
         if (j == kEmpty) {
-          table[h] = first[i] = i;
+          slot[h] = first[i] = i;
           break;
         }
         if (hash[j] == hash[i] && key(j) == key(i)) {
@@ -100,8 +93,7 @@ std::vector<std::uint32_t> canonical_ids(const BulkVector<std::array<double, 3>>
         }
       }
     }
-    return 0;
-  });
+  }
   std::vector<std::uint32_t> id(count);
   std::uint32_t next = 0;
   for (std::size_t i = 0; i < count; ++i) id[i] = first[i] == i ? next++ : id[first[i]];
@@ -215,24 +207,20 @@ NetsView::NetsView(const std::vector<ElementNet>& nets, const std::vector<std::s
   }
 }
 
-std::optional<std::vector<BoundedPoint>> NetsView::bounded(std::size_t e) const {
-  std::vector<BoundedPoint> out;
-  out.reserve(nets_[e].points.size());
-  for (const RawPoint& p : nets_[e].points) {
-    BoundedPoint q;
+bool NetsView::bounded(std::size_t e, std::span<BoundedPoint> out) const {
+  const std::vector<RawPoint>& points = nets_[e].points;
+  for (std::size_t r = 0; r < points.size(); ++r)
     for (std::size_t k = 0; k < 3; ++k) {
-      const auto x = bounded_input(p[k]);
-      if (!x) return std::nullopt;
-      q[k] = *x;
+      const auto x = bounded_input(points[r][k]);
+      if (!x) return false;
+      out[r][k] = *x;
     }
-    out.push_back(q);
-  }
-  return out;
+  return true;
 }
 
 MshView::MshView(const MshFile& mesh, unsigned threads) : mesh_(mesh) {
   // Node coordinates are exact doubles: equal doubles, equal points.
-  const std::vector<std::uint32_t> node_id = canonical_ids(mesh.coordinates, threads);
+  const std::vector<std::uint32_t> node_id = canonical_ids(mesh.coordinates);
   for (std::size_t b = 0; b < mesh.tetrahedra.size(); ++b) {
     const MshTetrahedra& block = mesh.tetrahedra[b];
     conversions_.push_back(lagrange_conversion(block.type));
@@ -281,16 +269,12 @@ ElementNet MshView::exact(std::size_t e) const {
   return conversion.convert(points);
 }
 
-std::optional<std::vector<BoundedPoint>> MshView::bounded(std::size_t e) const {
+bool MshView::bounded(std::size_t e, std::span<BoundedPoint> out) const {
   const LagrangeToBernstein& conversion = *conversions_[elements_[e].block];
   const std::size_t* ids = nodes(e);
-  const auto coords = conversion.convert_bounded(
-      [&](std::size_t k) -> const std::array<double, 3>& { return mesh_.coordinates[ids[k]]; });
-  if (!coords) return std::nullopt;
-  std::vector<BoundedPoint> out((*coords)[0].size());
-  for (std::size_t r = 0; r < out.size(); ++r)
-    for (std::size_t d = 0; d < 3; ++d) out[r][d] = (*coords)[d][r];
-  return out;
+  return conversion.convert_bounded_into(
+      [&](std::size_t k) -> const std::array<double, 3>& { return mesh_.coordinates[ids[k]]; },
+      out.data());
 }
 
 // Node k at lattice a (storage convention: a[3] = n - a[0] - a[1] - a[2] weighs p_000) is at

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "certify/checks/element.h"
@@ -32,8 +33,9 @@ class MeshView {
   // simplex3_count(degree(e)) ids in storage order (simplex.h).
   virtual const std::uint32_t* ids(std::size_t e) const = 0;
   virtual ElementNet exact(std::size_t e) const = 0;  // thread-safe
-  // The control points in storage order; nothing when an input is outside the filter's range.
-  virtual std::optional<std::vector<BoundedPoint>> bounded(std::size_t e) const = 0;
+  // The simplex3_count(degree(e)) control points in storage order, into `out` (at least that
+  // long; no allocation); false when an input is outside the filter's range.
+  virtual bool bounded(std::size_t e, std::span<BoundedPoint> out) const = 0;
   virtual bool pairwise(std::size_t e) const = 0;
 };
 
@@ -48,7 +50,7 @@ class NetsView final : public MeshView {
   std::size_t tag(std::size_t e) const override { return tags_[e]; }
   const std::uint32_t* ids(std::size_t e) const override { return &ids_[offsets_[e]]; }
   ElementNet exact(std::size_t e) const override { return nets_[e]; }
-  std::optional<std::vector<BoundedPoint>> bounded(std::size_t e) const override;
+  bool bounded(std::size_t e, std::span<BoundedPoint> out) const override;
   bool pairwise(std::size_t e) const override { return pairwise_[e]; }
 
  private:
@@ -72,7 +74,7 @@ class MshView final : public MeshView {
   std::size_t tag(std::size_t e) const override;
   const std::uint32_t* ids(std::size_t e) const override { return &ids_[offsets_[e]]; }
   ElementNet exact(std::size_t e) const override;
-  std::optional<std::vector<BoundedPoint>> bounded(std::size_t e) const override;
+  bool bounded(std::size_t e, std::span<BoundedPoint> out) const override;
   bool pairwise(std::size_t e) const override { return straight_[e] != 0; }
 
  private:

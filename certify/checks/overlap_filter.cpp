@@ -175,9 +175,9 @@ FilterTet filter_tet(const MeshView& mesh, std::size_t e) {
                                           simplex3_index(n, 0, n, 0), simplex3_index(n, 0, 0, n)};
   FilterTet f;
   for (std::size_t i = 0; i < 4; ++i) f.ids[i] = mesh.ids(e)[corner[i]];
-  const auto net = mesh.bounded(e);
-  if (!net) return f;
-  for (std::size_t i = 0; i < 4; ++i) f.corners[i] = (*net)[corner[i]];
+  std::array<BoundedPoint, simplex3_count(kMaxCertifyDegree)> net;
+  if (!mesh.bounded(e, net)) return f;
+  for (std::size_t i = 0; i < 4; ++i) f.corners[i] = net[corner[i]];
   f.usable = true;
   return f;
 }

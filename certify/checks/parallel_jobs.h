@@ -34,6 +34,13 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
                                  const std::function<void(std::size_t, std::size_t)>& progress,
                                  Job&& job) {
   std::vector<Result> results(count);
+  // Nothing to share: no thread to start (the mesh checks ask for several empty lists, the
+  // facets no filter could take, on every mesh the filters decide; each start costs about a
+  // tenth of a millisecond here).
+  if (count <= 1) {
+    for (std::size_t i = 0; i < count; ++i) results[i] = job(i);
+    return results;
+  }
   // Jobs are claimed in chunks: one atomic increment per job made two threads slower than one
   // on cheap jobs (an order-2 element's filter takes a fraction of a microsecond), the counter's
   // cache line moving between cores. Several chunks per worker keep the load balanced.

@@ -201,7 +201,7 @@ struct OffsetIdsView final : MeshView {
   std::size_t tag(std::size_t e) const override { return e + 1; }
   const std::uint32_t* ids(std::size_t e) const override { return id[e]; }
   ElementNet exact(std::size_t) const override { throw std::logic_error("not needed"); }
-  std::optional<std::vector<BoundedPoint>> bounded(std::size_t) const override { return std::nullopt; }
+  bool bounded(std::size_t, std::span<BoundedPoint>) const override { return false; }
   bool pairwise(std::size_t) const override { return false; }
 };
 }  // namespace
@@ -237,7 +237,7 @@ struct IdMeshView final : MeshView {
     for (std::uint32_t id : m.ids[e]) net.points.push_back(RawPoint{mpq_class(id), 0, 0});
     return net;
   }
-  std::optional<std::vector<BoundedPoint>> bounded(std::size_t) const override { return std::nullopt; }
+  bool bounded(std::size_t, std::span<BoundedPoint>) const override { return false; }
   bool pairwise(std::size_t) const override { return false; }
 };
 }  // namespace
