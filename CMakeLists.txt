@@ -78,7 +78,8 @@ add_library(bzg_certify STATIC
   certify/checks/mesh_view.cpp
   certify/checks/boundary_check.cpp
   certify/checks/embedding_filter.cpp
-  certify/checks/direction_search.cpp)
+  certify/checks/direction_search.cpp
+  certify/checks/workers.cpp)
 bzg_project_target(bzg_certify)
 target_include_directories(bzg_certify SYSTEM PUBLIC $<BUILD_INTERFACE:${FLINT_INCLUDE_DIR}>)
 find_package(Threads REQUIRED)

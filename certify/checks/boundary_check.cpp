@@ -102,13 +102,13 @@ FacetContact contact_of(const Facet& a, const Facet& b) {
 
 // The exact nets of the facets listed (each converted once, in parallel).
 void make_exact(const MeshView& mesh, std::vector<Facet>& facets, std::vector<std::size_t> which,
-                unsigned threads) {
+                Workers& workers) {
   std::sort(which.begin(), which.end());
   which.erase(std::unique(which.begin(), which.end()), which.end());
   which.erase(std::remove_if(which.begin(), which.end(),
                              [&](std::size_t i) { return facets[i].exact.has_value(); }),
               which.end());
-  const auto nets = parallel_map<TrianglePatch>(which.size(), threads, {}, [&](std::size_t k) {
+  const auto nets = parallel_map<TrianglePatch>(which.size(), workers, [&](std::size_t k) {
     const Facet& f = facets[which[k]];
     return TrianglePatch{f.degree, element_facet(mesh.exact(f.element), f.facet)};
   });
@@ -191,14 +191,14 @@ void check_vertex_fans(const MeshView& mesh, const std::vector<Facet>& facets,
 }
 
 // Flat facets: the filter calls most curved facets curved; the exact test decides the rest.
-bool all_flat(std::vector<Facet>& facets, const MeshView& mesh, unsigned threads) {
+bool all_flat(std::vector<Facet>& facets, const MeshView& mesh, Workers& workers) {
   std::vector<std::size_t> unknown;
   for (std::size_t i = 0; i < facets.size(); ++i) {
     if (facets[i].bounded && flat_by_filter(*facets[i].bounded, facets[i].degree) == false)
       return false;
     unknown.push_back(i);
   }
-  make_exact(mesh, facets, unknown, threads);
+  make_exact(mesh, facets, unknown, workers);
   for (std::size_t i : unknown)
     if (!is_flat(*facets[i].exact)) return false;
   return true;
@@ -207,16 +207,16 @@ bool all_flat(std::vector<Facet>& facets, const MeshView& mesh, unsigned threads
 // Each component's volume sign: the filter first, the exact sum only where it cannot tell.
 void component_volumes(const MeshView& mesh, std::vector<Facet>& facets,
                        const std::map<std::size_t, std::vector<std::size_t>>& members,
-                       unsigned threads, BoundaryCheck& out) {
+                       Workers& workers, BoundaryCheck& out) {
   for (const auto& [component, list] : members) {
     // A facet outside the filter's range contributes its exact term, rounded once.
     std::vector<std::size_t> unfiltered;
     for (std::size_t i : list)
       if (!facets[i].bounded) unfiltered.push_back(i);
-    make_exact(mesh, facets, unfiltered, threads);
-    // The terms on `threads` threads, summed here in facet order: the same sum on any number.
+    make_exact(mesh, facets, unfiltered, workers);
+    // The terms on `threads` workers, summed here in facet order: the same sum on any number.
     const auto terms = parallel_map<std::optional<BoundedDouble>>(
-        list.size(), threads, {}, [&](std::size_t k) -> std::optional<BoundedDouble> {
+        list.size(), workers, [&](std::size_t k) -> std::optional<BoundedDouble> {
           const Facet& f = facets[list[k]];
           return f.bounded ? std::optional(facet_volume_bounded(*f.bounded, f.degree))
                            : bounded_input(facet_volume_term(*f.exact));
@@ -232,7 +232,7 @@ void component_volumes(const MeshView& mesh, std::vector<Facet>& facets,
     int sign = filtered ? filtered->sign_if_certain().value_or(0) : 0;
     double approx = filtered ? filtered->value : 0;
     if (sign == 0) {
-      make_exact(mesh, facets, list, threads);
+      make_exact(mesh, facets, list, workers);
       mpq_class exact = 0;
       for (std::size_t i : list)
         exact += outward_sign(facets[i].facet) * facet_volume_term(*facets[i].exact);
@@ -260,13 +260,13 @@ DoubleBox box_of(const Facet& f) {
 
 // Embedding of every pair whose boxes meet: the filter on the whole facets, the exact
 // subdivision (check_facet_pair) for the pairs it cannot decide.
-void check_pairs(const MeshView& mesh, std::vector<Facet>& facets, unsigned threads,
+void check_pairs(const MeshView& mesh, std::vector<Facet>& facets, Workers& workers,
                  BoundaryCheck& out) {
   std::vector<std::size_t> no_filter;
   for (std::size_t i = 0; i < facets.size(); ++i)
     if (!facets[i].bounded) no_filter.push_back(i);
-  make_exact(mesh, facets, no_filter, threads);
-  const AabbTree tree(parallel_map<DoubleBox>(facets.size(), threads, {},
+  make_exact(mesh, facets, no_filter, workers);
+  const AabbTree tree(parallel_map<DoubleBox>(facets.size(), workers,
                                               [&](std::size_t i) { return box_of(facets[i]); }));
   // The pairs whose boxes meet, found and filtered part by part on `threads` threads (the
   // tree's traversal was a serial 0.8 ms beside the filter's 7.6 on the order-2 sphere), and
@@ -275,8 +275,8 @@ void check_pairs(const MeshView& mesh, std::vector<Facet>& facets, unsigned thre
     std::size_t tested = 0;
     std::vector<std::pair<std::size_t, std::size_t>> rest;  // the filter could not decide
   };
-  const auto parts = tree.parts(kPartsPerThread * std::max(1u, threads));
-  const auto filtered = parallel_map<PartPairs>(parts.size(), threads, {}, [&](std::size_t k) {
+  const auto parts = tree.parts(kPartsPerThread * workers.size());
+  const auto filtered = parallel_map<PartPairs>(parts.size(), workers, [&](std::size_t k) {
     PartPairs r;
     for (const auto& [i, j] : tree.part_pairs(parts[k])) {
       ++r.tested;
@@ -299,9 +299,9 @@ void check_pairs(const MeshView& mesh, std::vector<Facet>& facets, unsigned thre
     }
   }
   out.pairs_by_filter = out.pairs_tested - rest.size();
-  make_exact(mesh, facets, need, threads);
+  make_exact(mesh, facets, need, workers);
   const auto verdicts =
-      parallel_map<EmbeddingVerdict>(rest.size(), threads, {}, [&](std::size_t i) {
+      parallel_map<EmbeddingVerdict>(rest.size(), workers, [&](std::size_t i) {
         return check_facet_pair(*facets[rest[i].first].exact, *facets[rest[i].second].exact)
             .verdict;
       });
@@ -315,12 +315,18 @@ void check_pairs(const MeshView& mesh, std::vector<Facet>& facets, unsigned thre
 
 BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFacet>& boundary,
                              unsigned threads) {
+  Workers workers(threads);
+  return check_boundary(mesh, boundary, workers);
+}
+
+BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFacet>& boundary,
+                             Workers& workers) {
   BoundaryCheck out;
   std::vector<Facet> facets(boundary.size());
   BoundaryEdges edges;
   std::vector<std::pair<EdgeIds, std::size_t>>& sides = edges.sides;
   sides.resize(3 * boundary.size());
-  parallel_map<char>(boundary.size(), threads, {}, [&](std::size_t i) -> char {
+  parallel_map<char>(boundary.size(), workers, [&](std::size_t i) -> char {
     Facet& f = facets[i];
     f.element = boundary[i].element_index;
     f.facet = boundary[i].facet;
@@ -352,7 +358,7 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
   for (std::size_t i = 0; i < parent.size(); ++i) out.components += root(i) == i ? 1 : 0;
   if (out.closed) check_vertex_fans(mesh, facets, edges, out);
   // The control points in bounded doubles, each facet's element converted once per facet.
-  parallel_map<char>(facets.size(), threads, {}, [&](std::size_t i) -> char {
+  parallel_map<char>(facets.size(), workers, [&](std::size_t i) -> char {
     Facet& f = facets[i];
     std::array<BoundedPoint, simplex3_count(kMaxCertifyDegree)> all;
     if (!mesh.bounded(f.element, all)) return 0;
@@ -361,7 +367,7 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
     for (std::size_t k = 0; k < points.size(); ++k) (*f.bounded)[k] = all[points[k]];
     return 0;
   });
-  out.planar = !facets.empty() && all_flat(facets, mesh, threads);
+  out.planar = !facets.empty() && all_flat(facets, mesh, workers);
   if (!out.closed) {
     out.exact_facets = static_cast<std::size_t>(std::count_if(
         facets.begin(), facets.end(), [](const Facet& f) { return f.exact.has_value(); }));
@@ -369,8 +375,8 @@ BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFac
   }
   std::map<std::size_t, std::vector<std::size_t>> members;  // facets by component root
   for (std::size_t i = 0; i < facets.size(); ++i) members[root(i)].push_back(i);
-  component_volumes(mesh, facets, members, threads, out);
-  check_pairs(mesh, facets, threads, out);
+  component_volumes(mesh, facets, members, workers, out);
+  check_pairs(mesh, facets, workers, out);
   out.exact_facets = static_cast<std::size_t>(std::count_if(
       facets.begin(), facets.end(), [](const Facet& f) { return f.exact.has_value(); }));
   out.checked = out.crossing.size() + out.undecided.size() == 0 || !out.crossing.empty();

@@ -17,6 +17,7 @@
 namespace bzg::certify {
 
 class MeshView;
+class Workers;
 
 struct BoundaryCheck {
   bool closed = false;         // every boundary edge is shared by exactly two boundary facets
@@ -41,5 +42,7 @@ struct BoundaryCheck {
 // facets whose boxes meet, flat or curved, on `threads` threads.
 BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFacet>& boundary,
                              unsigned threads = 1);
+BoundaryCheck check_boundary(const MeshView& mesh, const std::vector<BoundaryFacet>& boundary,
+                             Workers& workers);  // on the team's threads
 
 }  // namespace bzg::certify

@@ -191,14 +191,14 @@ int matching_sign_ids(const FacetIds& a, const FacetIds& b, int n) {
 // facet) order, which is operator<'s tie-break, and stable passes keep it. As a comparison
 // sort this was the check's largest cost (5 ms of 11 on the 20,375-element order-2 sphere, one
 // thread). Sparse ids (a view of another numbering) take the comparison sort: the same order.
-void sort_by_corners(std::vector<IdFacet>& all, unsigned threads) {
+void sort_by_corners(std::vector<IdFacet>& all, Workers& workers) {
   std::uint32_t most = 0;
   for (const IdFacet& f : all) most = std::max(most, f.corner2());
   // A view's ids number its points: at most simplex3_count(kMaxCertifyDegree) = 120 per
   // element, 30 per facet. Up to this many counts a facet, the table is worth it.
   constexpr std::size_t kDenseFactor = simplex3_count(kMaxCertifyDegree) / 4 + 2;
   if (most >= kDenseFactor * all.size()) {
-    parallel_sort(all.begin(), all.end(), threads, std::less<IdFacet>());
+    parallel_sort(all.begin(), all.end(), workers.size(), std::less<IdFacet>());
     return;
   }
   std::vector<IdFacet> other(all.size());
@@ -231,12 +231,17 @@ PairVerdict pair_verdict(const MeshView& mesh, const IdFacet& a, const IdFacet& 
 }  // namespace
 
 FacetCheck check_facets(const MeshView& mesh, unsigned threads) {
+  Workers workers(threads);
+  return check_facets(mesh, workers);
+}
+
+FacetCheck check_facets(const MeshView& mesh, Workers& workers) {
   // Element ids must fit the packing (element * 4 + facet in 32 bits, beside a 32-bit corner).
   constexpr std::size_t kMaxElements = std::size_t{1} << 30;
   if (mesh.size() >= kMaxElements)
     throw std::invalid_argument("check_facets: more than 2^30 elements");
   std::vector<IdFacet> all(4 * mesh.size());
-  parallel_map<char>(mesh.size(), threads, {}, [&](std::size_t e) -> char {
+  parallel_map<char>(mesh.size(), workers, [&](std::size_t e) -> char {
     const int n = mesh.degree(e);
     const std::uint32_t* ids = mesh.ids(e);
     for (int f = 0; f < 4; ++f) {
@@ -252,13 +257,13 @@ FacetCheck check_facets(const MeshView& mesh, unsigned threads) {
     }
     return 0;
   });
-  sort_by_corners(all, threads);
+  sort_by_corners(all, workers);
   // Groups of equal corners; pairs are compared in parallel, in group order.
   std::vector<std::size_t> starts;
   for (std::size_t g = 0; g < all.size(); ++g)
     if (g == 0 || !all[g].same_corners(all[g - 1])) starts.push_back(g);
   starts.push_back(all.size());
-  const auto verdicts = parallel_map<char>(starts.size() - 1, threads, {}, [&](std::size_t i) -> char {
+  const auto verdicts = parallel_map<char>(starts.size() - 1, workers, [&](std::size_t i) -> char {
     if (starts[i + 1] - starts[i] != 2) return 0;
     return static_cast<char>(pair_verdict(mesh, all[starts[i]], all[starts[i] + 1]));
   });

@@ -44,11 +44,13 @@ struct FacetCheck {
 FacetCheck check_facets(const std::vector<ElementNet>& elements, const std::vector<std::size_t>& tags);
 
 class MeshView;
+class Workers;
 // The same check on point ids (mesh_view.h): facets grouped by their corner ids and matched
 // by their ids under the six re-indexings, which decides exactly what comparing the control
 // points decides, without converting a single element.
 // On `threads` threads; the result does not depend on their number.
 FacetCheck check_facets(const MeshView& mesh, unsigned threads = 1);
+FacetCheck check_facets(const MeshView& mesh, Workers& workers);  // on the team's threads
 
 // Storage index (simplex.h) of point (a, b) of facet f of a degree-n element, as element_facet.
 std::size_t facet_point(int n, int f, int a, int b);

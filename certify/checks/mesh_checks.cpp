@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "certify/checks/mesh_view.h"
+#include "certify/checks/workers.h"
 
 namespace bzg::certify {
 
@@ -46,6 +47,11 @@ MeshCheckResult check_mesh(const MeshView& mesh, bool all_regular, unsigned thre
 }
 
 MeshCheckResult check_mesh_geometry(const MeshView& mesh, unsigned threads) {
+  Workers workers(threads);
+  return check_mesh_geometry(mesh, workers);
+}
+
+MeshCheckResult check_mesh_geometry(const MeshView& mesh, Workers& workers) {
   MeshCheckResult r;
   auto start = std::chrono::steady_clock::now();
   const auto lap = [&start] {
@@ -54,11 +60,11 @@ MeshCheckResult check_mesh_geometry(const MeshView& mesh, unsigned threads) {
     start = now;
     return t;
   };
-  r.facets = check_facets(mesh, threads);
+  r.facets = check_facets(mesh, workers);
   r.overlaps = overlapping_pairs(mesh, &r.overlap_stats);
   for (std::size_t i = 0; i < mesh.size(); ++i) r.pairwise_elements += mesh.pairwise(i) ? 1 : 0;
   r.facet_seconds = lap();
-  r.boundary = check_boundary(mesh, r.facets.boundary, threads);
+  r.boundary = check_boundary(mesh, r.facets.boundary, workers);
   r.boundary_seconds = lap();
   return r;
 }

@@ -36,6 +36,7 @@ MeshCheckResult check_mesh(const MeshView& mesh, bool all_regular, unsigned thre
 // not need its result): the facet, overlap and boundary checks, with `injectivity` left
 // empty; then the injectivity verdict from them and the regularity result.
 MeshCheckResult check_mesh_geometry(const MeshView& mesh, unsigned threads = 1);
+MeshCheckResult check_mesh_geometry(const MeshView& mesh, Workers& workers);
 void set_injectivity(MeshCheckResult& r, const MeshView& mesh, bool all_regular);
 
 // The same on exact nets. pairwise[i]: element i takes part in the pairwise overlap test

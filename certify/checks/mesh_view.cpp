@@ -219,6 +219,14 @@ bool NetsView::bounded(std::size_t e, std::span<BoundedPoint> out) const {
 }
 
 MshView::MshView(const MshFile& mesh, unsigned threads) : mesh_(mesh) {
+  Workers workers(threads);
+  build(workers);
+}
+
+MshView::MshView(const MshFile& mesh, Workers& workers) : mesh_(mesh) { build(workers); }
+
+void MshView::build(Workers& workers) {
+  const MshFile& mesh = mesh_;
   // Node coordinates are exact doubles: equal doubles, equal points.
   const std::vector<std::uint32_t> node_id = canonical_ids(mesh.coordinates);
   for (std::size_t b = 0; b < mesh.tetrahedra.size(); ++b) {
@@ -233,7 +241,7 @@ MshView::MshView(const MshFile& mesh, unsigned threads) : mesh_(mesh) {
     elements_.resize(first_element + m);
     offsets_.resize(first_element + m);
     ids_.resize(first_id + m * count);
-    parallel_map<char>(m, threads, {}, [&](std::size_t e) -> char {
+    parallel_map<char>(m, workers, [&](std::size_t e) -> char {
       elements_[first_element + e] = Element{b, e};
       offsets_[first_element + e] = first_id + e * count;
       std::uint32_t* out = &ids_[first_id + e * count];
@@ -242,7 +250,7 @@ MshView::MshView(const MshFile& mesh, unsigned threads) : mesh_(mesh) {
       return 0;
     });
   }
-  straight_ = parallel_map<char>(elements_.size(), threads, {}, [&](std::size_t e) -> char {
+  straight_ = parallel_map<char>(elements_.size(), workers, [&](std::size_t e) -> char {
     return straight(e) ? 1 : 0;
   });
 }

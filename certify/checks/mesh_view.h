@@ -20,6 +20,7 @@
 #include "certify/checks/element.h"
 #include "certify/checks/embedding_filter.h"
 #include "certify/checks/lagrange.h"
+#include "certify/checks/workers.h"
 #include "certify/io/msh_file.h"
 
 namespace bzg::certify {
@@ -69,6 +70,7 @@ class MshView final : public MeshView {
  public:
   // Straightness is decided on `threads` threads. Throws std::invalid_argument as exact_nets.
   explicit MshView(const MshFile& mesh, unsigned threads = 1);
+  MshView(const MshFile& mesh, Workers& workers);  // on the team's threads
   std::size_t size() const override { return elements_.size(); }
   int degree(std::size_t e) const override;
   std::size_t tag(std::size_t e) const override;
@@ -81,6 +83,7 @@ class MshView final : public MeshView {
   struct Element {
     std::size_t block, index;
   };
+  void build(Workers& workers);  // the ids and straightness, for both constructors
   const std::size_t* nodes(std::size_t e) const;
   bool straight(std::size_t e) const;
 

@@ -19,39 +19,30 @@
 #include <thread>
 #include <vector>
 
+#include "certify/checks/workers.h"
+
 namespace bzg::certify {
 
 // Jobs per claim: about this many chunks per worker, at most kMaxChunk jobs each.
 constexpr std::size_t kChunksPerWorker = 16;
 constexpr std::size_t kMaxChunk = 256;
 
-// results[i] = job(i) for i < count on `threads` threads; with a progress callback the calling
-// thread reports (done, total) once a second and runs no job. The
-// first exception a job throws (std::bad_alloc, std::invalid_argument, ...) stops the other
-// workers and is rethrown here, in the caller's thread: never std::terminate.
+namespace detail {
+
+// The jobs of one parallel_map, claimed in chunks by any number of threads. Jobs are claimed
+// in chunks: one atomic increment per job made two threads slower than one on cheap jobs (an
+// order-2 element's filter takes a fraction of a microsecond), the counter's cache line moving
+// between cores. Several chunks per worker keep the load balanced. The first exception a job
+// throws is kept and stops the claims.
 template <class Result, class Job>
-std::vector<Result> parallel_map(std::size_t count, unsigned threads,
-                                 const std::function<void(std::size_t, std::size_t)>& progress,
-                                 Job&& job) {
-  std::vector<Result> results(count);
-  // Nothing to share: no thread to start (the mesh checks ask for several empty lists, the
-  // facets no filter could take, on every mesh the filters decide; each start costs about a
-  // tenth of a millisecond here).
-  if (count <= 1) {
-    for (std::size_t i = 0; i < count; ++i) results[i] = job(i);
-    return results;
-  }
-  // Jobs are claimed in chunks: one atomic increment per job made two threads slower than one
-  // on cheap jobs (an order-2 element's filter takes a fraction of a microsecond), the counter's
-  // cache line moving between cores. Several chunks per worker keep the load balanced.
-  const std::size_t workers = std::max(1u, threads);
-  const std::size_t chunk =
-      std::clamp<std::size_t>(count / (workers * kChunksPerWorker), 1, kMaxChunk);
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex failure_mutex;
-  std::exception_ptr failure;
-  std::atomic<bool> failed{false};
-  const auto worker = [&] {
+struct ChunkedJobs {
+  ChunkedJobs(std::vector<Result>& r, Job& j, unsigned workers)
+      : results(r),
+        job(j),
+        chunk(std::clamp<std::size_t>(r.size() / (std::max(1u, workers) * kChunksPerWorker), 1,
+                                      kMaxChunk)) {}
+  void claim() {
+    const std::size_t count = results.size();
     for (std::size_t begin = next.fetch_add(chunk); begin < count; begin = next.fetch_add(chunk)) {
       const std::size_t end = std::min(count, begin + chunk);
       for (std::size_t i = begin; i < end && !failed.load(std::memory_order_relaxed); ++i) {
@@ -66,12 +57,54 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
       }
       done += end - begin;
     }
-  };
+  }
+
+  std::vector<Result>& results;
+  Job& job;
+  const std::size_t chunk;
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
+};
+
+}  // namespace detail
+
+// results[i] = job(i) for i < count on the team's threads (workers.h). The first exception a
+// job throws (std::bad_alloc, std::invalid_argument, ...) stops the other workers and is
+// rethrown here, in the caller's thread: never std::terminate.
+template <class Result, class Job>
+std::vector<Result> parallel_map(std::size_t count, Workers& workers, Job&& job) {
+  std::vector<Result> results(count);
+  // Nothing to share: the mesh checks ask for several empty lists (the facets no filter could
+  // take, on every mesh the filters decide), and waking a thread costs more than one job.
+  if (count <= 1 || workers.size() == 1) {
+    for (std::size_t i = 0; i < count; ++i) results[i] = job(i);
+    return results;
+  }
+  detail::ChunkedJobs<Result, Job> jobs(results, job, workers.size());
+  workers.run([&] { jobs.claim(); });
+  if (jobs.failure) std::rethrow_exception(jobs.failure);
+  return results;
+}
+
+// The same on `threads` threads started for this call; with a progress callback the calling
+// thread reports (done, total) once a second and runs no job.
+template <class Result, class Job>
+std::vector<Result> parallel_map(std::size_t count, unsigned threads,
+                                 const std::function<void(std::size_t, std::size_t)>& progress,
+                                 Job&& job) {
+  if (!progress || count <= 1) {
+    Workers workers(count <= 1 ? 1 : threads);
+    return parallel_map<Result>(count, workers, job);
+  }
+  std::vector<Result> results(count);
+  detail::ChunkedJobs<Result, Job> jobs(results, job, threads);
   // FLINT keeps a per-thread cache of integers (fmpz) that a thread must free itself before it
   // ends (flint_cleanup); without it every worker thread leaks it (found by LeakSanitizer in
   // ./run sanitize). The calling thread keeps its cache for its later work.
   const auto spawned = [&] {
-    worker();
+    jobs.claim();
     flint_cleanup();
   };
   // A thread that cannot be started (std::system_error) is done without: the workers that
@@ -86,26 +119,24 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
     }
   }
   std::thread main_worker;
-  if (progress) {
-    try {
-      main_worker = std::thread(spawned);
-    } catch (const std::system_error&) {  // then no progress: this thread works instead
-    }
+  try {
+    main_worker = std::thread(spawned);
+  } catch (const std::system_error&) {  // then no progress: this thread works instead
   }
   if (main_worker.joinable()) {
     auto last = std::chrono::steady_clock::now();
-    while (done < count && !failed) {
+    while (jobs.done < count && !jobs.failed) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (std::chrono::steady_clock::now() - last < std::chrono::seconds(1)) continue;
       last = std::chrono::steady_clock::now();
-      progress(done, count);
+      progress(jobs.done, count);
     }
     main_worker.join();
   } else {
-    worker();
+    jobs.claim();
   }
   for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  if (jobs.failure) std::rethrow_exception(jobs.failure);
   return results;
 }
 

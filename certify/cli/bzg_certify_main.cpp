@@ -98,7 +98,7 @@ int run(const Options& o) {
     bzg::MshFile mesh;
     std::unique_ptr<bzg::certify::MeshView> view;
     std::function<void()> regularity;  // the regularity check (and conformance, given patches)
-    std::function<std::unique_ptr<bzg::certify::MeshView>()> make_view;
+    std::function<std::unique_ptr<bzg::certify::MeshView>(bzg::certify::Workers&)> make_view;
     std::optional<bzg::ExactMesh> exact;
     if (is_exact_format(o.mesh)) {
       exact = bzg::read_exact_mesh(o.mesh);
@@ -117,20 +117,26 @@ int run(const Options& o) {
         report.checks.conformance = c.verdict;
         report.conformance_problems = c.problems;
       };
-      make_view = [&] { return std::make_unique<bzg::certify::NetsView>(nets, tags, pairwise); };
+      make_view = [&](bzg::certify::Workers&) {
+        return std::make_unique<bzg::certify::NetsView>(nets, tags, pairwise);
+      };
     } else {
       mesh = bzg::read_msh(o.mesh, o.threads);
       bzg::certify::check_certifiable(mesh, options);
       regularity = [&] { report.regularity = bzg::certify::certify_mesh_regularity(mesh, options); };
-      make_view = [&] { return std::make_unique<bzg::certify::MshView>(mesh, o.threads); };
+      make_view = [&](bzg::certify::Workers& workers) {
+        return std::make_unique<bzg::certify::MshView>(mesh, workers);
+      };
     }
     report.stages.read = lap();
     double conversion = 0;  // node ids and straightness for the mesh checks
     bzg::certify::MeshCheckResult checks = bzg::certify::run_beside(
         o.threads > 1, [&] { report.stages.regularity = seconds_of(regularity); },
         [&] {
-          conversion = seconds_of([&] { view = make_view(); });
-          return bzg::certify::check_mesh_geometry(*view, o.threads);
+          // One team of threads for all the mesh checks' steps (workers.h).
+          bzg::certify::Workers workers(o.threads);
+          conversion = seconds_of([&] { view = make_view(workers); });
+          return bzg::certify::check_mesh_geometry(*view, workers);
         });
     bzg::certify::set_injectivity(checks, *view,
                                   report.regularity.regular == report.regularity.elements);

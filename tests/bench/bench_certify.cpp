@@ -157,8 +157,9 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
       auto checks = bzg::certify::run_beside(
           threads > 1, [&] { r = bzg::certify::certify_mesh_regularity(mesh, options); },
           [&] {
-            view = std::make_unique<bzg::certify::MshView>(mesh, threads);
-            return bzg::certify::check_mesh_geometry(*view, threads);
+            bzg::certify::Workers workers(threads);
+            view = std::make_unique<bzg::certify::MshView>(mesh, workers);
+            return bzg::certify::check_mesh_geometry(*view, workers);
           });
       bzg::certify::set_injectivity(checks, *view, r.regular == r.elements);
       injectivity = checks.injectivity;

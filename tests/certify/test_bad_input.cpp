@@ -6,7 +6,9 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <new>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -40,6 +42,51 @@ TEST_CASE("an exception in a worker thread reaches the caller, whatever the thre
   }
   const auto squares = parallel_map<std::size_t>(500, 3, {}, [](std::size_t i) { return i * i; });
   for (std::size_t i = 0; i < squares.size(); ++i) CHECK(squares[i] == i * i);
+}
+
+TEST_CASE("a team of workers runs step after step; a worker's exception reaches the caller") {
+  for (unsigned threads : {1u, 2u, 3u}) {
+    CAPTURE(threads);
+    Workers workers(threads);
+    CHECK(workers.size() == threads);
+    // Each step runs the task once on every thread of the team, the caller's included.
+    for (int step = 0; step < 50; ++step) {
+      std::atomic<unsigned> ran{0};
+      std::mutex m;
+      std::set<std::thread::id> ids;
+      workers.run([&] {
+        ++ran;
+        const std::lock_guard<std::mutex> lock(m);
+        ids.insert(std::this_thread::get_id());
+      });
+      CHECK(ran == threads);
+      CHECK(ids.size() == threads);
+      CHECK(ids.count(std::this_thread::get_id()) == 1);
+    }
+    // Steps of parallel_map on the same team: the results of one thread, every time.
+    for (std::size_t count : {0, 1, 2, 7, 1000, 4099}) {
+      const auto squares =
+          parallel_map<std::size_t>(count, workers, [](std::size_t i) { return i * i; });
+      REQUIRE(squares.size() == count);
+      for (std::size_t i = 0; i < count; ++i) CHECK(squares[i] == i * i);
+    }
+    // A task that throws on a started thread (or on the caller's, with one thread): rethrown
+    // here once all have returned, and the team still works after it.
+    const std::thread::id caller = std::this_thread::get_id();
+    CHECK_THROWS_WITH_AS(workers.run([&] {
+      if (threads == 1 || std::this_thread::get_id() != caller) throw std::invalid_argument("worker");
+    }),
+                         "worker", std::invalid_argument);
+    CHECK_THROWS_WITH_AS(parallel_map<int>(1000, workers,
+                                           [](std::size_t i) -> int {
+                                             if (i == 500) throw std::invalid_argument("job 500");
+                                             return 0;
+                                           }),
+                         "job 500", std::invalid_argument);
+    std::atomic<unsigned> after{0};
+    workers.run([&] { ++after; });
+    CHECK(after == threads);
+  }
 }
 
 TEST_CASE("run_beside: either stage's exception reaches the caller once both have stopped") {
