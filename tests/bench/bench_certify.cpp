@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -258,11 +259,26 @@ void print_ratios(const nlohmann::ordered_json& results) {
 int main(int argc, char** argv) {
   std::string out_path;
   Settings s;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  const char* usage =
+      "usage: bzg_bench_certify [--out FILE.json] [--repeat N] [--quick 0|1]\n"
+      "  --repeat N  best of N runs of each measurement (default 3)\n"
+      "  --quick 1   the order-3 sphere alone\n";
+  for (int i = 1; i < argc; i += 2) {
     const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      std::cout << usage;
+      return 0;
+    }
+    const bool known = flag == "--out" || flag == "--repeat" || flag == "--quick";
+    int number = 0;
+    const bool numeric = i + 1 < argc && std::sscanf(argv[i + 1], "%d", &number) == 1;
+    if (!known || i + 1 >= argc || (flag != "--out" && !numeric)) {
+      std::cerr << "bzg_bench_certify: bad argument '" << flag << "'\n" << usage;
+      return 2;
+    }
     if (flag == "--out") out_path = argv[i + 1];
-    if (flag == "--repeat") s.repeat = std::max(1, std::atoi(argv[i + 1]));
-    if (flag == "--quick") s.quick = std::atoi(argv[i + 1]) != 0;
+    if (flag == "--repeat") s.repeat = std::max(1, number);
+    if (flag == "--quick") s.quick = number != 0;
   }
   s.dir = out_path.empty() ? std::filesystem::temp_directory_path().string()
                            : std::filesystem::path(out_path).parent_path().string();
