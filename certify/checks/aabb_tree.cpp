@@ -49,15 +49,22 @@ DoubleBox enclosing(const Box& b) {
 
 AabbTree::AabbTree(const std::vector<Box>& boxes) : exact_(boxes) {
   for (const Box& b : boxes) boxes_.push_back(enclosing(b));
-  order_.resize(boxes_.size());
-  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
-  if (!boxes_.empty()) build(0, boxes_.size());
+  build_all();
 }
 
-AabbTree::AabbTree(std::vector<DoubleBox> boxes) : boxes_(std::move(boxes)) {
+AabbTree::AabbTree(std::vector<DoubleBox> boxes) : boxes_(std::move(boxes)) { build_all(); }
+
+// The boxes' centres once, side by side (the splits compare them many times), then the tree.
+void AabbTree::build_all() {
   order_.resize(boxes_.size());
   for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  centres_.resize(boxes_.size());
+  for (std::size_t i = 0; i < boxes_.size(); ++i)
+    for (std::size_t c = 0; c < 3; ++c) centres_[i][c] = centre(boxes_[i], c);
+  nodes_.reserve(2 * (boxes_.size() / kLeafSize + 1));
   if (!boxes_.empty()) build(0, boxes_.size());
+  centres_.clear();
+  centres_.shrink_to_fit();
 }
 
 int AabbTree::build(std::size_t begin, std::size_t end) {
@@ -78,7 +85,7 @@ int AabbTree::build(std::size_t begin, std::size_t end) {
   const std::size_t mid = begin + (end - begin) / 2;
   std::nth_element(order_.begin() + static_cast<long>(begin), order_.begin() + static_cast<long>(mid),
                    order_.begin() + static_cast<long>(end), [&](std::size_t a, std::size_t b) {
-                     return centre(boxes_[a], axis) < centre(boxes_[b], axis);
+                     return centres_[a][axis] < centres_[b][axis];
                    });
   const int left = build(begin, mid);
   const int right = build(mid, end);

@@ -54,6 +54,7 @@ class AabbTree {
     std::size_t begin = 0, end = 0;  // range in order_ (leaves)
     int left = -1, right = -1;
   };
+  void build_all();
   int build(std::size_t begin, std::size_t end);
   void pairs(int a, int b, std::vector<std::pair<std::size_t, std::size_t>>& out) const;
   void self_pairs(int a, std::vector<std::pair<std::size_t, std::size_t>>& out) const;
@@ -65,6 +66,7 @@ class AabbTree {
   std::vector<DoubleBox> boxes_;
   std::vector<Box> exact_;  // empty for double boxes
   std::vector<std::size_t> order_;
+  std::vector<std::array<double, 3>> centres_;  // while the tree is built
   std::vector<Node> nodes_;
 };
 
