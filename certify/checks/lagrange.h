@@ -42,7 +42,8 @@ class LagrangeToBernstein {
   ElementNet convert(const std::vector<RawPoint>& nodes) const;
   // The filter's version: control points from the nodes' doubles (exact inputs) times the
   // inverse matrix rounded to doubles, with error bounds (bounded_double.h). Nothing when a
-  // coordinate is outside the filter's range. node(k) returns local node k's coordinates.
+  // coordinate is above the filter's range (exact_input: one below it enters as near_zero).
+  // node(k) returns local node k's coordinates.
   template <class NodeAt>
   std::optional<Coords<BoundedDouble>> convert_bounded(NodeAt&& node) const {
     std::vector<std::array<BoundedDouble, 3>> points(lattice_.size());
@@ -75,7 +76,9 @@ class LagrangeToBernstein {
   // its magnitude is then the element's extent rather than its distance from the origin: the
   // bound, a multiple of the magnitudes, stops growing with |x| / size, which made the filter
   // undecided on most small elements of a rounded .msh (the teapot body: 6,379 of 53,664
-  // decided untranslated). Nothing when a difference is outside the filter's range.
+  // decided untranslated). Nothing when a difference is above the filter's range, or a node
+  // above kMaxTranslatedInput; a difference below the range enters as near_zero
+  // (rounded_input).
   template <class NodeAt>
   std::optional<Coords<BoundedDouble>> convert_bounded_translated(NodeAt&& node) const {
     const std::array<double, 3> origin = node(0);

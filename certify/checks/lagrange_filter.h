@@ -28,7 +28,7 @@ class LagrangeJacobianFilter {
 
   // det J's scaled Bernstein coefficients S (jacobian.h) as values and magnitudes, in storage
   // order, from the nodes nodes[k] moved by -nodes[0]; false (outputs unspecified) when an
-  // input is outside the filter's range, as convert_bounded_translated's nullopt.
+  // input is above the filter's range, as convert_bounded_translated's nullopt.
   bool evaluate(const std::array<double, 3>* const* nodes, double* values, double* magnitudes) const;
   // True when every coefficient is certainly positive: det J > 0 on the whole element.
   bool proves_regular(const std::array<double, 3>* const* nodes) const;

@@ -35,7 +35,7 @@ class MeshView {
   virtual const std::uint32_t* ids(std::size_t e) const = 0;
   virtual ElementNet exact(std::size_t e) const = 0;  // thread-safe
   // The simplex3_count(degree(e)) control points in storage order, into `out` (at least that
-  // long; no allocation); false when an input is outside the filter's range.
+  // long; no allocation); false when an input is above the filter's range (bounded_double.h).
   virtual bool bounded(std::size_t e, std::span<BoundedPoint> out) const = 0;
   virtual bool pairwise(std::size_t e) const = 0;
 };

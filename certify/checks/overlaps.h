@@ -39,7 +39,7 @@ bool separated_on_axis(const Tet& a, const Tet& b, int k);  // exact
 
 // A linear version for the floating-point filter: its corners rounded (bounded_double.h) and
 // an id per corner (equal ids <=> equal exact points, mesh_view.h). usable is false when a
-// coordinate is outside the filter's range; then only the exact test runs.
+// coordinate is above the filter's range (bounded_input); then only the exact test runs.
 struct FilterTet {
   std::array<std::array<BoundedDouble, 3>, 4> corners;
   std::array<std::uint32_t, 4> ids{};
