@@ -230,6 +230,9 @@ PairVerdict pair_verdict(const MeshView& mesh, const IdFacet& a, const IdFacet& 
 
 }  // namespace
 
+// How far ahead the matching asks for a group's ids (measured: 4, 8 and 16 alike, 4 best).
+constexpr std::size_t kPrefetchGroups = 4;
+
 FacetCheck check_facets(const MeshView& mesh, unsigned threads) {
   Workers workers(threads);
   return check_facets(mesh, workers);
@@ -263,7 +266,16 @@ FacetCheck check_facets(const MeshView& mesh, Workers& workers) {
   for (std::size_t g = 0; g < all.size(); ++g)
     if (g == 0 || !all[g].same_corners(all[g - 1])) starts.push_back(g);
   starts.push_back(all.size());
+  // The two elements of a group are anywhere in the mesh: their ids are asked for a few groups
+  // ahead (a hint only), which took the matching from 2.0 to 1.55 ms on two threads (2.6 to
+  // 2.4 on one) for the order-2 sphere.
+  const auto prefetch = [&](std::size_t g) {
+    if (g + 1 >= starts.size()) return;
+    for (std::size_t k = starts[g]; k < starts[g + 1] && k < starts[g] + 2; ++k)
+      __builtin_prefetch(mesh.ids(all[k].element()));
+  };
   const auto verdicts = parallel_map<char>(starts.size() - 1, workers, [&](std::size_t i) -> char {
+    prefetch(i + kPrefetchGroups);
     if (starts[i + 1] - starts[i] != 2) return 0;
     return static_cast<char>(pair_verdict(mesh, all[starts[i]], all[starts[i] + 1]));
   });
