@@ -114,22 +114,31 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
   for (unsigned t = 1; t < std::max(1u, threads); ++t) {
     try {
       pool.emplace_back(spawned);
-    } catch (const std::system_error&) {
+    } catch (...) {  // std::system_error or std::bad_alloc (a thread's state)
       break;
     }
   }
   std::thread main_worker;
   try {
     main_worker = std::thread(spawned);
-  } catch (const std::system_error&) {  // then no progress: this thread works instead
+  } catch (...) {  // then no progress: this thread works instead
   }
+  // A progress callback that throws stops the jobs; its exception comes after the joins (a
+  // running thread left joinable would be std::terminate).
+  std::exception_ptr progress_failure;
   if (main_worker.joinable()) {
     auto last = std::chrono::steady_clock::now();
-    while (jobs.done < count && !jobs.failed) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (std::chrono::steady_clock::now() - last < std::chrono::seconds(1)) continue;
-      last = std::chrono::steady_clock::now();
-      progress(jobs.done, count);
+    try {
+      while (jobs.done < count && !jobs.failed) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        if (std::chrono::steady_clock::now() - last < std::chrono::seconds(1)) continue;
+        last = std::chrono::steady_clock::now();
+        progress(jobs.done, count);
+      }
+    } catch (...) {
+      progress_failure = std::current_exception();
+      jobs.failed = true;
+      jobs.next = count;
     }
     main_worker.join();
   } else {
@@ -137,6 +146,7 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
   }
   for (std::thread& t : pool) t.join();
   if (jobs.failure) std::rethrow_exception(jobs.failure);
+  if (progress_failure) std::rethrow_exception(progress_failure);
   return results;
 }
 

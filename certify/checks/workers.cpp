@@ -3,15 +3,17 @@
 
 #include <flint/flint.h>
 
-#include <system_error>
-
 namespace bzg::certify {
 
 Workers::Workers(unsigned threads) {
+  // Reserved first, so that an allocation failure can only come before any thread runs (it
+  // then reaches the caller) or from a thread's start, which leaves the team smaller: a
+  // running thread is never abandoned joinable (std::terminate; found by review).
+  if (threads > 1) threads_.reserve(threads - 1);
   for (unsigned t = 1; t < threads; ++t) {
     try {
       threads_.emplace_back([this] { serve(); });
-    } catch (const std::system_error&) {
+    } catch (...) {  // std::system_error or std::bad_alloc: the others take its share
       break;
     }
   }

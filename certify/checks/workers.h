@@ -4,8 +4,8 @@
 // an order-2 mesh, and starting their threads anew for each cost about a tenth of a
 // millisecond a step on the development machine (the order-2 sphere's mesh checks: 17.3 ms on
 // two threads with a start per step, 16.5 ms with one team). Between steps the threads wait
-// on a futex (std::atomic::wait), never spinning: on a shared machine a spinning thread takes
-// a core from whoever needs it.
+// in std::atomic::wait (libstdc++ spins a few rounds, then sleeps on a futex), with no
+// spinning of ours: on a shared machine a spinning thread takes a core from whoever needs it.
 #pragma once
 
 #include <atomic>
@@ -20,7 +20,7 @@ namespace bzg::certify {
 class Workers {
  public:
   // `threads` in all, the calling thread included: threads - 1 are started here (fewer when
-  // the system refuses one; the others then take its share).
+  // the system refuses one, for want of threads or memory; the others then take its share).
   explicit Workers(unsigned threads);
   ~Workers();
   Workers(const Workers&) = delete;

@@ -44,6 +44,21 @@ TEST_CASE("an exception in a worker thread reaches the caller, whatever the thre
   for (std::size_t i = 0; i < squares.size(); ++i) CHECK(squares[i] == i * i);
 }
 
+TEST_CASE("a progress callback that throws stops the jobs and reaches the caller") {
+  // From review: the threads were left joinable (std::terminate). The callback runs once a
+  // second, so the jobs last about two.
+  std::atomic<int> ran{0};
+  CHECK_THROWS_WITH_AS(parallel_map<int>(
+                           800, 2, [](std::size_t, std::size_t) { throw std::runtime_error("progress"); },
+                           [&](std::size_t) -> int {
+                             ++ran;
+                             std::this_thread::sleep_for(std::chrono::milliseconds(5));
+                             return 0;
+                           }),
+                       "progress", std::runtime_error);
+  CHECK(ran < 800);  // stopped early, about halfway
+}
+
 TEST_CASE("a team of workers runs step after step; a worker's exception reaches the caller") {
   for (unsigned threads : {1u, 2u, 3u}) {
     CAPTURE(threads);
