@@ -52,7 +52,9 @@ AabbTree::AabbTree(const std::vector<Box>& boxes) : exact_(boxes) {
   build_all();
 }
 
-AabbTree::AabbTree(std::vector<DoubleBox> boxes) : boxes_(std::move(boxes)) { build_all(); }
+AabbTree::AabbTree(std::vector<DoubleBox> boxes) : boxes_(std::move(boxes)) {
+  build_all();
+}
 
 // The boxes' centres once, side by side (the splits compare them many times), then the tree.
 void AabbTree::build_all() {
@@ -83,10 +85,10 @@ int AabbTree::build(std::size_t begin, std::size_t end) {
     if (w > widest) widest = w, axis = c;
   }
   const std::size_t mid = begin + (end - begin) / 2;
-  std::nth_element(order_.begin() + static_cast<long>(begin), order_.begin() + static_cast<long>(mid),
-                   order_.begin() + static_cast<long>(end), [&](std::size_t a, std::size_t b) {
-                     return centres_[a][axis] < centres_[b][axis];
-                   });
+  std::nth_element(
+      order_.begin() + static_cast<long>(begin), order_.begin() + static_cast<long>(mid),
+      order_.begin() + static_cast<long>(end),
+      [&](std::size_t a, std::size_t b) { return centres_[a][axis] < centres_[b][axis]; });
   const int left = build(begin, mid);
   const int right = build(mid, end);
   nodes_[static_cast<std::size_t>(id)].left = left;
@@ -136,9 +138,10 @@ void AabbTree::self_pairs(int a, std::vector<std::pair<std::size_t, std::size_t>
 
 void AabbTree::keep_exactly_meeting(std::vector<std::pair<std::size_t, std::size_t>>& pairs) const {
   if (exact_.empty()) return;
-  pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
-                             [&](const auto& p) { return !boxes_meet(exact_[p.first], exact_[p.second]); }),
-              pairs.end());
+  pairs.erase(
+      std::remove_if(pairs.begin(), pairs.end(),
+                     [&](const auto& p) { return !boxes_meet(exact_[p.first], exact_[p.second]); }),
+      pairs.end());
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> AabbTree::meeting_pairs() const {
@@ -166,7 +169,8 @@ std::vector<AabbTree::Part> AabbTree::parts(std::size_t k) const {
           next.push_back(p);
           continue;
         }
-        next.insert(next.end(), {Part{na.left, na.left}, Part{na.right, na.right}, Part{na.left, na.right}});
+        next.insert(next.end(),
+                    {Part{na.left, na.left}, Part{na.right, na.right}, Part{na.left, na.right}});
         grew = true;
         continue;
       }

@@ -133,8 +133,7 @@ void sort_sides(std::vector<std::pair<EdgeIds, std::size_t>>& sides) {
   std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
   for (auto& side : sides) out[fill[side.first.front()]++] = std::move(side);
   for (std::size_t v = 0; v + 1 < start.size(); ++v)
-    if (start[v + 1] - start[v] > 1)
-      std::sort(out.begin() + start[v], out.begin() + start[v + 1]);
+    if (start[v + 1] - start[v] > 1) std::sort(out.begin() + start[v], out.begin() + start[v + 1]);
   sides.swap(out);
 }
 
@@ -300,11 +299,9 @@ void check_pairs(const MeshView& mesh, std::vector<Facet>& facets, Workers& work
   }
   out.pairs_by_filter = out.pairs_tested - rest.size();
   make_exact(mesh, facets, need, workers);
-  const auto verdicts =
-      parallel_map<EmbeddingVerdict>(rest.size(), workers, [&](std::size_t i) {
-        return check_facet_pair(*facets[rest[i].first].exact, *facets[rest[i].second].exact)
-            .verdict;
-      });
+  const auto verdicts = parallel_map<EmbeddingVerdict>(rest.size(), workers, [&](std::size_t i) {
+    return check_facet_pair(*facets[rest[i].first].exact, *facets[rest[i].second].exact).verdict;
+  });
   for (std::size_t i = 0; i < rest.size(); ++i) {
     if (verdicts[i] == EmbeddingVerdict::Crossing) out.crossing.push_back(rest[i]);
     if (verdicts[i] == EmbeddingVerdict::Undecided) out.undecided.push_back(rest[i]);

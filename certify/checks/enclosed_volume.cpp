@@ -19,9 +19,9 @@ constexpr int kMaxPolyDegree = 3 * kMaxCertifyDegree - 2;
 // Coefficients in place for the filter's doubles (an allocation per polynomial made the
 // volumes scale 1.4x on two threads); mpq_class, which is not trivially copyable, in a vector.
 template <class Num>
-using Coefficients = std::conditional_t<std::is_trivially_copyable_v<Num>,
-                                        FixedVector<Num, simplex2_count(kMaxPolyDegree)>,
-                                        std::vector<Num>>;
+using Coefficients =
+    std::conditional_t<std::is_trivially_copyable_v<Num>,
+                       FixedVector<Num, simplex2_count(kMaxPolyDegree)>, std::vector<Num>>;
 
 template <class Num>
 struct TriPoly {

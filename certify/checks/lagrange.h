@@ -59,13 +59,15 @@ class LagrangeToBernstein {
   template <class NodeAt>
   bool convert_bounded_into(NodeAt&& node, std::array<BoundedDouble, 3>* out) const {
     const std::size_t n = lattice_.size();
-    for (std::size_t r = 0; r < n; ++r) out[r] = {BoundedDouble(0), BoundedDouble(0), BoundedDouble(0)};
+    for (std::size_t r = 0; r < n; ++r)
+      out[r] = {BoundedDouble(0), BoundedDouble(0), BoundedDouble(0)};
     for (std::size_t k = 0; k < n; ++k) {
       const std::array<double, 3>& x = node(k);
       for (std::size_t d = 0; d < 3; ++d) {
         const auto input = exact_input(x[d]);
         if (!input) return false;
-        for (std::size_t r : nonzero_rows_[k]) out[r][d].add_product(inverse_approx_[r * n + k], *input);
+        for (std::size_t r : nonzero_rows_[k])
+          out[r][d].add_product(inverse_approx_[r * n + k], *input);
       }
     }
     return true;

@@ -4,11 +4,11 @@
 #include <flint/fmpz.h>
 
 #include <algorithm>
-#include <memory>
 #include <cmath>
-#include <functional>
-#include <stdexcept>
 #include <cstring>
+#include <functional>
+#include <memory>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "certify/bernstein/simplex.h"
@@ -71,7 +71,8 @@ std::vector<std::uint32_t> canonical_ids(const BulkVector<std::array<double, 3>>
   for (std::size_t p = 0; p < partitions; ++p) begin[p + 1] += begin[p];
   std::vector<std::uint32_t> order(count);
   std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
-  for (std::size_t i = 0; i < count; ++i) order[fill[partition(i)]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < count; ++i)
+    order[fill[partition(i)]++] = static_cast<std::uint32_t>(i);
   // Each partition's table: a power of two at least twice its nodes, so probes stay short.
   std::vector<std::uint32_t> slot, first(count);
   for (std::size_t p = 0; p < partitions; ++p) {
@@ -223,7 +224,9 @@ MshView::MshView(const MshFile& mesh, unsigned threads) : mesh_(mesh) {
   build(workers);
 }
 
-MshView::MshView(const MshFile& mesh, Workers& workers) : mesh_(mesh) { build(workers); }
+MshView::MshView(const MshFile& mesh, Workers& workers) : mesh_(mesh) {
+  build(workers);
+}
 
 void MshView::build(Workers& workers) {
   const MshFile& mesh = mesh_;
@@ -250,9 +253,8 @@ void MshView::build(Workers& workers) {
       return 0;
     });
   }
-  straight_ = parallel_map<char>(elements_.size(), workers, [&](std::size_t e) -> char {
-    return straight(e) ? 1 : 0;
-  });
+  straight_ = parallel_map<char>(elements_.size(), workers,
+                                 [&](std::size_t e) -> char { return straight(e) ? 1 : 0; });
 }
 
 int MshView::degree(std::size_t e) const {

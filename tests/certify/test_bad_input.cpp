@@ -48,14 +48,15 @@ TEST_CASE("a progress callback that throws stops the jobs and reaches the caller
   // From review: the threads were left joinable (std::terminate). The callback runs once a
   // second, so the jobs last about two.
   std::atomic<int> ran{0};
-  CHECK_THROWS_WITH_AS(parallel_map<int>(
-                           800, 2, [](std::size_t, std::size_t) { throw std::runtime_error("progress"); },
-                           [&](std::size_t) -> int {
-                             ++ran;
-                             std::this_thread::sleep_for(std::chrono::milliseconds(5));
-                             return 0;
-                           }),
-                       "progress", std::runtime_error);
+  CHECK_THROWS_WITH_AS(
+      parallel_map<int>(
+          800, 2, [](std::size_t, std::size_t) { throw std::runtime_error("progress"); },
+          [&](std::size_t) -> int {
+            ++ran;
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            return 0;
+          }),
+      "progress", std::runtime_error);
   CHECK(ran < 800);  // stopped early, about halfway
 }
 
@@ -89,7 +90,8 @@ TEST_CASE("a team of workers runs step after step; a worker's exception reaches 
     // here once all have returned, and the team still works after it.
     const std::thread::id caller = std::this_thread::get_id();
     CHECK_THROWS_WITH_AS(workers.run([&] {
-      if (threads == 1 || std::this_thread::get_id() != caller) throw std::invalid_argument("worker");
+      if (threads == 1 || std::this_thread::get_id() != caller)
+        throw std::invalid_argument("worker");
     }),
                          "worker", std::invalid_argument);
     CHECK_THROWS_WITH_AS(parallel_map<int>(1000, workers,

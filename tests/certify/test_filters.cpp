@@ -138,7 +138,8 @@ TEST_CASE("bounded doubles from inputs below the filter's range enclose the exac
           }
           default: {  // a rational: x plus a little, down to below the smallest subnormal
             const mpq_class r = mpq_class(x) + mpq_class(x) / 1000 / *rc::gen::inRange(1, 1000);
-            const mpq_class value = *rc::gen::inRange(0, 5) == 0 ? r / mpq_class(mpz_class(1) << 1200) : r;
+            const mpq_class value =
+                *rc::gen::inRange(0, 5) == 0 ? r / mpq_class(mpz_class(1) << 1200) : r;
             in[k] = *bounded_input(value);
             q[k] = value;
             ++branch[value.get_d() == 0 ? "rational under every double" : "rational"];

@@ -230,10 +230,10 @@ TEST_CASE("the fast Lagrange filter is the BoundedDouble filter, value for value
       ++exact_checked;
     }
   }));
-  MESSAGE("fast filter: proved regular " << regular << ", not proven " << not_proven
-                                         << "; with skipped terms " << skipped_terms
-                                         << "; checked exactly " << exact_checked
-                                         << "; with coordinates below the range " << tiny_elements);
+  MESSAGE("fast filter: proved regular "
+          << regular << ", not proven " << not_proven << "; with skipped terms " << skipped_terms
+          << "; checked exactly " << exact_checked << "; with coordinates below the range "
+          << tiny_elements);
   CHECK(tiny_elements > 0);
   CHECK(regular > 0);
   CHECK(not_proven > 0);
