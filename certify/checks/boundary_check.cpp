@@ -213,7 +213,7 @@ void component_volumes(const MeshView& mesh, std::vector<Facet>& facets,
     for (std::size_t i : list)
       if (!facets[i].bounded) unfiltered.push_back(i);
     make_exact(mesh, facets, unfiltered, workers);
-    // The terms on `threads` workers, summed here in facet order: the same sum on any number.
+    // The terms on the team's threads, summed here in facet order: the same sum on any number.
     const auto terms = parallel_map<std::optional<BoundedDouble>>(
         list.size(), workers, [&](std::size_t k) -> std::optional<BoundedDouble> {
           const Facet& f = facets[list[k]];
@@ -267,7 +267,7 @@ void check_pairs(const MeshView& mesh, std::vector<Facet>& facets, Workers& work
   make_exact(mesh, facets, no_filter, workers);
   const AabbTree tree(parallel_map<DoubleBox>(facets.size(), workers,
                                               [&](std::size_t i) { return box_of(facets[i]); }));
-  // The pairs whose boxes meet, found and filtered part by part on `threads` threads (the
+  // The pairs whose boxes meet, found and filtered part by part on the team's threads (the
   // tree's traversal was a serial 0.8 ms beside the filter's 7.6 on the order-2 sphere), and
   // collected in the tree's pair order: the same list on any number of threads.
   struct PartPairs {
