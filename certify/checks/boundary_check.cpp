@@ -23,8 +23,9 @@ namespace {
 using Ids = std::vector<std::uint32_t>;
 // Parts of the box tree's traversal per thread: enough for the threads to balance the load.
 constexpr std::size_t kPartsPerThread = 32;
-// Sides sort by counting while the largest first id is below this many per side.
-constexpr std::size_t kDenseSidesFactor = 16;
+// A table indexed by point id (the sides' counting sort, the vertex fans) while the largest id
+// is below this many per entry; a comparison sort or a hash map beyond.
+constexpr std::size_t kDenseIdsFactor = 16;
 // The ids along a facet's side, in place (fixed_vector.h): the sides are sorted as keys.
 using EdgeIds = FixedVector<std::uint32_t, kMaxCertifyDegree + 1>;
 
@@ -122,7 +123,7 @@ void make_exact(const MeshView& mesh, std::vector<Facet>& facets, std::vector<st
 void sort_sides(std::vector<std::pair<EdgeIds, std::size_t>>& sides) {
   std::uint32_t most = 0;
   for (const auto& side : sides) most = std::max(most, side.first.front());
-  if (most >= kDenseSidesFactor * sides.size()) {
+  if (most >= kDenseIdsFactor * sides.size()) {
     std::sort(sides.begin(), sides.end());
     return;
   }
@@ -163,7 +164,7 @@ void check_vertex_fans(const MeshView& mesh, const std::vector<Facet>& facets,
   std::uint32_t most = 0;
   for (const Facet& f : facets)
     for (int c = 0; c < 3; ++c) most = std::max(most, corner_id(f, c));
-  const bool dense = most < kDenseSidesFactor * parent.size();
+  const bool dense = most < kDenseIdsFactor * parent.size();
   constexpr std::size_t kNone = ~std::size_t{0};
   std::vector<std::size_t> table(dense ? std::size_t{most} + 1 : 0, kNone);
   std::unordered_map<std::uint32_t, std::size_t> map;

@@ -68,6 +68,18 @@ TrianglePatch graph(int n, const std::array<std::array<mpq_class, 2>, 3>& c,
   return t;
 }
 
+// Inside a property: s's enclosure contains `exact`, and a sign s claims is exact's sign
+// (counted in `branch` as claimed or left to the exact path).
+void check_enclosure(const BoundedDouble& s, const mpq_class& exact,
+                     std::map<std::string, int>& branch) {
+  const auto e = s.enclosure();
+  RC_ASSERT(mpq_class(e[0]) <= exact);
+  RC_ASSERT(exact <= mpq_class(e[1]));
+  const auto sign = s.sign_if_certain();
+  if (sign) RC_ASSERT(*sign == sgn(exact));
+  ++branch[sign ? "sign certain" : "sign left to the exact path"];
+}
+
 }  // namespace
 
 TEST_CASE(
@@ -87,12 +99,7 @@ TEST_CASE(
         exact -= mpq_class(a) * mpq_class(b2);
       }
     }
-    const auto e = s.enclosure();
-    RC_ASSERT(mpq_class(e[0]) <= exact);
-    RC_ASSERT(exact <= mpq_class(e[1]));
-    const auto sign = s.sign_if_certain();
-    if (sign) RC_ASSERT(*sign == sgn(exact));
-    ++branch[sign ? "sign certain" : "sign left to the exact path"];
+    check_enclosure(s, exact, branch);
   }));
   for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
 }
@@ -154,12 +161,7 @@ TEST_CASE("bounded doubles from inputs below the filter's range enclose the exac
       s.add_product(in[0], in[1]);
       exact += q[0] * q[1];
     }
-    const auto e = s.enclosure();
-    RC_ASSERT(mpq_class(e[0]) <= exact);
-    RC_ASSERT(exact <= mpq_class(e[1]));
-    const auto sign = s.sign_if_certain();
-    if (sign) RC_ASSERT(*sign == sgn(exact));
-    ++branch[sign ? "sign certain" : "sign left to the exact path"];
+    check_enclosure(s, exact, branch);
   }));
   for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
   CHECK(branch["difference below the range"] > 0);
