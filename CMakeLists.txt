@@ -71,6 +71,7 @@ add_library(bzg_certify STATIC
   certify/checks/overlaps.cpp
   certify/checks/overlap_filter.cpp
   certify/checks/mesh_checks.cpp
+  certify/checks/msh_certificate.cpp
   certify/checks/conformance.cpp
   certify/checks/aabb_tree.cpp
   certify/checks/boundary_embedding.cpp

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -12,6 +14,7 @@
 #include "certify/checks/lagrange_filter.h"
 #include "certify/checks/mesh_view.h"
 #include "certify/checks/parallel_jobs.h"
+#include "certify/checks/workers.h"
 
 namespace bzg::certify {
 
@@ -141,38 +144,100 @@ void check_certifiable(const MshFile& mesh, const MeshRegularityOptions& options
   for (const MshTetrahedra& block : mesh.tetrahedra) require_supported(block.type);
 }
 
-MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularityOptions& options) {
-  check_certifiable(mesh, options);
+// A piece is about this many Bernstein coefficients of det J (degree 3(n-1)): 64 order-2
+// elements, 15 of order 3, 5 of order 4, tens of microseconds each when the fast filter
+// decides them. Smaller pieces keep a step's threads waiting less; the order-2 sphere's
+// certificate on two threads took the same time, within noise, with 16 to 256 per piece.
+constexpr std::size_t kPieceCoefficients = 1280;
+
+struct MeshRegularityRun::State {
+  State(const MshFile& m, const MeshRegularityOptions& o) : mesh(m), options(o) {}
+  const MshFile& mesh;
+  MeshRegularityOptions options;
   std::vector<std::unique_ptr<LagrangeToBernstein>> conversions;
   std::vector<std::unique_ptr<LagrangeJacobianFilter>> filters;
   std::vector<Job> jobs;
   std::set<int> orders;
+  std::size_t piece_size = 1;
+  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<bool> failed{false};
+  // The elements the fast filter left, piece by piece, as (job, result): no RegularityResult
+  // is made for the others.
+  std::vector<std::vector<std::pair<std::size_t, RegularityResult>>> rest;
+  std::chrono::steady_clock::time_point last_progress = std::chrono::steady_clock::now();
+};
+
+MeshRegularityRun::MeshRegularityRun(const MshFile& mesh, const MeshRegularityOptions& options)
+    : state_(std::make_unique<State>(mesh, options)) {
+  check_certifiable(mesh, options);
+  State& s = *state_;
+  int highest = 1;
   for (const MshTetrahedra& block : mesh.tetrahedra) {
-    conversions.push_back(lagrange_conversion(block.type));
-    filters.push_back(std::make_unique<LagrangeJacobianFilter>(*conversions.back()));
-    orders.insert(block.type.order);
+    s.conversions.push_back(lagrange_conversion(block.type));
+    s.filters.push_back(std::make_unique<LagrangeJacobianFilter>(*s.conversions.back()));
+    s.orders.insert(block.type.order);
+    highest = std::max(highest, block.type.order);
     for (std::size_t e = 0; e < block.tags.size(); ++e)
-      jobs.push_back(Job{&block, conversions.back().get(), filters.back().get(), e});
+      s.jobs.push_back(Job{&block, s.conversions.back().get(), s.filters.back().get(), e});
   }
-  // Two passes: the fast filter on every element (a byte each), then the full job on the
-  // few it leaves, so that no per-element RegularityResult is made for the others.
-  const auto fast = parallel_map<char>(jobs.size(), options.threads, {}, [&](std::size_t i) -> char {
-    return options.element.use_filter && fast_filter_regular(mesh, jobs[i]) ? 1 : 0;
-  });
-  std::vector<std::size_t> rest, tags;
-  for (std::size_t i = 0; i < jobs.size(); ++i)
-    if (!fast[i]) rest.push_back(i);
-  const auto results = parallel_map<RegularityResult>(
-      rest.size(), options.threads, options.progress,
-      [&](std::size_t k) { return certify_job(mesh, jobs[rest[k]], options.element); });
-  for (std::size_t k : rest) tags.push_back(jobs[k].block->tags[jobs[k].element]);
-  MeshRegularity out = summarize(results, tags, std::vector<int>(orders.begin(), orders.end()));
-  const std::size_t by_fast_filter = jobs.size() - rest.size();
+  s.piece_size = std::max<std::size_t>(1, kPieceCoefficients / simplex3_count(3 * (highest - 1)));
+  s.rest.resize((s.jobs.size() + s.piece_size - 1) / s.piece_size);
+}
+
+MeshRegularityRun::~MeshRegularityRun() = default;
+
+bool MeshRegularityRun::piece() {
+  State& s = *state_;
+  if (s.failed.load(std::memory_order_relaxed)) return false;
+  const std::size_t begin = s.next.fetch_add(s.piece_size);
+  if (begin >= s.jobs.size()) return false;
+  const std::size_t end = std::min(s.jobs.size(), begin + s.piece_size);
+  auto& rest = s.rest[begin / s.piece_size];  // this piece's alone: no lock
+  try {
+    for (std::size_t i = begin; i < end; ++i)
+      if (!(s.options.element.use_filter && fast_filter_regular(s.mesh, s.jobs[i])))
+        rest.emplace_back(i, certify_job(s.mesh, s.jobs[i], s.options.element));
+  } catch (...) {  // the other pieces stop; the caller gets the exception (workers.h)
+    s.failed = true;
+    throw;
+  }
+  s.done += end - begin;
+  return true;
+}
+
+void MeshRegularityRun::progress() {
+  State& s = *state_;
+  if (!s.options.progress) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - s.last_progress < std::chrono::seconds(1)) return;
+  s.last_progress = now;
+  s.options.progress(s.done.load(), s.jobs.size());
+}
+
+MeshRegularity MeshRegularityRun::result() {
+  State& s = *state_;
+  std::vector<RegularityResult> results;
+  std::vector<std::size_t> tags;
+  for (auto& piece : s.rest)
+    for (auto& [k, r] : piece) {
+      results.push_back(std::move(r));
+      tags.push_back(s.jobs[k].block->tags[s.jobs[k].element]);
+    }
+  MeshRegularity out = summarize(results, tags, std::vector<int>(s.orders.begin(), s.orders.end()));
+  const std::size_t by_fast_filter = s.jobs.size() - results.size();
   out.elements += by_fast_filter;
   out.regular += by_fast_filter;
   out.by_filter += by_fast_filter;
-  out.skipped = mesh.other_volume_elements;
+  out.skipped = s.mesh.other_volume_elements;
   return out;
+}
+
+MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularityOptions& options) {
+  MeshRegularityRun run(mesh, options);
+  const std::function<bool()> piece = [&] { return run.piece(); };
+  Workers workers(options.threads);
+  BackgroundWork(workers, piece).finish([&] { run.progress(); });
+  return run.result();
 }
 
 }  // namespace bzg::certify

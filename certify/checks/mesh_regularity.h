@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,6 +47,26 @@ struct MeshRegularityOptions {
 // 3-D elements other than tetrahedra unless options.tetrahedra_only. Exceptions thrown while
 // checking (in any worker thread, std::bad_alloc included) reach the caller.
 MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularityOptions& options);
+
+// certify_mesh_regularity in pieces (issue 14, speed), for a team's background work
+// (workers.h): piece() checks the next few elements, on any thread, and returns false once
+// none is left; progress() reports (done, total) to options.progress at most once a second,
+// from the thread that calls it; result() once every piece has run. The constructor makes
+// the refusals of check_certifiable. certify_mesh_regularity is this on a team of its own.
+class MeshRegularityRun {
+ public:
+  MeshRegularityRun(const MshFile& mesh, const MeshRegularityOptions& options);
+  ~MeshRegularityRun();
+  MeshRegularityRun(const MeshRegularityRun&) = delete;
+  MeshRegularityRun& operator=(const MeshRegularityRun&) = delete;
+  bool piece();
+  void progress();
+  MeshRegularity result();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // The refusals above on their own, before any work (cheap: the element types and degrees):
 // bzg-certify makes them before it starts the mesh checks beside the regularity check, so

@@ -20,17 +20,30 @@ Workers::Workers(unsigned threads) {
 }
 
 Workers::~Workers() {
+  stop_background();
   stop_ = true;  // published by the release below, read after the acquire in serve()
   generation_.fetch_add(1, std::memory_order_release);
-  generation_.notify_all();
+  notify();
   for (std::thread& t : threads_) t.join();
+}
+
+void Workers::notify() {
+  events_.fetch_add(1, std::memory_order_release);
+  events_.notify_all();
 }
 
 void Workers::serve() {
   unsigned seen = 0;
   for (;;) {
-    generation_.wait(seen, std::memory_order_acquire);
-    seen = generation_.load(std::memory_order_acquire);
+    // The event count before the generation: a step published after this load changes it,
+    // so the wait below cannot sleep through a step (nor through a background's start).
+    const unsigned event = events_.load(std::memory_order_acquire);
+    const unsigned generation = generation_.load(std::memory_order_acquire);
+    if (generation == seen) {
+      if (!run_background()) events_.wait(event, std::memory_order_acquire);
+      continue;
+    }
+    seen = generation;
     if (stop_) break;
     try {
       (*task_)();
@@ -50,7 +63,7 @@ void Workers::run(const std::function<void()>& task) {
   failure_ = nullptr;
   running_.store(static_cast<unsigned>(threads_.size()), std::memory_order_relaxed);
   generation_.fetch_add(1, std::memory_order_release);
-  generation_.notify_all();
+  notify();
   try {
     task();
   } catch (...) {
@@ -61,6 +74,47 @@ void Workers::run(const std::function<void()>& task) {
        r = running_.load(std::memory_order_acquire))
     running_.wait(r, std::memory_order_acquire);
   if (failure_) std::rethrow_exception(failure_);
+}
+
+bool Workers::run_background() {
+  in_background_.fetch_add(1);
+  bool more = false;
+  if (const std::function<bool()>* piece = background_.load()) {
+    try {
+      more = (*piece)();
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(background_failure_mutex_);
+      if (!background_failure_) background_failure_ = std::current_exception();
+    }
+  }
+  if (in_background_.fetch_sub(1) == 1) in_background_.notify_all();
+  return more;
+}
+
+void Workers::start_background(const std::function<bool()>& piece) {
+  background_failure_ = nullptr;  // no thread is in a piece: there is no background yet
+  background_.store(&piece);
+  notify();
+}
+
+void Workers::finish_background(const std::function<void()>& after_piece) {
+  try {
+    while (run_background())
+      if (after_piece) after_piece();
+  } catch (...) {  // after_piece's own exception: the pieces in flight end first
+    stop_background();
+    throw;
+  }
+  stop_background();
+  if (background_failure_) std::rethrow_exception(background_failure_);
+}
+
+void Workers::stop_background() noexcept {
+  // Either a thread's load in run_background() comes after this store and sees no piece, or
+  // its increment came before it, and the loads below see it (sequential consistency).
+  background_.store(nullptr);
+  for (unsigned in = in_background_.load(); in != 0; in = in_background_.load())
+    in_background_.wait(in);
 }
 
 }  // namespace bzg::certify

@@ -7,16 +7,14 @@
 
 #include <chrono>
 #include <fstream>
-#include <functional>
 #include <iostream>
-#include <memory>
-#include <optional>
 #include <sstream>
 #include <thread>
 
 #include "certify/checks/conformance.h"
 #include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_view.h"
+#include "certify/checks/msh_certificate.h"
 #include "certify/checks/parallel_jobs.h"
 #include "certify/cli/heap_setup.h"
 #include "certify/cli/out_of_memory.h"
@@ -92,54 +90,46 @@ int run(const Options& o) {
   try {
     bzg::PatchFile patch_file;
     if (!o.patches.empty()) patch_file = bzg::read_patch_file(o.patches);
-    std::vector<bzg::certify::ElementNet> nets;
-    std::vector<std::size_t> tags;
-    std::vector<bool> pairwise;
-    bzg::MshFile mesh;
-    std::unique_ptr<bzg::certify::MeshView> view;
-    std::function<void()> regularity;  // the regularity check (and conformance, given patches)
-    std::function<std::unique_ptr<bzg::certify::MeshView>(bzg::certify::Workers&)> make_view;
-    std::optional<bzg::ExactMesh> exact;
+    bzg::certify::MeshCheckResult checks;
+    double conversion = 0;  // node ids and straightness for the mesh checks
     if (is_exact_format(o.mesh)) {
-      exact = bzg::read_exact_mesh(o.mesh);
-      for (const bzg::ExactElement& e : exact->elements) {
-        nets.push_back(bzg::certify::ElementNet{exact->degree, e.points});
+      const bzg::ExactMesh exact = bzg::read_exact_mesh(o.mesh);
+      std::vector<bzg::certify::ElementNet> nets;
+      std::vector<std::size_t> tags;
+      for (const bzg::ExactElement& e : exact.elements) {
+        nets.push_back(bzg::certify::ElementNet{exact.degree, e.points});
         tags.push_back(e.tag);
       }
       // Face, edge and straight elements: their union is that of their linear versions.
-      pairwise.assign(nets.size(), true);
+      const std::vector<bool> pairwise(nets.size(), true);
       bzg::certify::check_certifiable(nets, tags);
-      regularity = [&] {
-        report.regularity = bzg::certify::certify_nets(nets, tags, options);
-        if (o.patches.empty()) return;
-        const auto c =
-            bzg::certify::check_conformance(*exact, nets, bzg::certify::patch_triangles(patch_file));
-        report.checks.conformance = c.verdict;
-        report.conformance_problems = c.problems;
-      };
-      make_view = [&](bzg::certify::Workers&) {
-        return std::make_unique<bzg::certify::NetsView>(nets, tags, pairwise);
-      };
+      report.stages.read = lap();
+      const bzg::certify::NetsView view(nets, tags, pairwise);
+      checks = bzg::certify::run_beside(
+          o.threads > 1,
+          [&] {
+            report.stages.regularity = seconds_of([&] {
+              report.regularity = bzg::certify::certify_nets(nets, tags, options);
+              if (o.patches.empty()) return;
+              const auto c = bzg::certify::check_conformance(
+                  exact, nets, bzg::certify::patch_triangles(patch_file));
+              report.checks.conformance = c.verdict;
+              report.conformance_problems = c.problems;
+            });
+          },
+          [&] { return bzg::certify::check_mesh_geometry(view, o.threads); });
+      bzg::certify::set_injectivity(checks, view,
+                                    report.regularity.regular == report.regularity.elements);
     } else {
-      mesh = bzg::read_msh(o.mesh, o.threads);
+      const bzg::MshFile mesh = bzg::read_msh(o.mesh, o.threads);
       bzg::certify::check_certifiable(mesh, options);
-      regularity = [&] { report.regularity = bzg::certify::certify_mesh_regularity(mesh, options); };
-      make_view = [&](bzg::certify::Workers& workers) {
-        return std::make_unique<bzg::certify::MshView>(mesh, workers);
-      };
+      report.stages.read = lap();
+      bzg::certify::MshCertificate c = bzg::certify::certify_msh(mesh, options);
+      report.regularity = std::move(c.regularity);
+      report.stages.regularity = c.regularity_seconds;
+      conversion = c.conversion_seconds;
+      checks = std::move(c.checks);
     }
-    report.stages.read = lap();
-    double conversion = 0;  // node ids and straightness for the mesh checks
-    bzg::certify::MeshCheckResult checks = bzg::certify::run_beside(
-        o.threads > 1, [&] { report.stages.regularity = seconds_of(regularity); },
-        [&] {
-          // One team of threads for all the mesh checks' steps (workers.h).
-          bzg::certify::Workers workers(o.threads);
-          conversion = seconds_of([&] { view = make_view(workers); });
-          return bzg::certify::check_mesh_geometry(*view, workers);
-        });
-    bzg::certify::set_injectivity(checks, *view,
-                                  report.regularity.regular == report.regularity.elements);
     bzg::certify::set_mesh_checks(report, std::move(checks));
     report.stages.facets = conversion + report.mesh.facet_seconds;
     report.stages.boundary = report.mesh.boundary_seconds;
