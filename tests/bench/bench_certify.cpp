@@ -28,10 +28,8 @@
 #include <string>
 #include <thread>
 
-#include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_regularity.h"
-#include "certify/checks/mesh_view.h"
-#include "certify/checks/parallel_jobs.h"
+#include "certify/checks/msh_certificate.h"
 #include "certify/io/msh_gmsh.h"
 #include "tests/bench/gmsh_core.h"
 #include "tests/certify/gmsh_meshes.h"
@@ -151,20 +149,8 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
   const auto full_on = [&](unsigned threads) {
     bzg::certify::MeshRegularityOptions options;
     options.threads = threads;
-    // As bzg-certify does it: the mesh checks beside the regularity check on two or more.
-    return best_of(s.repeat, [&] {
-      bzg::certify::MeshRegularity r;
-      std::unique_ptr<bzg::certify::MshView> view;
-      auto checks = bzg::certify::run_beside(
-          threads > 1, [&] { r = bzg::certify::certify_mesh_regularity(mesh, options); },
-          [&] {
-            bzg::certify::Workers workers(threads);
-            view = std::make_unique<bzg::certify::MshView>(mesh, workers);
-            return bzg::certify::check_mesh_geometry(*view, workers);
-          });
-      bzg::certify::set_injectivity(checks, *view, r.regular == r.elements);
-      injectivity = checks.injectivity;
-    });
+    // As bzg-certify does it (msh_certificate.h).
+    return best_of(s.repeat, [&] { injectivity = bzg::certify::certify_msh(mesh, options).checks.injectivity; });
   };
   const Timing full_1 = full_on(1), full_all = full_on(s.threads);
 

@@ -17,6 +17,7 @@
 #include "certify/checks/mesh_checks.h"
 #include "certify/checks/mesh_view.h"
 #include "certify/checks/mesh_regularity.h"
+#include "certify/checks/msh_certificate.h"
 #include "certify/io/msh_element_types.h"
 #include "certify/io/msh_gmsh.h"
 #include "tests/certify/gmsh_meshes.h"
@@ -230,6 +231,57 @@ TEST_CASE("filtered mesh checks on the nodes agree with the checks on exact nets
   test::make_mesh(MeshSpec{Shape::Sphere, 2, true, 1.0, false});
   test::add_shifted_copy(1.6, 0, 0);
   compare_views("overlapping sphere copies, order 2");
+}
+
+namespace {
+
+// certify_msh on 1, 2 and 3 threads against its parts run apart on one thread: the
+// regularity check of each element's exact net (certify_nets: no Lagrange filter, no
+// pieces), then the mesh checks on a view of the same mesh.
+void compare_with_parts(const std::string& what) {
+  CAPTURE(what);
+  const MshFile mesh = current_gmsh_model("m");
+  std::vector<std::size_t> tags;
+  const auto nets = exact_nets(mesh, tags);
+  const MeshRegularity apart = certify_nets(nets, tags, {});
+  const MeshCheckResult checks = check_mesh(MshView(mesh), apart.regular == apart.elements);
+  for (unsigned threads : {1u, 2u, 3u}) {
+    CAPTURE(threads);
+    MeshRegularityOptions options;
+    options.threads = threads;
+    const MshCertificate c = certify_msh(mesh, options);
+    const MeshRegularity& r = c.regularity;
+    CHECK(r.elements == apart.elements);
+    CHECK(r.regular == apart.regular);
+    CHECK(r.irregular == apart.irregular);
+    CHECK(r.inconclusive == apart.inconclusive);
+    REQUIRE(r.failures.size() == apart.failures.size());
+    for (std::size_t i = 0; i < r.failures.size(); ++i) {
+      CHECK(r.failures[i].tag == apart.failures[i].tag);
+      CHECK(r.failures[i].result.verdict == apart.failures[i].result.verdict);
+      CHECK(r.failures[i].result.kind == apart.failures[i].result.kind);
+    }
+    CHECK(c.checks.facets.boundary.size() == checks.facets.boundary.size());
+    CHECK(c.checks.facets.failures.size() == checks.facets.failures.size());
+    CHECK(c.checks.overlaps.size() == checks.overlaps.size());
+    CHECK(c.checks.boundary.crossing == checks.boundary.crossing);
+    CHECK(c.checks.injectivity == checks.injectivity);
+  }
+  MESSAGE(what << ": " << apart.irregular << " of " << apart.elements << " irregular; "
+               << checks.injectivity);
+}
+
+}  // namespace
+
+TEST_CASE("certify_msh on one to three threads gives the certificate of its parts run apart") {
+  GmshSession session;
+  test::make_mesh(MeshSpec{Shape::Torus, 3, false, 0.3, false});
+  REQUIRE(certify_mesh_regularity(current_gmsh_model("m"), {}).irregular > 0);
+  compare_with_parts("unoptimized torus, order 3");
+  test::make_mesh(MeshSpec{Shape::Sphere, 2, true, 1.0, false});
+  compare_with_parts("sphere, order 2");
+  test::add_shifted_copy(1.6, 0, 0);
+  compare_with_parts("overlapping sphere copies, order 2");
 }
 
 namespace {

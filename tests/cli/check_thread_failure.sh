@@ -4,8 +4,8 @@
 # fails pthread_create from its n-th call on, n = 0, 1, 2, ...), `bzg-certify --threads 3`
 # still certifies MESH on the threads it has: exit 0 and the certificate, never an abort. Every
 # point where the process starts a thread is covered: n goes up until a run has no thread
-# refused (the shim's log), and at least three such points must exist, or the test proves
-# nothing.
+# refused (the shim's log), and at least two such points must exist (the team's two threads
+# beside the caller's: msh_certificate.h), or the test proves nothing.
 set -u
 certify=$1
 shim=$2
@@ -24,6 +24,6 @@ while [ "$n" -le 64 ]; do
   [ -s "$log" ] || break
   n=$((n + 1))
 done
-[ "$n" -ge 3 ] || { echo "FAIL: only $n points where a thread is started (the shim refused none)"; exit 1; }
+[ "$n" -ge 2 ] || { echo "FAIL: only $n points where a thread is started (the shim refused none)"; exit 1; }
 [ "$n" -le 64 ] || { echo "FAIL: threads still refused from call 64 on"; exit 1; }
 echo "ok: certified with threads refused from each of the $n points where one is started"
