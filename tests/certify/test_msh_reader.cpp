@@ -147,12 +147,21 @@ std::string v22(bool binary) {
   return b.text("\n$EndElements\n").s;
 }
 
-// One file per process: ctest runs the test cases of this file side by side.
+// One file per process (ctest runs the test cases of this file side by side), removed as the
+// process ends.
+struct TempFile {
+  std::filesystem::path path;
+  ~TempFile() {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+  }
+};
+
 std::string write_temp(const std::string& content) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("bzg_test_msh_reader_" + std::to_string(::getpid()) + ".msh");
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << content;
-  return path.string();
+  static const TempFile file{std::filesystem::temp_directory_path() /
+                             ("bzg_test_msh_reader_" + std::to_string(::getpid()) + ".msh")};
+  std::ofstream(file.path, std::ios::binary | std::ios::trunc) << content;
+  return file.path.string();
 }
 
 std::string refusal(const std::string& content) {

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "certify/checks/mesh_regularity.h"
@@ -25,17 +26,29 @@ using namespace bzg;
 
 namespace {
 
+// The files a run writes (PREFIX.msh, PREFIX.bzg), removed when the last copy of its
+// Written goes, whether the test case passed or not.
+struct RemovedAtEnd {
+  std::string prefix;
+  ~RemovedAtEnd() {
+    std::error_code ignored;
+    for (const char* extension : {".msh", ".bzg"}) std::filesystem::remove(prefix + extension, ignored);
+  }
+};
+
 struct Written {
   CurvedLayer layer;
   std::string out;
   std::string path;
   int degree = 0;
+  std::shared_ptr<RemovedAtEnd> files;
 };
 
 Written run(const std::string& fixture) {
   const std::string input = std::string(BZG_FIXTURES) + "/" + fixture;
   const std::string prefix =
       (std::filesystem::temp_directory_path() / ("bzg_test_layer_" + std::to_string(::getpid()) + "_" + fixture)).string();
+  const auto files = std::make_shared<RemovedAtEnd>(RemovedAtEnd{prefix});
   std::ostringstream out, err;
   CurvedLayerOptions command;
   command.input = input;
@@ -51,7 +64,7 @@ Written run(const std::string& fixture) {
   const std::vector<BezierTriangle> nets = patch_nets(in);
   const FaceElementOptions options{1, input_length_unit(nets)};
   return {build_curved_layer(nets, build_patch_mesh(nets, LensPolicy::AllowLenses), options), out.str(),
-          prefix + ".msh", in.degree};
+          prefix + ".msh", in.degree, files};
 }
 
 // Element tag -> physical group name, from the file.
@@ -121,7 +134,6 @@ TEST_CASE("curved-layer writes the whole layer of two quadratic patches, exactly
 
   const auto r = certify::certify_mesh_regularity(mesh, {});
   CHECK(r.regular == total);
-  std::filesystem::remove(w.path);
 }
 
 TEST_CASE("curved-layer: Gmsh's own Jacobian check finds every element of the layers valid") {
@@ -136,7 +148,6 @@ TEST_CASE("curved-layer: Gmsh's own Jacobian check finds every element of the la
       CAPTURE(tag);
       CHECK(r > 0);
     }
-    std::filesystem::remove(w.path);
   }
 }
 
@@ -147,7 +158,6 @@ TEST_CASE("curved-layer lists uncovered edges with their reason") {
   CHECK(w.layer.uncovered.size() == 12u);
   CHECK(w.out.find("uncovered edges        12") != std::string::npos);
   CHECK(w.out.find("face elements of the sector overlap") != std::string::npos);
-  std::filesystem::remove(w.path);
 }
 
 TEST_CASE("lagrange_nodes (integer Bernstein sums) = evaluate at every lattice point, exactly") {

@@ -5,14 +5,26 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <string>
 
 #include "certify/io/input_error.h"
 #include "certify/io/msh_file.h"
 
+namespace {
+
+// The fuzzer's one file, removed as the process ends.
+struct TempFile {
+  std::string path;
+  ~TempFile() { std::remove(path.c_str()); }
+};
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = "/tmp/bzg_fuzz_" + std::to_string(getpid()) + ".msh";
+  static const TempFile file{"/tmp/bzg_fuzz_" + std::to_string(getpid()) + ".msh"};
+  const std::string& path = file.path;
   {
     std::ofstream f(path, std::ios::binary | std::ios::trunc);
     f.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
