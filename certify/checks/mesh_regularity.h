@@ -69,8 +69,7 @@ class MeshRegularityRun {
 };
 
 // The refusals above on their own, before any work (cheap: the element types and degrees):
-// bzg-certify makes them before it starts the mesh checks beside the regularity check, so
-// that a refused input is refused at once.
+// bzg-certify makes them before any check starts, so that a refused input is refused at once.
 void check_certifiable(const MshFile& mesh, const MeshRegularityOptions& options);
 void check_certifiable(const std::vector<ElementNet>& nets, const std::vector<std::size_t>& tags);
 

@@ -11,9 +11,9 @@
 // runs on the caller alone (sorts, union-find, the tree's build), and a step's threads wait
 // for its slowest chunk. The regularity check, whose elements are independent, is given to
 // the team as background work (msh_certificate.h): a thread with no step runs a piece of it,
-// and a step always goes first. Its own threads beside the team's (4 threads on 2 cores)
-// took the order-2 sphere's certificate from 24.6 ms on one thread to 17.9 ms on two; the
-// background took it to 15.0 ms.
+// and a step always goes first. On threads of its own beside the team's (4 threads on 2
+// cores) the order-2 sphere's certificate took 24.4 ms on one thread and 17.2-17.7 ms on two;
+// as background work, 12.9-13.1 ms on two (means of 30 runs in process).
 #pragma once
 
 #include <atomic>

@@ -169,8 +169,8 @@ int parse_and_run(int argc, char** argv) {
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
   app.add_option("--threads", o.threads,
-                 "worker threads per stage (with 2 or more, the mesh checks run beside the "
-                 "regularity check, each stage on this many)")
+                 "worker threads (with 2 or more, the regularity check runs beside the mesh "
+                 "checks)")
       ->check(CLI::Range(1u, 256u))
       ->capture_default_str();
   app.add_flag("--quiet", o.quiet, "no progress messages on stderr");
