@@ -24,7 +24,6 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
-#include <memory>
 #include <string>
 #include <thread>
 
@@ -150,7 +149,9 @@ nlohmann::ordered_json run_case(const Settings& s, Shape shape, int order, doubl
     bzg::certify::MeshRegularityOptions options;
     options.threads = threads;
     // As bzg-certify does it (msh_certificate.h).
-    return best_of(s.repeat, [&] { injectivity = bzg::certify::certify_msh(mesh, options).checks.injectivity; });
+    return best_of(s.repeat, [&] {
+      injectivity = bzg::certify::certify_msh(mesh, options).checks.injectivity;
+    });
   };
   const Timing full_1 = full_on(1), full_all = full_on(s.threads);
 

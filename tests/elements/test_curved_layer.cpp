@@ -32,7 +32,8 @@ struct RemovedAtEnd {
   std::string prefix;
   ~RemovedAtEnd() {
     std::error_code ignored;
-    for (const char* extension : {".msh", ".bzg"}) std::filesystem::remove(prefix + extension, ignored);
+    for (const char* extension : {".msh", ".bzg"})
+      std::filesystem::remove(prefix + extension, ignored);
   }
 };
 
@@ -63,8 +64,8 @@ Written run(const std::string& fixture) {
   const InputPatches in = input_patches(read_patch_file(input));
   const std::vector<BezierTriangle> nets = patch_nets(in);
   const FaceElementOptions options{1, input_length_unit(nets)};
-  return {build_curved_layer(nets, build_patch_mesh(nets, LensPolicy::AllowLenses), options), out.str(),
-          prefix + ".msh", in.degree, files};
+  return {build_curved_layer(nets, build_patch_mesh(nets, LensPolicy::AllowLenses), options),
+          out.str(), prefix + ".msh", in.degree, files};
 }
 
 // Element tag -> physical group name, from the file.
