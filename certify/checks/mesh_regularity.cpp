@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <stdexcept>
 
@@ -164,7 +165,17 @@ struct MeshRegularityRun::State {
   // The elements the fast filter left, piece by piece, as (job, result): no RegularityResult
   // is made for the others.
   std::vector<std::vector<std::pair<std::size_t, RegularityResult>>> rest;
+  std::mutex progress_mutex;  // one report at a time; a thread that finds it taken skips
   std::chrono::steady_clock::time_point last_progress = std::chrono::steady_clock::now();
+
+  void report_progress() {
+    const std::unique_lock<std::mutex> lock(progress_mutex, std::try_to_lock);
+    if (!lock.owns_lock()) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_progress < std::chrono::seconds(1)) return;
+    last_progress = now;
+    options.progress(done.load(), jobs.size());
+  }
 };
 
 MeshRegularityRun::MeshRegularityRun(const MshFile& mesh, const MeshRegularityOptions& options)
@@ -197,30 +208,26 @@ bool MeshRegularityRun::piece() {
     for (std::size_t i = begin; i < end; ++i)
       if (!(s.options.element.use_filter && fast_filter_regular(s.mesh, s.jobs[i])))
         rest.emplace_back(i, certify_job(s.mesh, s.jobs[i], s.options.element));
+    s.done += end - begin;
+    if (s.options.progress) s.report_progress();
   } catch (...) {  // the other pieces stop; the caller gets the exception (workers.h)
     s.failed = true;
     throw;
   }
-  s.done += end - begin;
   return true;
 }
 
-void MeshRegularityRun::progress() {
-  State& s = *state_;
-  if (!s.options.progress) return;
-  const auto now = std::chrono::steady_clock::now();
-  if (now - s.last_progress < std::chrono::seconds(1)) return;
-  s.last_progress = now;
-  s.options.progress(s.done.load(), s.jobs.size());
-}
-
-MeshRegularity MeshRegularityRun::result() {
-  State& s = *state_;
+MeshRegularity MeshRegularityRun::result() const {
+  const State& s = *state_;
+  // The elements the fast filter decided are counted as the rest's complement: only once
+  // every element has been through a piece.
+  if (s.failed || s.done != s.jobs.size())
+    throw std::logic_error("MeshRegularityRun::result: not every element has been checked");
   std::vector<RegularityResult> results;
   std::vector<std::size_t> tags;
-  for (auto& piece : s.rest)
-    for (auto& [k, r] : piece) {
-      results.push_back(std::move(r));
+  for (const auto& piece : s.rest)
+    for (const auto& [k, r] : piece) {
+      results.push_back(r);
       tags.push_back(s.jobs[k].block->tags[s.jobs[k].element]);
     }
   MeshRegularity out = summarize(results, tags, std::vector<int>(s.orders.begin(), s.orders.end()));
@@ -236,7 +243,7 @@ MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularity
   MeshRegularityRun run(mesh, options);
   const std::function<bool()> piece = [&] { return run.piece(); };
   Workers workers(options.threads);
-  BackgroundWork(workers, piece).finish([&] { run.progress(); });
+  BackgroundWork(workers, piece).finish();
   return run.result();
 }
 

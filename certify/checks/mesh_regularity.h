@@ -38,7 +38,8 @@ struct MeshRegularityOptions {
   // Certify the tetrahedra of a mesh that also has other 3-D elements (reported as skipped);
   // without it such a mesh is refused (std::invalid_argument naming the types and counts).
   bool tetrahedra_only = false;
-  // Called now and then from the calling thread with (done, total); may be empty.
+  // Called now and then with (done, total), from one thread at a time (certify_nets: the
+  // calling thread; certify_mesh_regularity and certify_msh: any of the check's); may be empty.
   std::function<void(std::size_t, std::size_t)> progress;
 };
 
@@ -50,9 +51,11 @@ MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularity
 
 // certify_mesh_regularity in pieces (issue 14, speed), for a team's background work
 // (workers.h): piece() checks the next few elements, on any thread, and returns false once
-// none is left; progress() reports (done, total) to options.progress at most once a second,
-// from the thread that calls it; result() once every piece has run. The constructor makes
-// the refusals of check_certifiable. certify_mesh_regularity is this on a team of its own.
+// none is left (or once a piece has thrown); after a piece, options.progress gets (elements
+// done, all elements) at most once a second, from one thread at a time. result() once every
+// piece has run; before, it throws std::logic_error (an element not checked is never
+// counted). The constructor makes the refusals of check_certifiable.
+// certify_mesh_regularity is this on a team of its own.
 class MeshRegularityRun {
  public:
   MeshRegularityRun(const MshFile& mesh, const MeshRegularityOptions& options);
@@ -60,8 +63,7 @@ class MeshRegularityRun {
   MeshRegularityRun(const MeshRegularityRun&) = delete;
   MeshRegularityRun& operator=(const MeshRegularityRun&) = delete;
   bool piece();
-  void progress();
-  MeshRegularity result();
+  MeshRegularity result() const;
 
  private:
   struct State;

@@ -2,6 +2,7 @@
 #include "certify/checks/msh_certificate.h"
 
 #include <chrono>
+#include <exception>
 #include <functional>
 
 #include "certify/checks/workers.h"
@@ -21,24 +22,30 @@ MshCertificate certify_msh(const MshFile& mesh, const MeshRegularityOptions& opt
   MshCertificate out;
   MeshRegularityRun run(mesh, options);
   const std::function<bool()> piece = [&] { return run.piece(); };
-  const std::function<void()> progress = [&] { run.progress(); };
   Workers workers(options.threads);
   BackgroundWork regularity(workers, piece);
   // One thread has no idle time to fill: the elements first, as the one-thread path always
-  // ran (the order-2 sphere's certificate took 24.6 ms so, 26.1 ms the other way round).
+  // ran (the order-2 sphere's certificate took 24.4 ms so, 26.1 ms the other way round).
   const bool alone = workers.size() == 1;
   if (alone) {
-    regularity.finish(progress);
+    regularity.finish();
     out.regularity_seconds = seconds_since(start);
   }
-  const auto view_start = std::chrono::steady_clock::now();
-  out.view = std::make_unique<MshView>(mesh, workers);
-  out.conversion_seconds = seconds_since(view_start);
-  out.checks = check_mesh_geometry(*out.view, workers);
+  std::exception_ptr checks_failure;
+  try {
+    const auto view_start = std::chrono::steady_clock::now();
+    out.view = std::make_unique<MshView>(mesh, workers);
+    out.conversion_seconds = seconds_since(view_start);
+    out.checks = check_mesh_geometry(*out.view, workers);
+  } catch (...) {
+    checks_failure = std::current_exception();
+  }
   if (!alone) {
-    regularity.finish(progress);
+    // The regularity check's exception first when both fail, as on one thread.
+    regularity.finish();
     out.regularity_seconds = seconds_since(start);
   }
+  if (checks_failure) std::rethrow_exception(checks_failure);
   out.regularity = run.result();
   set_injectivity(out.checks, *out.view, out.regularity.regular == out.regularity.elements);
   return out;

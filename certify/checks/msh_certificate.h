@@ -26,7 +26,8 @@ struct MshCertificate {
 };
 
 // Throws as certify_mesh_regularity (the refusals before any work) and MshView. Exceptions
-// from any thread reach the caller.
+// from any thread reach the caller, the regularity check's first when both parts fail (on
+// any number of threads: the mesh checks' failure waits for the regularity check's end).
 MshCertificate certify_msh(const MshFile& mesh, const MeshRegularityOptions& options);
 
 }  // namespace bzg::certify

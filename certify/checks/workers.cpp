@@ -97,13 +97,8 @@ void Workers::start_background(const std::function<bool()>& piece) {
   notify();
 }
 
-void Workers::finish_background(const std::function<void()>& after_piece) {
-  try {
-    while (run_background())
-      if (after_piece) after_piece();
-  } catch (...) {  // after_piece's own exception: the pieces in flight end first
-    stop_background();
-    throw;
+void Workers::finish_background() {
+  while (run_background()) {
   }
   stop_background();
   if (background_failure_) std::rethrow_exception(background_failure_);

@@ -45,12 +45,11 @@ class Workers {
   // Background work: piece() does one small piece (tens of microseconds: a thread that has
   // one in hand joins a new step only after it) and returns false once none is left. From
   // start_background() on, the started threads do pieces whenever they have no step;
-  // finish_background() does the rest on the caller too (calling after_piece, if given,
-  // after each of its own), waits for the pieces in flight, and rethrows the first exception
-  // a piece threw. A piece runs no step of this team. One background at a time; piece must
-  // outlive finish_background() or stop_background().
+  // finish_background() does the rest on the caller too, waits for the pieces in flight, and
+  // rethrows the first exception a piece threw. A piece runs no step of this team. One
+  // background at a time; piece must outlive finish_background() or stop_background().
   void start_background(const std::function<bool()>& piece);
-  void finish_background(const std::function<void()>& after_piece = {});
+  void finish_background();
   // No new piece starts; returns once those in flight have ended (their exceptions dropped).
   // For a caller that leaves the work unfinished (an exception of its own).
   void stop_background() noexcept;
@@ -89,9 +88,9 @@ class BackgroundWork {
   }
   BackgroundWork(const BackgroundWork&) = delete;
   BackgroundWork& operator=(const BackgroundWork&) = delete;
-  void finish(const std::function<void()>& after_piece = {}) {
+  void finish() {
     finished_ = true;
-    workers_.finish_background(after_piece);
+    workers_.finish_background();
   }
 
  private:

@@ -170,7 +170,7 @@ int parse_and_run(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--threads", o.threads,
                  "worker threads (with 2 or more, the regularity check runs beside the mesh "
-                 "checks)")
+                 "checks; for a .bzg mesh, this many for each)")
       ->check(CLI::Range(1u, 256u))
       ->capture_default_str();
   app.add_flag("--quiet", o.quiet, "no progress messages on stderr");

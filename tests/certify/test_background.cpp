@@ -87,13 +87,6 @@ TEST_CASE("background work: a piece's exception reaches the caller; the team wor
     const std::function<bool()> piece = std::ref(pieces);
     BackgroundWork background(workers, piece);
     CHECK_THROWS_WITH_AS(background.finish(), "piece 1234", std::invalid_argument);
-    // A callback of the caller's that throws: its exception, once the pieces in flight end.
-    Pieces more(5000);
-    const std::function<bool()> more_piece = std::ref(more);
-    CHECK_THROWS_WITH_AS(BackgroundWork(workers, more_piece).finish([] {
-      throw std::runtime_error("after a piece");
-    }),
-                         "after a piece", std::runtime_error);
     std::atomic<unsigned> ran{0};
     workers.run([&] { ++ran; });
     CHECK(ran == threads);

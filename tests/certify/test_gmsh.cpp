@@ -273,6 +273,32 @@ void compare_with_parts(const std::string& what) {
 
 }  // namespace
 
+TEST_CASE("MeshRegularityRun: no result until every element is checked; the same result twice") {
+  GmshSession session;
+  test::make_mesh(MeshSpec{Shape::Torus, 3, false, 0.3, false});
+  const MshFile mesh = current_gmsh_model("m");
+  MeshRegularityRun run(mesh, {});
+  CHECK_THROWS_AS(run.result(), std::logic_error);
+  REQUIRE(run.piece());
+  CHECK_THROWS_AS(run.result(), std::logic_error);  // one piece is not the mesh
+  while (run.piece()) {
+  }
+  const MeshRegularity first = run.result(), second = run.result();
+  const MeshRegularity whole = certify_mesh_regularity(mesh, {});
+  REQUIRE(first.irregular > 0);
+  for (const MeshRegularity* r : {&first, &second}) {
+    CHECK(r->regular == whole.regular);
+    CHECK(r->irregular == whole.irregular);
+    REQUIRE(r->failures.size() == whole.failures.size());
+    for (std::size_t i = 0; i < r->failures.size(); ++i) {
+      CHECK(r->failures[i].tag == whole.failures[i].tag);
+      REQUIRE(r->failures[i].result.witness.has_value() == whole.failures[i].result.witness.has_value());
+      if (whole.failures[i].result.witness)
+        CHECK(r->failures[i].result.witness->det_j == whole.failures[i].result.witness->det_j);
+    }
+  }
+}
+
 TEST_CASE("certify_msh on one to three threads gives the certificate of its parts run apart") {
   GmshSession session;
   test::make_mesh(MeshSpec{Shape::Torus, 3, false, 0.3, false});
