@@ -71,7 +71,9 @@ class MeshRegularityRun {
 };
 
 // The refusals above on their own, before any work (cheap: the element types and degrees):
-// bzg-certify makes them before any check starts, so that a refused input is refused at once.
+// made before any check starts (MeshRegularityRun's constructor, and bzg-certify for the
+// nets of a .bzg before its mesh checks start beside them), so that a refused input is
+// refused at once.
 void check_certifiable(const MshFile& mesh, const MeshRegularityOptions& options);
 void check_certifiable(const std::vector<ElementNet>& nets, const std::vector<std::size_t>& tags);
 

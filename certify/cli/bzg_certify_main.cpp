@@ -122,7 +122,6 @@ int run(const Options& o) {
                                     report.regularity.regular == report.regularity.elements);
     } else {
       const bzg::MshFile mesh = bzg::read_msh(o.mesh, o.threads);
-      bzg::certify::check_certifiable(mesh, options);
       report.stages.read = lap();
       bzg::certify::MshCertificate c = bzg::certify::certify_msh(mesh, options);
       report.regularity = std::move(c.regularity);
