@@ -15,9 +15,16 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+# A program whose target property BZG_STATIC_RUNTIME is on links GMP's static archives instead
+# (bzg-certify, below); every other program the shared libraries.
+find_library(GMP_STATIC_LIBRARY NAMES libgmp.a)
+find_library(GMPXX_STATIC_LIBRARY NAMES libgmpxx.a)
+set(bzg_static_gmp $<BOOL:$<TARGET_PROPERTY:BZG_STATIC_RUNTIME>>)
 add_library(bzg_gmp INTERFACE)
 target_include_directories(bzg_gmp SYSTEM INTERFACE $<BUILD_INTERFACE:${GMPXX_INCLUDE_DIR}>)
-target_link_libraries(bzg_gmp INTERFACE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+target_link_libraries(bzg_gmp INTERFACE
+  $<IF:${bzg_static_gmp},${GMPXX_STATIC_LIBRARY},${GMPXX_LIBRARY}>
+  $<IF:${bzg_static_gmp},${GMP_STATIC_LIBRARY},${GMP_LIBRARY}>)
 
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -58,8 +65,6 @@ bzg_project_target(bzg_gmsh_io)
 target_link_libraries(bzg_gmsh_io PUBLIC bzg_io PRIVATE ${GMSH_LIBRARY})
 
 # bzg_certify: the independent certifier. Never links or includes reference/.
-find_path(FLINT_INCLUDE_DIR flint/fmpz.h REQUIRED)
-find_library(FLINT_LIBRARY flint REQUIRED)
 add_library(bzg_certify STATIC
   certify/bernstein/subdivision.cpp
   certify/bernstein/evaluate.cpp
@@ -82,9 +87,8 @@ add_library(bzg_certify STATIC
   certify/checks/direction_search.cpp
   certify/checks/workers.cpp)
 bzg_project_target(bzg_certify)
-target_include_directories(bzg_certify SYSTEM PUBLIC $<BUILD_INTERFACE:${FLINT_INCLUDE_DIR}>)
 find_package(Threads REQUIRED)
-target_link_libraries(bzg_certify PUBLIC bzg_io ${FLINT_LIBRARY} Threads::Threads)
+target_link_libraries(bzg_certify PUBLIC bzg_io Threads::Threads)
 
 add_executable(bzg-certify
   certify/cli/bzg_certify_main.cpp
@@ -94,6 +98,16 @@ add_executable(bzg-certify
 bzg_project_target(bzg-certify)
 target_compile_definitions(bzg-certify PRIVATE BZG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bzg-certify PRIVATE bzg_certify CLI11::CLI11 nlohmann_json::nlohmann_json)
+# GMP, libstdc++ and libgcc linked into bzg-certify, only the C library shared: a process
+# starts in about 2.5 ms instead of 4 (README, benchmark), most of a small mesh's certificate
+# on two threads. Not in sanitizer builds, whose runtimes replace operator new and malloc, nor
+# where GMP's archives are missing.
+option(BZG_STATIC_CERTIFY "link bzg-certify with GMP and the C++ runtime statically" ON)
+if(BZG_STATIC_CERTIFY AND GMP_STATIC_LIBRARY AND GMPXX_STATIC_LIBRARY
+   AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set_target_properties(bzg-certify PROPERTIES BZG_STATIC_RUNTIME ON)
+  target_link_options(bzg-certify PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 
 # bzg_core: the exact Bezier core of reference/ (Sec. 3.1-3.2).
 add_library(bzg_core STATIC

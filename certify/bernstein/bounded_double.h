@@ -27,7 +27,7 @@ struct BoundedDouble {
   // An exactly representable input (a small integer): no rounding yet.
   BoundedDouble(long exact)  // NOLINT: implicit, like the integers it stands for
       : value(static_cast<double>(exact)), magnitude(std::fabs(static_cast<double>(exact))) {}
-  // A rounded input: GMP's and FLINT's get_d truncate, an error below 1 ulp, i.e. two
+  // A rounded input: GMP's get_d truncates, an error below 1 ulp, i.e. two
   // roundings' worth.
   static BoundedDouble rounded(double v) { return BoundedDouble(v, std::fabs(v), 2); }
   // An input that is exactly this double (a node coordinate read as a double).
@@ -62,6 +62,12 @@ struct BoundedDouble {
     BoundedDouble p = a;
     p *= b;
     *this += p;
+  }
+  // *this -= a * b: the same operations as the expression, so the same doubles.
+  void sub_product(const BoundedDouble& a, const BoundedDouble& b) {
+    BoundedDouble p = a;
+    p *= b;
+    *this -= p;
   }
   friend BoundedDouble operator*(BoundedDouble a, const BoundedDouble& b) { return a *= b; }
   friend BoundedDouble operator-(BoundedDouble a, const BoundedDouble& b) { return a -= b; }

@@ -101,11 +101,11 @@ inline const ProductTable& product_table(int m, bool twice) {
 template <class Num>
 void add_cross(Vec<Num>& acc, const Vec<Num>& a, const Vec<Num>& b) {
   acc[0].add_product(a[1], b[2]);
-  acc[0] -= a[2] * b[1];
+  acc[0].sub_product(a[2], b[1]);
   acc[1].add_product(a[2], b[0]);
-  acc[1] -= a[0] * b[2];
+  acc[1].sub_product(a[0], b[2]);
   acc[2].add_product(a[0], b[1]);
-  acc[2] -= a[1] * b[0];
+  acc[2].sub_product(a[1], b[0]);
 }
 
 }  // namespace detail
@@ -135,7 +135,7 @@ template <class Num>
 TetPoly<Num> jacobian_bernstein(const Coords<Num>& p, int n) {
   TetPoly<Num> s = jacobian_scaled(p, n);
   std::size_t g = 0;
-  for_each_index4(s.degree, [&](const Index4& gamma) { s.coeffs[g++] *= Num(factorial4(gamma)); });
+  for_each_index4(s.degree, [&](const Index4& gamma) { s.coeffs[g++] *= factorial4(gamma); });
   return s;
 }
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "certify/checks/lagrange.h"
 
-#include <flint/fmpq_mat.h>
-
 #include <cmath>
+#include <optional>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 #include "certify/bernstein/integer.h"
 
@@ -40,18 +40,49 @@ Index4 lattice_point(int order, const double* uvw, std::size_t node) {
 }
 
 // B_alpha at the lattice point a/n: n!/alpha! prod (a_p/n)^alpha_p, as num/den with den n^n.
-void bernstein_at(fmpq_t out, int n, const Index4& alpha, const Index4& a) {
-  fmpz_t num, den;
-  fmpz_init_set_si(num, multinomial4(alpha));
-  fmpz_init_set_ui(den, 1);
+mpq_class bernstein_at(int n, const Index4& alpha, const Index4& a) {
+  mpz_class num = multinomial4(alpha), den = 1;
   for (std::size_t p = 0; p < 4; ++p)
     for (int r = 0; r < alpha[p]; ++r) {
-      fmpz_mul_si(num, num, a[p]);
-      fmpz_mul_si(den, den, n);
+      num *= a[p];
+      den *= n;
     }
-  fmpq_set_fmpz_frac(out, num, den);
-  fmpz_clear(num);
-  fmpz_clear(den);
+  mpq_class out{num, den};
+  out.canonicalize();
+  return out;
+}
+
+// The inverse of the n by n rational matrix m (row-major), exactly, by Gauss-Jordan
+// elimination on [m | I]; nothing when m is singular. Zero entries are skipped: M is sparse (a
+// Bernstein polynomial vanishes on the facets its index avoids), which makes this faster than
+// a dense inversion up to order 5 (0.6 ms at order 4, 30 ms at order 7, once per element
+// type).
+std::optional<std::vector<mpq_class>> inverse_exactly(std::vector<mpq_class> m, std::size_t n) {
+  std::vector<mpq_class> inv(n * n);
+  for (std::size_t i = 0; i < n; ++i) inv[i * n + i] = 1;
+  for (std::size_t col = 0; col < n; ++col) {
+    std::size_t pivot = col;
+    while (pivot < n && sgn(m[pivot * n + col]) == 0) ++pivot;
+    if (pivot == n) return std::nullopt;
+    for (std::size_t c = 0; c < n && pivot != col; ++c) {
+      std::swap(m[pivot * n + c], m[col * n + c]);
+      std::swap(inv[pivot * n + c], inv[col * n + c]);
+    }
+    const mpq_class p = m[col * n + col];
+    for (std::size_t c = 0; c < n; ++c) {
+      if (sgn(m[col * n + c]) != 0) m[col * n + c] /= p;
+      if (sgn(inv[col * n + c]) != 0) inv[col * n + c] /= p;
+    }
+    for (std::size_t r = 0; r < n; ++r) {
+      const mpq_class f = m[r * n + col];
+      if (r == col || sgn(f) == 0) continue;
+      for (std::size_t c = 0; c < n; ++c) {
+        if (sgn(m[col * n + c]) != 0) m[r * n + c] -= f * m[col * n + c];
+        if (sgn(inv[col * n + c]) != 0) inv[r * n + c] -= f * inv[col * n + c];
+      }
+    }
+  }
+  return inv;
 }
 
 }  // namespace
@@ -69,76 +100,62 @@ LagrangeToBernstein::LagrangeToBernstein(int order, const std::vector<double>& l
     if (!seen.insert(simplex3_index(order, lattice_.back())).second)
       throw std::invalid_argument("two reference nodes at the same lattice point");
   }
-  const auto rows = static_cast<slong>(count);
-  fmpq_mat_t m, inv;
-  fmpq_mat_init(m, rows, rows);
-  fmpq_mat_init(inv, rows, rows);
+  std::vector<mpq_class> m(count * count);
   for (std::size_t k = 0; k < count; ++k) {
     std::size_t col = 0;
     for_each_index4(order, [&](const Index4& alpha) {
-      bernstein_at(fmpq_mat_entry(m, static_cast<slong>(k), static_cast<slong>(col++)), order,
-                   alpha, lattice_[k]);
+      m[k * count + col++] = bernstein_at(order, alpha, lattice_[k]);
     });
   }
-  const int invertible = fmpq_mat_inv(inv, m);
-  fmpz_mat_init(inverse_numerators_, rows, rows);
-  fmpz_init(inverse_denominator_);
-  if (invertible) {
-    fmpq_mat_get_fmpz_mat_matwise(inverse_numerators_, inverse_denominator_, inv);
-    nonzero_rows_.resize(count);
-    for (slong r = 0; r < rows; ++r)
-      for (slong c = 0; c < rows; ++c) {
-        inverse_approx_.push_back(BoundedDouble::rounded(fmpq_get_d(fmpq_mat_entry(inv, r, c))));
-        if (!fmpq_is_zero(fmpq_mat_entry(inv, r, c)))
-          nonzero_rows_[static_cast<std::size_t>(c)].push_back(static_cast<std::size_t>(r));
-      }
-  }
-  fmpq_mat_clear(m);
-  fmpq_mat_clear(inv);
-  if (!invertible) {
-    fmpz_mat_clear(inverse_numerators_);
-    fmpz_clear(inverse_denominator_);
-    throw std::invalid_argument("the Lagrange-to-Bernstein matrix is singular");
-  }
+  const std::optional<std::vector<mpq_class>> inv = inverse_exactly(std::move(m), count);
+  if (!inv) throw std::invalid_argument("the Lagrange-to-Bernstein matrix is singular");
+  // M^-1 = inverse_numerators_ / inverse_denominator_, the least common denominator.
+  inverse_denominator_ = 1;
+  for (const mpq_class& q : *inv)
+    mpz_lcm(inverse_denominator_.get_mpz_t(), inverse_denominator_.get_mpz_t(), q.get_den_mpz_t());
+  nonzero_rows_.resize(count);
+  inverse_numerators_.reserve(count * count);
+  for (std::size_t r = 0; r < count; ++r)
+    for (std::size_t c = 0; c < count; ++c) {
+      const mpq_class& q = (*inv)[r * count + c];
+      inverse_numerators_.push_back(q.get_num() * (inverse_denominator_ / q.get_den()));
+      inverse_approx_.push_back(BoundedDouble::rounded(q.get_d()));
+      if (sgn(q) != 0) nonzero_rows_[c].push_back(r);
+    }
 }
 
-LagrangeToBernstein::~LagrangeToBernstein() {
-  fmpz_mat_clear(inverse_numerators_);
-  fmpz_clear(inverse_denominator_);
+mpq_class LagrangeToBernstein::exact_inverse_entry(std::size_t row, std::size_t node) const {
+  mpq_class out{inverse_numerators_[row * lattice_.size() + node], inverse_denominator_};
+  out.canonicalize();
+  return out;
 }
 
 ElementNet LagrangeToBernstein::convert(const std::vector<RawPoint>& nodes) const {
-  const auto rows = static_cast<slong>(lattice_.size());
-  if (nodes.size() != lattice_.size()) throw std::invalid_argument("wrong number of nodes");
-  // Scale the node coordinates to integers X (common denominator L), then c = K X / (D L).
+  const std::size_t n = lattice_.size();
+  if (nodes.size() != n) throw std::invalid_argument("wrong number of nodes");
+  // Scale the node coordinates to integers X (common denominator L), then c = K X / (D L),
+  // K's zero entries skipped (nonzero_rows_).
   mpz_class lcm = 1;
   for (const RawPoint& p : nodes)
     for (const mpq_class& x : p) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), x.get_den_mpz_t());
-  fmpz_mat_t x, c;
-  fmpz_mat_init(x, rows, 3);
-  fmpz_mat_init(c, rows, 3);
-  for (slong k = 0; k < rows; ++k)
-    for (slong d = 0; d < 3; ++d) {
-      const mpz_class v =
-          nodes[static_cast<std::size_t>(k)][static_cast<std::size_t>(d)].get_num() *
-          (lcm / nodes[static_cast<std::size_t>(k)][static_cast<std::size_t>(d)].get_den());
-      fmpz_set_mpz(fmpz_mat_entry(x, k, d), v.get_mpz_t());
+  std::vector<std::array<mpz_class, 3>> c(n);
+  mpz_class scaled;
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t d = 0; d < 3; ++d) {
+      const mpq_class& x = nodes[k][d];
+      scaled = x.get_num() * (lcm / x.get_den());
+      for (std::size_t r : nonzero_rows_[k])
+        mpz_addmul(c[r][d].get_mpz_t(), inverse_numerators_[r * n + k].get_mpz_t(),
+                   scaled.get_mpz_t());
     }
-  fmpz_mat_mul(c, inverse_numerators_, x);
-  mpz_class den;
-  fmpz_get_mpz(den.get_mpz_t(), inverse_denominator_);
-  den *= lcm;
-  ElementNet out{order_, std::vector<RawPoint>(lattice_.size())};
-  for (slong r = 0; r < rows; ++r)
-    for (slong d = 0; d < 3; ++d) {
-      mpz_class num;
-      fmpz_get_mpz(num.get_mpz_t(), fmpz_mat_entry(c, r, d));
-      mpq_class q{num, den};
+  const mpz_class den = inverse_denominator_ * lcm;
+  ElementNet out{order_, std::vector<RawPoint>(n)};
+  for (std::size_t r = 0; r < n; ++r)
+    for (std::size_t d = 0; d < 3; ++d) {
+      mpq_class q{c[r][d], den};
       q.canonicalize();
-      out.points[static_cast<std::size_t>(r)][static_cast<std::size_t>(d)] = q;
+      out.points[r][d] = q;
     }
-  fmpz_mat_clear(x);
-  fmpz_mat_clear(c);
   return out;
 }
 

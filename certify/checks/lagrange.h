@@ -6,7 +6,7 @@
 // mesh generator reports (for Gmsh, getElementProperties), not from a manual's node order.
 #pragma once
 
-#include <flint/fmpz_mat.h>
+#include <gmpxx.h>
 
 #include <optional>
 #include <string>
@@ -32,7 +32,6 @@ class LagrangeToBernstein {
   // std::invalid_argument (an incomplete or unknown element type). The doubles are only used
   // to identify lattice points; the matrix is built from the exact lattice.
   LagrangeToBernstein(int order, const std::vector<double>& local_coords);
-  ~LagrangeToBernstein();
   LagrangeToBernstein(const LagrangeToBernstein&) = delete;
   LagrangeToBernstein& operator=(const LagrangeToBernstein&) = delete;
 
@@ -106,6 +105,8 @@ class LagrangeToBernstein {
     return inverse_approx_[row * lattice_.size() + node];
   }
   const std::vector<std::size_t>& nonzero_rows(std::size_t node) const { return nonzero_rows_[node]; }
+  // M^-1[row][node], exactly.
+  mpq_class exact_inverse_entry(std::size_t row, std::size_t node) const;
 
  private:
   Coords<BoundedDouble> zero_coords() const {
@@ -121,8 +122,9 @@ class LagrangeToBernstein {
 
   int order_;
   std::vector<Index4> lattice_;
-  fmpz_mat_t inverse_numerators_;  // M^-1 = inverse_numerators_ / inverse_denominator_
-  fmpz_t inverse_denominator_;
+  // M^-1 = inverse_numerators_ / inverse_denominator_, numerators rows by cols.
+  std::vector<mpz_class> inverse_numerators_;
+  mpz_class inverse_denominator_;
   std::vector<BoundedDouble> inverse_approx_;  // rows by cols, each entry rounded once
   // Per node (column), the rows whose exact entry is nonzero: a zero term changes neither the
   // value nor the magnitude, so skipping it keeps the bound (and M^-1 is sparse: a control

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "certify/checks/mesh_view.h"
 
-#include <flint/fmpz.h>
+#include <gmpxx.h>
 
 #include <algorithm>
 #include <cmath>
@@ -119,8 +119,8 @@ void split_double(double v, std::int64_t& mantissa, int& exponent) {
 // sum factor_i M_i 2^(E_i - E) is an integer that is zero iff the sum is. While the exponents
 // span at most kSpan128 it fits a 128-bit integer (53 + kSpan128 bits a term, times
 // |factor_i| < 2^kFactorBits, five terms: below 2^127), the common case (the nodes of an
-// element have close magnitudes), with no call into FLINT; otherwise FLINT's fmpz, exact
-// however large it gets. Non-finite inputs never get here: the readers refuse them.
+// element have close magnitudes), with no call into GMP; otherwise GMP's mpz, exact however
+// large it gets. Non-finite inputs never get here: the readers refuse them.
 constexpr int kSpan128 = 64;
 constexpr int kFactorBits = 7;
 bool is_zero_combination(const std::array<double, 5>& v, const std::array<long, 5>& factor) {
@@ -145,20 +145,15 @@ bool is_zero_combination(const std::array<double, 5>& v, const std::array<long, 
         sum += (static_cast<__int128>(mantissa[i]) << (exponent[i] - least)) * factor[i];
     return sum == 0;
   }
-  fmpz_t sum, term;
-  fmpz_init(sum);
-  fmpz_init(term);
+  mpz_class sum = 0, term;
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (mantissa[i] == 0) continue;
-    fmpz_set_si(term, mantissa[i]);
-    fmpz_mul_2exp(term, term, static_cast<ulong>(exponent[i] - least));
-    fmpz_mul_si(term, term, factor[i]);
-    fmpz_add(sum, sum, term);
+    term = static_cast<long>(mantissa[i]);
+    mpz_mul_2exp(term.get_mpz_t(), term.get_mpz_t(), static_cast<mp_bitcnt_t>(exponent[i] - least));
+    term *= factor[i];
+    sum += term;
   }
-  const bool zero = fmpz_is_zero(sum) != 0;
-  fmpz_clear(sum);
-  fmpz_clear(term);
-  return zero;
+  return sgn(sum) == 0;
 }
 
 }  // namespace

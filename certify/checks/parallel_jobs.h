@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The certifier's work queue: independent jobs (elements) on K threads, each writing only its
 // own result slot, so results do not depend on the number of threads. Exact arithmetic on
-// separate GMP/FLINT objects is thread-safe.
+// separate GMP objects is thread-safe.
 #pragma once
-
-#include <flint/flint.h>
 
 #include <algorithm>
 #include <atomic>
@@ -100,13 +98,7 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
   }
   std::vector<Result> results(count);
   detail::ChunkedJobs<Result, Job> jobs(results, job, threads);
-  // FLINT keeps a per-thread cache of integers (fmpz) that a thread must free itself before it
-  // ends (flint_cleanup); without it every worker thread leaks it (found by LeakSanitizer in
-  // ./run sanitize). The calling thread keeps its cache for its later work.
-  const auto spawned = [&] {
-    jobs.claim();
-    flint_cleanup();
-  };
+  const auto spawned = [&] { jobs.claim(); };
   // A thread that cannot be started (std::system_error) is done without: the workers that
   // run claim its jobs.
   std::vector<std::thread> pool;
@@ -191,12 +183,7 @@ auto run_beside(bool beside, Regularity&& regularity, Geometry&& geometry) {
   std::future<void> elements;
   if (beside) {
     try {
-      elements = std::async(std::launch::async, [&] {
-        struct FlintCache {  // this thread's FLINT cache, freed as it ends (as in parallel_map)
-          ~FlintCache() { flint_cleanup(); }
-        } cache;
-        regularity();
-      });
+      elements = std::async(std::launch::async, [&] { regularity(); });
     } catch (const std::system_error&) {  // no thread to be had: one after the other
     }
   }

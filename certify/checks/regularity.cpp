@@ -134,11 +134,11 @@ std::optional<RegularityResult> filter_regularity(const ElementNet& e) {
 
 namespace {
 
-// log2 of a nonzero integer's magnitude and its sign, as a double: fmpz_get_d_2exp does not
+// log2 of a nonzero integer's magnitude and its sign, as a double: Integer::mantissa does not
 // overflow however many bits bisection adds.
 double scaled_value(const Integer& c, long shift) {
-  slong exp = 0;
-  const double m = fmpz_get_d_2exp(&exp, c.raw());
+  long exp = 0;
+  const double m = c.mantissa(exp);
   return std::ldexp(m,
                     static_cast<int>(std::max<long>(-100000, std::min<long>(100000, exp - shift))));
 }

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "certify/checks/workers.h"
 
-#include <flint/flint.h>
-
 namespace bzg::certify {
 
 Workers::Workers(unsigned threads) {
@@ -53,9 +51,6 @@ void Workers::serve() {
     }
     if (running_.fetch_sub(1, std::memory_order_acq_rel) == 1) running_.notify_one();
   }
-  // FLINT's per-thread cache of integers, freed by the thread that holds it (as in
-  // parallel_map's threads; LeakSanitizer finds it otherwise).
-  flint_cleanup();
 }
 
 void Workers::run(const std::function<void()>& task) {

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "certify/cli/out_of_memory.h"
 
-#include <flint/flint.h>
 #include <gmp.h>
 #include <unistd.h>
 
@@ -49,17 +48,8 @@ void* reallocate(void* p, std::size_t n) {
   return q;
 }
 
-void* allocate_zeroed(std::size_t count, std::size_t size) {
-  void* p = std::calloc(count, size);
-  if (p == nullptr && count != 0 && size != 0) out_of_memory();
-  return p;
-}
-
 void* gmp_reallocate(void* p, std::size_t, std::size_t n) {
   return reallocate(p, n);
-}
-void release(void* p) {
-  std::free(p);
 }
 void gmp_free(void* p, std::size_t) {
   std::free(p);
@@ -76,7 +66,6 @@ void exit_when_out_of_memory(const char* program, int exit_code) {
   e.length = name + sizeof kSuffix - 1;
   e.exit_code = exit_code;
   mp_set_memory_functions(allocate, gmp_reallocate, gmp_free);
-  __flint_set_memory_functions(allocate, allocate_zeroed, reallocate, release);
   std::set_new_handler(out_of_memory);
 }
 

@@ -351,9 +351,9 @@ TEST_CASE("straightness on the nodes across the subnormal boundary (from review)
 
 TEST_CASE("straightness on the nodes agrees with the exact net at every magnitude") {
   // The test on the nodes (mesh_view.cpp: a 128-bit sum while the nodes' exponents span at
-  // most 64, FLINT beyond) against is_straight on the exact Bernstein net (mpq). Corners
+  // most 64, GMP beyond) against is_straight on the exact Bernstein net (mpq). Corners
   // are random integers scaled by 2^e: midpoints are exact (straight) unless the sum rounds,
-  // and wide exponent ranges within an element reach the FLINT path.
+  // and wide exponent ranges within an element reach the GMP path.
   CHECK(rc::check("MshView straightness == is_straight(exact net)", [] {
     // Down to subnormals (below 2^-1022) and underflow to zero, up to 2^1000 and more.
     const int base = *rc::gen::element(-1090, -1060, -1030, -1000, -60, 0, 60, 900);

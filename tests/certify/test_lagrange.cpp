@@ -89,6 +89,54 @@ TEST_CASE("reference nodes that are not a complete lattice are rejected") {
   CHECK_THROWS_AS(LagrangeToBernstein(1, {0, 0, 0, 1, 0, 0, 0, 1, 0, 2, 2, 2}), std::invalid_argument);
 }
 
+TEST_CASE(
+    "the exact inverse times M is the identity on every order, with zeros where it has none") {
+  // M[k][alpha] = B_alpha(a_k / n) = n!/alpha! prod (a_kp / n)^alpha_p, built here from
+  // factorials (not the library's multinomial), for each supported order in a shuffled node
+  // order; the inverse's exact entries (lagrange.cpp's Gauss-Jordan) must give M M^-1 = I,
+  // and nonzero_rows(node) must list exactly the rows where column `node` is nonzero.
+  const auto factorial = [](int m) {
+    mpz_class f = 1;
+    for (int i = 2; i <= m; ++i) f *= i;
+    return f;
+  };
+  for (int n = 1; n <= kMaxCertifyDegree; ++n) {
+    CAPTURE(n);
+    const std::size_t count = simplex3_count(n);
+    const LagrangeToBernstein conversion(n, lattice_coords(n, shuffled(count, 100 + n)));
+    std::vector<Index4> alphas;
+    for_each_index4(n, [&](const Index4& a) { alphas.push_back(a); });
+    std::vector<mpq_class> m(count * count), inverse(count * count);
+    for (std::size_t k = 0; k < count; ++k)
+      for (std::size_t c = 0; c < count; ++c) {
+        const Index4& a = conversion.lattice(k);
+        const Index4& alpha = alphas[c];
+        mpq_class b = factorial(n);
+        for (std::size_t p = 0; p < 4; ++p) {
+          b /= factorial(alpha[p]);
+          for (int r = 0; r < alpha[p]; ++r) b *= mpq_class(a[p]) / n;
+        }
+        m[k * count + c] = b;
+        inverse[c * count + k] = conversion.exact_inverse_entry(c, k);
+      }
+    bool identity = true, pattern = true;
+    for (std::size_t r = 0; r < count; ++r)
+      for (std::size_t c = 0; c < count; ++c) {
+        mpq_class sum = 0;
+        for (std::size_t i = 0; i < count; ++i) sum += m[r * count + i] * inverse[i * count + c];
+        identity = identity && sum == (r == c ? 1 : 0);
+      }
+    for (std::size_t node = 0; node < count; ++node) {
+      const std::vector<std::size_t>& rows = conversion.nonzero_rows(node);
+      for (std::size_t r = 0; r < count; ++r)
+        pattern = pattern && (sgn(inverse[r * count + node]) != 0) ==
+                                 (std::find(rows.begin(), rows.end(), r) != rows.end());
+    }
+    CHECK(identity);
+    CHECK(pattern);
+  }
+}
+
 TEST_CASE("the translated conversion brackets the exact control points minus node 0") {
   // Nodes far from the origin (offsets up to 2^20) with non-dyadic coordinates rounded to
   // doubles: the differences to node 0 are themselves rounded, the case the bound must cover.

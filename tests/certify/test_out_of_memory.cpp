@@ -1,11 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // bzg-certify's exit when exact arithmetic runs out of memory (certify/cli/out_of_memory.h):
-// one line on stderr and exit code 3, where GMP and FLINT would abort (exit 134). Each case
+// one line on stderr and exit code 3, where GMP would abort (exit 134). Each case
 // runs in a child process under an address-space limit, since the process ends.
 #include <doctest/doctest.h>
 #include <fcntl.h>
-#include <flint/flint.h>
-#include <flint/fmpz.h>
 #include <gmp.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -89,24 +87,16 @@ void huge_gmp_number() {
   mpz_clear(z);
 }
 
-void huge_flint_number() {
-  fmpz_t f;
-  fmpz_init_set_ui(f, 1);
-  fmpz_mul_2exp(f, f, kHugeBits);
-  fmpz_clear(f);
+// A number grown past what fits: GMP's reallocation function.
+void huge_grown_gmp_number() {
+  mpz_t z;
+  mpz_init_set_ui(z, 1);
+  mpz_mul_2exp(z, z, kHugeBits);
+  mpz_clear(z);
 }
 
 constexpr std::size_t kHugeBytes = std::size_t{1} << 33;  // 8 GB
 
-void huge_flint_block() {
-  flint_free(flint_malloc(kHugeBytes));
-}
-void huge_flint_zeroed_block() {
-  flint_free(flint_calloc(kHugeBytes / 8, 8));
-}
-void huge_flint_grown_block() {
-  flint_free(flint_realloc(flint_malloc(16), kHugeBytes));
-}
 // operator new called directly: a new-expression paired with its delete may be elided.
 void huge_new_block() {
   void* volatile block = ::operator new(kHugeBytes);
@@ -121,11 +111,8 @@ TEST_CASE("without the handler GMP aborts when a number does not fit (what the h
   MESSAGE("GMP alone: " << o.stderr_text);
 }
 
-TEST_CASE(
-    "with the handler, a GMP number, FLINT integer, FLINT block or new[] that does not fit exits "
-    "3") {
-  for (const auto body : {huge_gmp_number, huge_flint_number, huge_flint_block,
-                          huge_flint_zeroed_block, huge_flint_grown_block, huge_new_block}) {
+TEST_CASE("with the handler, a GMP number made or grown, or new[], that does not fit exits 3") {
+  for (const auto body : {huge_gmp_number, huge_grown_gmp_number, huge_new_block}) {
     const Outcome o = in_child(true, body);
     CHECK(o.exited);
     CHECK(o.code == kLimitReached);
@@ -138,13 +125,12 @@ TEST_CASE("with the handler, numbers that fit are made and freed as before") {
     mpz_t z;
     mpz_init_set_ui(z, 3);
     mpz_pow_ui(z, z, 1000);
-    fmpz_t f;
-    fmpz_init(f);
-    fmpz_set_mpz(f, z);
-    fmpz_mul(f, f, f);
-    const bool right =
-        fmpz_bits(f) == 2 * mpz_sizeinbase(z, 2) - 1 || fmpz_bits(f) == 2 * mpz_sizeinbase(z, 2);
-    fmpz_clear(f);
+    mpz_t square;
+    mpz_init(square);
+    mpz_mul(square, z, z);
+    const std::size_t bits = mpz_sizeinbase(square, 2);
+    const bool right = bits == 2 * mpz_sizeinbase(z, 2) - 1 || bits == 2 * mpz_sizeinbase(z, 2);
+    mpz_clear(square);
     mpz_clear(z);
     ::_exit(right ? 0 : 1);
   });

@@ -38,7 +38,13 @@ add_test(NAME cli:certify_independent
 
 # bzg-certify reads .msh natively (certify/io/msh_file.cpp) and must not load libgmsh: that and
 # OpenCASCADE's libraries take longer to load than reading and certifying a mesh of 20,000
-# order-2 elements (issue 14, whole-process target).
-add_test(NAME cli:certify_without_libgmsh
-         COMMAND sh -c "readelf -d \"$1\" | grep -q 'NEEDED.*libgmp' && ! readelf -d \"$1\" | grep -q 'NEEDED.*libgmsh'"
-                 sh $<TARGET_FILE:bzg-certify>)
+# order-2 elements (issue 14, whole-process target). Nor FLINT, NTL or MPFR (2.5 ms of every
+# start, README); with its runtime linked statically (BZG_STATIC_RUNTIME) only the C library.
+set(certify_allowed libc.so libm.so ld-linux)
+get_target_property(certify_static bzg-certify BZG_STATIC_RUNTIME)
+if(NOT certify_static)
+  list(APPEND certify_allowed libstdc++.so libgcc_s.so libgmp.so libgmpxx.so)
+endif()
+add_test(NAME cli:certify_shared_libraries
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_needed.sh $<TARGET_FILE:bzg-certify>
+                 ${certify_allowed})

@@ -7,7 +7,7 @@ set -u
 dir=$1
 fixtures=$2
 seconds=$3
-# GMP and FLINT are not instrumented: container annotations would be half-seen (false positives).
+# GMP is not instrumented: container annotations would be half-seen (false positives).
 export ASAN_OPTIONS="detect_container_overflow=0:${ASAN_OPTIONS:-}"
 status=0
 for name in patch_file exact_mesh msh; do
