@@ -70,6 +70,7 @@ add_executable(test_certify
   certify/test_mesh_checks.cpp
   certify/test_bad_input.cpp
   certify/test_background.cpp
+  certify/test_placed_thread.cpp
   certify/test_msh_reader.cpp
   certify/test_msh_threads.cpp
   certify/test_fresh_memory.cpp

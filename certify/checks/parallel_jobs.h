@@ -10,7 +10,6 @@
 #include <cstddef>
 #include <exception>
 #include <functional>
-#include <future>
 #include <mutex>
 #include <optional>
 #include <system_error>
@@ -18,6 +17,7 @@
 #include <vector>
 
 #include "certify/checks/workers.h"
+#include "certify/io/placed_thread.h"
 
 namespace bzg::certify {
 
@@ -101,7 +101,7 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
   const auto spawned = [&] { jobs.claim(); };
   // A thread that cannot be started (std::system_error) is done without: the workers that
   // run claim its jobs.
-  std::vector<std::thread> pool;
+  std::vector<PlacedThread> pool;
   pool.reserve(std::max(1u, threads) - 1);
   for (unsigned t = 1; t < std::max(1u, threads); ++t) {
     try {
@@ -110,9 +110,9 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
       break;
     }
   }
-  std::thread main_worker;
+  PlacedThread main_worker;
   try {
-    main_worker = std::thread(spawned);
+    main_worker = PlacedThread(spawned);
   } catch (...) {  // then no progress: this thread works instead
   }
   // A progress callback that throws stops the jobs; its exception comes after the joins (a
@@ -136,7 +136,7 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
   } else {
     jobs.claim();
   }
-  for (std::thread& t : pool) t.join();
+  for (PlacedThread& t : pool) t.join();
   if (jobs.failure) std::rethrow_exception(jobs.failure);
   if (progress_failure) std::rethrow_exception(progress_failure);
   return results;
@@ -153,16 +153,16 @@ void parallel_sort(It first, It last, unsigned threads, Less less) {
   }
   const It middle = first + (last - first) / 2;
   std::exception_ptr failure;
-  std::thread half;
+  PlacedThread half;
   try {
-    half = std::thread([&] {
+    half = PlacedThread([&] {
       try {
         std::sort(first, middle, less);
       } catch (...) {
         failure = std::current_exception();
       }
     });
-  } catch (const std::system_error&) {  // no thread to be had: one sort
+  } catch (...) {  // no thread to be had (std::system_error, std::bad_alloc): one sort
     std::sort(first, last, less);
     return;
   }
@@ -180,14 +180,21 @@ void parallel_sort(It first, It last, unsigned threads, Less less) {
 // main malloc arena. An exception in either reaches the caller once both have stopped.
 template <class Regularity, class Geometry>
 auto run_beside(bool beside, Regularity&& regularity, Geometry&& geometry) {
-  std::future<void> elements;
+  PlacedThread elements;
+  std::exception_ptr regularity_failure;
   if (beside) {
     try {
-      elements = std::async(std::launch::async, [&] { regularity(); });
-    } catch (const std::system_error&) {  // no thread to be had: one after the other
+      elements = PlacedThread([&] {
+        try {
+          regularity();
+        } catch (...) {
+          regularity_failure = std::current_exception();
+        }
+      });
+    } catch (...) {  // no thread to be had (std::system_error, std::bad_alloc): one after the other
     }
   }
-  if (!elements.valid()) {
+  if (!elements.joinable()) {
     regularity();
     return geometry();
   }
@@ -199,7 +206,8 @@ auto run_beside(bool beside, Regularity&& regularity, Geometry&& geometry) {
   } catch (...) {
     geometry_failure = std::current_exception();
   }
-  elements.get();
+  elements.join();
+  if (regularity_failure) std::rethrow_exception(regularity_failure);
   if (geometry_failure) std::rethrow_exception(geometry_failure);
   return std::move(*result);
 }

@@ -22,7 +22,7 @@ Workers::~Workers() {
   stop_ = true;  // published by the release below, read after the acquire in serve()
   generation_.fetch_add(1, std::memory_order_release);
   notify();
-  for (std::thread& t : threads_) t.join();
+  for (PlacedThread& t : threads_) t.join();
 }
 
 void Workers::notify() {

@@ -20,8 +20,9 @@
 #include <exception>
 #include <functional>
 #include <mutex>
-#include <thread>
 #include <vector>
+
+#include "certify/io/placed_thread.h"
 
 namespace bzg::certify {
 
@@ -59,7 +60,7 @@ class Workers {
   void serve();           // a started thread's loop
   bool run_background();  // one piece, if there is background work; false when none is left
 
-  std::vector<std::thread> threads_;
+  std::vector<PlacedThread> threads_;
   std::atomic<unsigned> generation_{0};  // bumped once per step, and once to stop
   std::atomic<unsigned> events_{0};      // bumped with every step, background start and stop
   std::atomic<unsigned> running_{0};     // started threads still in the current step

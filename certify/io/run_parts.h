@@ -5,8 +5,9 @@
 
 #include <cstddef>
 #include <system_error>
-#include <thread>
 #include <vector>
+
+#include "certify/io/placed_thread.h"
 
 namespace bzg {
 
@@ -15,17 +16,17 @@ namespace bzg {
 // catch and carry their own failures (an exception escaping a thread would end the process).
 template <class Part>
 void run_parts(std::size_t parts, const Part& part) {
-  std::vector<std::thread> threads;
+  std::vector<PlacedThread> threads;
   threads.reserve(parts > 0 ? parts - 1 : 0);  // std::bad_alloc here, before any thread runs
   for (std::size_t k = 1; k < parts; ++k) {
     try {
-      threads.emplace_back(part, k);
-    } catch (const std::system_error&) {
+      threads.emplace_back([&part, k] { part(k); });
+    } catch (...) {  // std::system_error, or std::bad_alloc for the thread's state
       part(k);
     }
   }
   if (parts > 0) part(0);
-  for (std::thread& t : threads) t.join();
+  for (PlacedThread& t : threads) t.join();
 }
 
 }  // namespace bzg
