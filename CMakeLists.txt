@@ -56,6 +56,11 @@ add_library(bzg_io STATIC
   certify/io/vtu_writer.cpp
   certify/io/exact_mesh.cpp)
 bzg_project_target(bzg_io)
+# The reader's newline count (file_data.cpp) is a loop GCC vectorizes only under its dynamic
+# cost model: -O2's very-cheap one leaves it scalar, 1.06 ms instead of 0.19 ms for the 3.3 MB
+# of the order-2 benchmark sphere (README, benchmark).
+set_source_files_properties(certify/io/file_data.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")
 target_link_libraries(bzg_io PUBLIC bzg_gmp)
 
 # bzg_gmsh_io: .msh through the Gmsh SDK (writing, reading Gmsh's in-memory model); no geometry.

@@ -32,7 +32,8 @@ bool in_parts(std::size_t file_size, unsigned threads) {
 }
 
 std::uint32_t count_newlines(const char* data, std::size_t n) {
-  std::uint32_t newlines = 0;  // a loop the compiler vectorizes
+  // A loop the compiler vectorizes (GCC with -fvect-cost-model=dynamic, CMakeLists.txt).
+  std::uint32_t newlines = 0;
   for (std::size_t i = 0; i < n; ++i) newlines += data[i] == '\n' ? 1 : 0;
   return newlines;
 }
