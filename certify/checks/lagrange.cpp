@@ -7,8 +7,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "certify/bernstein/integer.h"
-
 namespace bzg::certify {
 
 namespace {
@@ -54,9 +52,8 @@ mpq_class bernstein_at(int n, const Index4& alpha, const Index4& a) {
 
 // The inverse of the n by n rational matrix m (row-major), exactly, by Gauss-Jordan
 // elimination on [m | I]; nothing when m is singular. Zero entries are skipped: M is sparse (a
-// Bernstein polynomial vanishes on the facets its index avoids), which makes this faster than
-// a dense inversion up to order 5 (0.6 ms at order 4, 30 ms at order 7, once per element
-// type).
+// Bernstein polynomial vanishes on the facets its index avoids): 0.6 ms at order 4 and 30 ms
+// at order 7, once per element type (FLINT's dense fmpq_mat_inv, used before: 1.7 and 8.9 ms).
 std::optional<std::vector<mpq_class>> inverse_exactly(std::vector<mpq_class> m, std::size_t n) {
   std::vector<mpq_class> inv(n * n);
   for (std::size_t i = 0; i < n; ++i) inv[i * n + i] = 1;

@@ -110,9 +110,12 @@ std::vector<Result> parallel_map(std::size_t count, unsigned threads,
       break;
     }
   }
-  PlacedThread main_worker;
+  // The calling thread's share, on a plain std::thread: the caller only sleeps and reports,
+  // so starting beside it, where Linux puts a new thread, is right (placed_thread.h would put
+  // it on another CPU, with the pool's).
+  std::thread main_worker;
   try {
-    main_worker = PlacedThread(spawned);
+    main_worker = std::thread(spawned);
   } catch (...) {  // then no progress: this thread works instead
   }
   // A progress callback that throws stops the jobs; its exception comes after the joins (a

@@ -35,7 +35,8 @@ class PlacedThread {
   explicit PlacedThread(F&& f) {
     start(std::make_unique<Start>(std::function<void()>(std::forward<F>(f))));
   }
-  PlacedThread(PlacedThread&& o) noexcept : id_(o.id_), joinable_(std::exchange(o.joinable_, false)) {}
+  PlacedThread(PlacedThread&& o) noexcept
+      : id_(o.id_), joinable_(std::exchange(o.joinable_, false)) {}
   PlacedThread& operator=(PlacedThread&& o) noexcept {
     if (joinable_) std::terminate();  // as std::thread
     id_ = o.id_;
@@ -74,12 +75,14 @@ class PlacedThread {
 
   void start(std::unique_ptr<Start> s) {
     pthread_attr_t attr;
-    if (pthread_attr_init(&attr) != 0) throw std::system_error(std::make_error_code(std::errc::resource_unavailable_try_again));
+    if (pthread_attr_init(&attr) != 0)
+      throw std::system_error(std::make_error_code(std::errc::resource_unavailable_try_again));
     const int here = sched_getcpu();
     if (here >= 0 && sched_getaffinity(0, sizeof s->allowed, &s->allowed) == 0) {
       cpu_set_t elsewhere = s->allowed;
       CPU_CLR(here, &elsewhere);
-      if (CPU_COUNT(&elsewhere) > 0 && pthread_attr_setaffinity_np(&attr, sizeof elsewhere, &elsewhere) == 0)
+      if (CPU_COUNT(&elsewhere) > 0 &&
+          pthread_attr_setaffinity_np(&attr, sizeof elsewhere, &elsewhere) == 0)
         s->restore = true;
     }
     int error = pthread_create(&id_, &attr, &PlacedThread::entry, s.get());
