@@ -103,10 +103,10 @@ add_executable(bzg-certify
 bzg_project_target(bzg-certify)
 target_compile_definitions(bzg-certify PRIVATE BZG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bzg-certify PRIVATE bzg_certify CLI11::CLI11 nlohmann_json::nlohmann_json)
-# GMP, libstdc++ and libgcc linked into bzg-certify, only the C library shared: a process
-# starts in about 2.5 ms instead of 4 (README, benchmark), most of a small mesh's certificate
-# on two threads. Not in sanitizer builds, whose runtimes replace operator new and malloc, nor
-# where GMP's archives are missing.
+# GMP, libstdc++ and libgcc linked into bzg-certify, only the C library shared: `--version`
+# takes 2.7 ms instead of 6.9 with FLINT and the shared runtime (README, benchmark), a real
+# share of a small mesh's process on two threads. Not in sanitizer builds, whose runtimes
+# replace operator new and malloc, nor where GMP's archives are missing.
 option(BZG_STATIC_CERTIFY "link bzg-certify with GMP and the C++ runtime statically" ON)
 if(BZG_STATIC_CERTIFY AND GMP_STATIC_LIBRARY AND GMPXX_STATIC_LIBRARY
    AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
