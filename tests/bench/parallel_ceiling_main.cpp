@@ -3,18 +3,19 @@
 // machine, for `./run bench certify`. STEPS steps of a pseudo-random sequence, split evenly
 // over THREADS threads that share nothing (no memory traffic, no locks, one start each): a
 // perfectly parallel program. Its speedup, measured as a process of the same length as
-// bzg-certify's, is the ceiling for bzg-certify's speedup on the same machine. On the
-// two-core virtual machine this project was measured on it is well below the thread count for
-// short processes: two threads gain little in the first tens of milliseconds after the
-// machine was idle (README, benchmark). Prints the checksum (so the work cannot be elided);
-// exit 0, or 2 on bad arguments.
+// bzg-certify's, is the ceiling for bzg-certify's speedup on the same machine. Its threads
+// start as bzg-certify's do, on another CPU than the main thread's (PlacedThread): with
+// std::thread, Linux queued the second thread behind the main one on the development machine,
+// and the "ceiling" was one that bzg-certify could beat (README, benchmark). Prints the
+// checksum (so the work cannot be elided); exit 0, or 2 on bad arguments.
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <system_error>
-#include <thread>
 #include <vector>
+
+#include "certify/io/placed_thread.h"
 
 namespace {
 
@@ -46,11 +47,11 @@ int main(int argc, char** argv) {
   }
   const auto count = static_cast<std::size_t>(threads);
   std::vector<std::uint64_t> result(count);
-  std::vector<std::thread> pool;
+  std::vector<bzg::PlacedThread> pool;
   for (std::size_t t = 1; t < count; ++t)
     pool.emplace_back([&, t] { result[t] = steps_of(steps / count, t); });
   result[0] = steps_of(steps / count, 0);
-  for (std::thread& t : pool) t.join();
+  for (bzg::PlacedThread& t : pool) t.join();
   std::uint64_t sum = 0;
   for (std::uint64_t r : result) sum ^= r;
   std::printf("%llu\n", static_cast<unsigned long long>(sum));
