@@ -108,8 +108,10 @@ target_link_libraries(bzg-certify PRIVATE bzg_certify CLI11::CLI11 nlohmann_json
 # share of a small mesh's process on two threads. Not in sanitizer builds, whose runtimes
 # replace operator new and malloc, nor where GMP's archives are missing.
 option(BZG_STATIC_CERTIFY "link bzg-certify with GMP and the C++ runtime statically" ON)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" bzg_build_type)
+set(bzg_all_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${bzg_build_type}} ${CMAKE_EXE_LINKER_FLAGS}")
 if(BZG_STATIC_CERTIFY AND GMP_STATIC_LIBRARY AND GMPXX_STATIC_LIBRARY
-   AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+   AND NOT bzg_all_flags MATCHES "-fsanitize")
   set_target_properties(bzg-certify PROPERTIES BZG_STATIC_RUNTIME ON)
   target_link_options(bzg-certify PRIVATE -static-libstdc++ -static-libgcc)
 endif()

@@ -10,7 +10,10 @@
 //
 // A PlacedThread is created with its affinity set to the CPUs its creator may use minus the
 // one it is on (none set when that leaves nothing), and its first act is to take back its
-// creator's whole set, so it is not pinned: the hint only chooses where it starts. Otherwise as
+// creator's whole set, so it is not pinned: the hint only chooses where it starts. The price:
+// when the other CPUs are all busy, the thread waits for one of them even if its creator's is
+// about to be free (review: a spinner pinned to the other CPU made the worst of 200 starts
+// 4.1 ms, against 0.1 ms with std::thread; the median was 57 against 32 us). Otherwise as
 // std::thread: a start the system refuses throws std::system_error (callers fall back to
 // fewer threads), f must not throw (std::terminate), and a joinable one must be joined
 // before it is destroyed or assigned to.
@@ -68,6 +71,8 @@ class PlacedThread {
   // noexcept: an exception escaping f ends the process (std::terminate), as from std::thread.
   static void* entry(void* raw) noexcept {
     const std::unique_ptr<Start> s(static_cast<Start*>(raw));
+    // If this fails the thread keeps the hint's set (every allowed CPU but one): it runs, only
+    // less freely. A set changed by `taskset -p` between the start and here is overwritten.
     if (s->restore) pthread_setaffinity_np(pthread_self(), sizeof s->allowed, &s->allowed);
     s->body();
     return nullptr;
@@ -86,7 +91,11 @@ class PlacedThread {
         s->restore = true;
     }
     int error = pthread_create(&id_, &attr, &PlacedThread::entry, s.get());
-    if (error == EINVAL && s->restore) {  // the hint refused (a CPU set changed meanwhile)
+    // Refused with the hint: once more without it. glibc sets a new thread's affinity itself,
+    // so the hint can fail where a plain start would not: EINVAL when a CPU set changed
+    // meanwhile, EPERM where a seccomp filter forbids sched_setaffinity (found by review: every
+    // start refused, and the callers fell back to one thread).
+    if (error != 0 && s->restore) {
       pthread_attr_destroy(&attr);
       pthread_attr_init(&attr);
       s->restore = false;

@@ -4,10 +4,19 @@
 // where it started); a creator allowed a single CPU still gets its thread; and where the
 // creator may use two or more CPUs, threads start on another CPU than the creator's (what the
 // hint is for: on the development machine Linux otherwise queued most new threads behind
-// their creator).
+// their creator); and where setting an affinity is forbidden, threads still start.
 #include <doctest/doctest.h>
+#include <linux/filter.h>
+#include <linux/seccomp.h>
 #include <pthread.h>
 #include <sched.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstddef>
 
 #include <atomic>
 #include <stdexcept>
@@ -93,4 +102,39 @@ TEST_CASE("where the creator may use two or more CPUs, its threads start on anot
                                                           << " trials");
   CHECK(counted > 0);
   CHECK(2 * elsewhere > counted);
+}
+
+TEST_CASE("where sched_setaffinity is forbidden (a seccomp filter), a PlacedThread still starts") {
+  // In a child process: a filter that fails sched_setaffinity with EPERM, as a sandbox or a
+  // systemd SystemCallFilter may. glibc then refuses a start with an affinity (EPERM); the
+  // thread must start without it (review: every start was refused, and the certifier fell
+  // back to one thread). Exit 0: started and joined; 1: refused; 2: no filter to be had.
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    sock_filter filter[] = {
+        BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, nr)),
+        BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, __NR_sched_setaffinity, 0, 1),
+        BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ERRNO | (EPERM & SECCOMP_RET_DATA)),
+        BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ALLOW)};
+    sock_fprog program{static_cast<unsigned short>(sizeof filter / sizeof filter[0]), filter};
+    if (::prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0 ||
+        ::prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &program) != 0)
+      ::_exit(2);
+    try {
+      PlacedThread t([] {});
+      t.join();
+    } catch (...) {
+      ::_exit(1);
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  REQUIRE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 2) {
+    MESSAGE("no seccomp filter could be installed here: nothing to check");
+    return;
+  }
+  CHECK(WEXITSTATUS(status) == 0);
 }
