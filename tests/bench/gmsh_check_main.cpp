@@ -7,12 +7,20 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "tests/bench/gmsh_core.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
     std::fprintf(stderr, "usage: bzg_gmsh_check FILE.msh\n");
+    return 2;
+  }
+  // Gmsh opens a missing file as an empty model without an error.
+  if (std::FILE* f = std::fopen(argv[1], "rb")) {
+    std::fclose(f);
+  } else {
+    std::fprintf(stderr, "bzg_gmsh_check: %s: cannot open\n", argv[1]);
     return 2;
   }
   try {
@@ -22,6 +30,10 @@ int main(int argc, char** argv) {
     const auto r = bzg::bench::gmsh_core_check(bzg::bench::volume_element_tags());
     std::printf("elements %zu nonpositive %zu\n", r.elements, r.nonpositive);
     gmsh::finalize();
+  } catch (const std::string& message) {
+    // Gmsh 4.8 throws its error messages as std::string.
+    std::fprintf(stderr, "bzg_gmsh_check: %s: %s\n", argv[1], message.c_str());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bzg_gmsh_check: %s: %s\n", argv[1], e.what());
     return 2;

@@ -67,14 +67,20 @@ void make_mesh(const MeshSpec& spec) {
   gmsh::model::mesh::generate(3);
   gmsh::model::mesh::setOrder(spec.order);
   if (!spec.optimize) return;
-  try {
-    gmsh::model::mesh::optimize("HighOrder");
-  } catch (const std::exception& e) {
-    // Gmsh's high-order optimizer now and then stops short of its target and throws ("Failed
-    // to reach critical value in pass 1 for measure(s): ScaledJac": the order-2 torus of
-    // test_gmsh, about one run in ten on a loaded machine). The mesh is then as far as the
-    // optimizer took it: still a mesh to compare verdicts on. Anything else is an error.
-    if (std::string(e.what()).find("Failed to reach critical value") == std::string::npos) throw;
+  // Gmsh's high-order optimizer now and then stops short of its target and throws ("Failed to
+  // reach critical value in pass 1 for measure(s): ScaledJac": the order-2 torus of test_gmsh,
+  // about one run in ten on a loaded machine). It is run again from where it stopped, up to
+  // kOptimizerTries times; after that the mesh is as far as the optimizer took it, still a mesh
+  // to compare verdicts on. Anything else is an error. Gmsh 4.8 reports errors by throwing the
+  // message as a std::string, not a std::exception.
+  constexpr int kOptimizerTries = 3;
+  for (int attempt = 1; attempt <= kOptimizerTries; ++attempt) {
+    try {
+      gmsh::model::mesh::optimize("HighOrder");
+      return;
+    } catch (const std::string& message) {
+      if (message.find("Failed to reach critical value") == std::string::npos) throw;
+    }
   }
 }
 
