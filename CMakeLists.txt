@@ -40,6 +40,8 @@ function(bzg_project_target target)
                                               $<INSTALL_INTERFACE:include/bzg>)
 endfunction()
 
+find_package(Threads REQUIRED)
+
 # bzg_io: file formats only, no geometry; the one library reference/ and certify/ share. It
 # reads .msh natively, so the certifier does not load libgmsh (and OpenCASCADE) at start-up.
 add_library(bzg_io STATIC
@@ -52,6 +54,7 @@ add_library(bzg_io STATIC
   certify/io/msh_lines.cpp
   certify/io/msh_line_blocks.cpp
   certify/io/file_data.cpp
+  certify/io/part_team.cpp
   certify/io/fresh_memory.cpp
   certify/io/vtu_writer.cpp
   certify/io/exact_mesh.cpp)
@@ -61,7 +64,7 @@ bzg_project_target(bzg_io)
 # of the order-2 benchmark sphere (README, benchmark).
 set_source_files_properties(certify/io/file_data.cpp PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")
-target_link_libraries(bzg_io PUBLIC bzg_gmp)
+target_link_libraries(bzg_io PUBLIC bzg_gmp Threads::Threads)
 
 # bzg_gmsh_io: .msh through the Gmsh SDK (writing, reading Gmsh's in-memory model); no geometry.
 find_library(GMSH_LIBRARY gmsh REQUIRED)
@@ -92,7 +95,6 @@ add_library(bzg_certify STATIC
   certify/checks/direction_search.cpp
   certify/checks/workers.cpp)
 bzg_project_target(bzg_certify)
-find_package(Threads REQUIRED)
 target_link_libraries(bzg_certify PUBLIC bzg_io Threads::Threads)
 
 add_executable(bzg-certify

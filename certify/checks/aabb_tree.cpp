@@ -102,56 +102,16 @@ bool AabbTree::splits_first(int a, int b) const {
   return nb.left < 0 || (na.left >= 0 && na.end - na.begin >= nb.end - nb.begin);
 }
 
-void AabbTree::pairs(int a, int b, std::vector<std::pair<std::size_t, std::size_t>>& out) const {
-  const Node& na = nodes_[static_cast<std::size_t>(a)];
-  const Node& nb = nodes_[static_cast<std::size_t>(b)];
-  if (!boxes_meet(na.box, nb.box)) return;
-  if (na.left < 0 && nb.left < 0) {
-    for (std::size_t i = na.begin; i < na.end; ++i)
-      for (std::size_t j = nb.begin; j < nb.end; ++j)
-        if (boxes_meet(boxes_[order_[i]], boxes_[order_[j]]))
-          out.emplace_back(std::min(order_[i], order_[j]), std::max(order_[i], order_[j]));
-    return;
-  }
-  if (splits_first(a, b)) {
-    pairs(na.left, b, out);
-    pairs(na.right, b, out);
-  } else {
-    pairs(a, nb.left, out);
-    pairs(a, nb.right, out);
-  }
-}
-
-void AabbTree::self_pairs(int a, std::vector<std::pair<std::size_t, std::size_t>>& out) const {
-  const Node& n = nodes_[static_cast<std::size_t>(a)];
-  if (n.left < 0) {
-    for (std::size_t i = n.begin; i < n.end; ++i)
-      for (std::size_t j = i + 1; j < n.end; ++j)
-        if (boxes_meet(boxes_[order_[i]], boxes_[order_[j]]))
-          out.emplace_back(std::min(order_[i], order_[j]), std::max(order_[i], order_[j]));
-    return;
-  }
-  self_pairs(n.left, out);
-  self_pairs(n.right, out);
-  pairs(n.left, n.right, out);
-}
-
-void AabbTree::keep_exactly_meeting(std::vector<std::pair<std::size_t, std::size_t>>& pairs) const {
-  if (exact_.empty()) return;
-  pairs.erase(
-      std::remove_if(pairs.begin(), pairs.end(),
-                     [&](const auto& p) { return !boxes_meet(exact_[p.first], exact_[p.second]); }),
-      pairs.end());
-}
-
 std::vector<std::pair<std::size_t, std::size_t>> AabbTree::meeting_pairs() const {
   std::vector<std::pair<std::size_t, std::size_t>> out;
-  if (!nodes_.empty()) self_pairs(0, out);
-  keep_exactly_meeting(out);
+  for_each_meeting_pair([&out](std::size_t i, std::size_t j) {
+    out.emplace_back(i, j);
+    return true;
+  });
   return out;
 }
 
-// Rounds of expansion, each part replaced by what self_pairs / pairs would recurse into, in
+// Rounds of expansion, each part replaced by what visit_self / visit_pairs would recurse into, in
 // their order: a node's own pairs become its children's own pairs and the pairs between
 // them; a pair of nodes whose boxes do not meet is dropped, one that meets becomes the two
 // pairs of the split node's children. Leaves (and pairs of leaves) stay as they are.
@@ -196,11 +156,10 @@ std::vector<AabbTree::Part> AabbTree::parts(std::size_t k) const {
 
 std::vector<std::pair<std::size_t, std::size_t>> AabbTree::part_pairs(const Part& part) const {
   std::vector<std::pair<std::size_t, std::size_t>> out;
-  if (part.a == part.b)
-    self_pairs(part.a, out);
-  else
-    pairs(part.a, part.b, out);
-  keep_exactly_meeting(out);
+  for_each_part_pair(part, [&out](std::size_t i, std::size_t j) {
+    out.emplace_back(i, j);
+    return true;
+  });
   return out;
 }
 

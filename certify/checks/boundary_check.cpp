@@ -23,6 +23,12 @@ namespace {
 using Ids = std::vector<std::uint32_t>;
 // Parts of the box tree's traversal per thread: enough for the threads to balance the load.
 constexpr std::size_t kPartsPerThread = 32;
+// The exact phase's first batch of pairs (then twice as many each time): on the meshes of the
+// test suite and the benchmark, all the pairs the filter leaves, in one batch.
+constexpr std::size_t kFirstExactBatch = 4096;
+// At least one part of the box tree's pairs per this many boundary facets: small first waves
+// where facets lie on one another (check_pairs).
+constexpr std::size_t kFacetsPerPart = 64;
 // A table indexed by point id (the sides' counting sort, the vertex fans) while the largest id
 // is below this many per entry; a comparison sort or a hash map beyond.
 constexpr std::size_t kDenseIdsFactor = 16;
@@ -258,8 +264,66 @@ DoubleBox box_of(const Facet& f) {
   return enclosing(exact);
 }
 
+// One part of the box tree's pairs through the filter: the pairs it cannot decide, each with
+// the number of the part's pairs tested up to it.
+struct PartPairs {
+  std::size_t tested = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> rest;
+  std::vector<std::size_t> tested_at;
+};
+
+PartPairs filter_part(const AabbTree& tree, const AabbTree::Part& part,
+                      const std::vector<Facet>& facets) {
+  PartPairs r;
+  tree.for_each_part_pair(part, [&](std::size_t i, std::size_t j) {
+    ++r.tested;
+    const Facet& a = facets[i];
+    const Facet& b = facets[j];
+    if (!(a.bounded && b.bounded && a.degree == b.degree &&
+          separate_by_filter(*a.bounded, *b.bounded, a.degree, contact_of(a, b)))) {
+      r.rest.emplace_back(i, j);
+      r.tested_at.push_back(r.tested);
+    }
+    return true;
+  });
+  return r;
+}
+
+// The exact subdivision on `rest` in batches in its order (the same batches on any number of
+// threads): crossing and undecided pairs into `out`. Returns the index of the pair that brings
+// the crossing pairs to kCrossingWitnessLimit, or rest.size() when none does.
+std::size_t exact_pairs(const MeshView& mesh, std::vector<Facet>& facets, Workers& workers,
+                        const std::vector<std::pair<std::size_t, std::size_t>>& rest,
+                        BoundaryCheck& out) {
+  for (std::size_t begin = 0, batch = kFirstExactBatch; begin < rest.size(); batch *= 2) {
+    const std::size_t end = std::min(rest.size(), begin + batch);
+    std::vector<std::size_t> need;
+    for (std::size_t i = begin; i < end; ++i)
+      need.insert(need.end(), {rest[i].first, rest[i].second});
+    make_exact(mesh, facets, need, workers);
+    const auto verdicts = parallel_map<EmbeddingVerdict>(end - begin, workers, [&](std::size_t i) {
+      const auto& [a, b] = rest[begin + i];
+      return check_facet_pair(*facets[a].exact, *facets[b].exact).verdict;
+    });
+    for (std::size_t i = begin; i < end; ++i) {
+      if (verdicts[i - begin] == EmbeddingVerdict::Undecided) out.undecided.push_back(rest[i]);
+      if (verdicts[i - begin] != EmbeddingVerdict::Crossing) continue;
+      out.crossing.push_back(rest[i]);
+      if (out.crossing.size() == kCrossingWitnessLimit) return i;
+    }
+    begin = end;
+  }
+  return rest.size();
+}
+
 // Embedding of every pair whose boxes meet: the filter on the whole facets, the exact
-// subdivision (check_facet_pair) for the pairs it cannot decide.
+// subdivision (check_facet_pair) for the pairs it cannot decide, until kCrossingWitnessLimit
+// pairs are proven to cross: one already leaves the certificate unproven, and pieces of a mesh
+// lying on one another cross quadratically often (300 random tetrahedra in a cube: 186,447
+// crossing pairs, 22 s). The tree's parts go in waves: the first part alone, then, while the
+// last wave found crossing pairs, twice as many parts as before, else all the others (an
+// embedded boundary: two waves). Pairs, verdicts and counts are those of one serial pass that
+// stops at the limit-th crossing pair, on any number of threads.
 void check_pairs(const MeshView& mesh, std::vector<Facet>& facets, Workers& workers,
                  BoundaryCheck& out) {
   std::vector<std::size_t> no_filter;
@@ -268,45 +332,37 @@ void check_pairs(const MeshView& mesh, std::vector<Facet>& facets, Workers& work
   make_exact(mesh, facets, no_filter, workers);
   const AabbTree tree(parallel_map<DoubleBox>(facets.size(), workers,
                                               [&](std::size_t i) { return box_of(facets[i]); }));
-  // The pairs whose boxes meet, found and filtered part by part on the team's threads (the
-  // tree's traversal was a serial 0.8 ms beside the filter's 7.6 on the order-2 sphere), and
-  // collected in the tree's pair order: the same list on any number of threads.
-  struct PartPairs {
-    std::size_t tested = 0;
-    std::vector<std::pair<std::size_t, std::size_t>> rest;  // the filter could not decide
-  };
-  const auto parts = tree.parts(kPartsPerThread * workers.size());
-  const auto filtered = parallel_map<PartPairs>(parts.size(), workers, [&](std::size_t k) {
-    PartPairs r;
-    for (const auto& [i, j] : tree.part_pairs(parts[k])) {
-      ++r.tested;
-      const Facet& a = facets[i];
-      const Facet& b = facets[j];
-      if (!(a.bounded && b.bounded && a.degree == b.degree &&
-            separate_by_filter(*a.bounded, *b.bounded, a.degree, contact_of(a, b))))
-        r.rest.emplace_back(i, j);
+  // Found and filtered part by part on the team's threads (the tree's traversal was a serial
+  // 0.8 ms beside the filter's 7.6 on the order-2 sphere).
+  const auto parts =
+      tree.parts(std::max(kPartsPerThread * workers.size(), facets.size() / kFacetsPerPart));
+  std::size_t tested = 0, left = 0;  // over the waves so far
+  for (std::size_t begin = 0, wave = 1; begin < parts.size();) {
+    const std::size_t end = std::min(parts.size(), begin + wave);
+    const auto filtered = parallel_map<PartPairs>(end - begin, workers, [&](std::size_t k) {
+      return filter_part(tree, parts[begin + k], facets);
+    });
+    std::vector<std::pair<std::size_t, std::size_t>> rest;
+    std::vector<std::size_t> tested_at;
+    for (const PartPairs& part : filtered) {
+      rest.insert(rest.end(), part.rest.begin(), part.rest.end());
+      for (std::size_t t : part.tested_at) tested_at.push_back(tested + t);
+      tested += part.tested;
     }
-    return r;
-  });
-  std::vector<std::pair<std::size_t, std::size_t>> rest;
-  std::vector<std::size_t> need;
-  for (const PartPairs& part : filtered) {
-    out.pairs_tested += part.tested;
-    for (const auto& pair : part.rest) {
-      rest.push_back(pair);
-      need.push_back(pair.first);
-      need.push_back(pair.second);
+    const std::size_t crossing_before = out.crossing.size();
+    const std::size_t stop = exact_pairs(mesh, facets, workers, rest, out);
+    if (stop < rest.size()) {
+      out.stopped = true;
+      out.pairs_tested = tested_at[stop];
+      out.pairs_by_filter = out.pairs_tested - (left + stop + 1);
+      return;
     }
+    left += rest.size();
+    wave = out.crossing.size() > crossing_before ? 2 * wave : parts.size();
+    begin = end;
   }
-  out.pairs_by_filter = out.pairs_tested - rest.size();
-  make_exact(mesh, facets, need, workers);
-  const auto verdicts = parallel_map<EmbeddingVerdict>(rest.size(), workers, [&](std::size_t i) {
-    return check_facet_pair(*facets[rest[i].first].exact, *facets[rest[i].second].exact).verdict;
-  });
-  for (std::size_t i = 0; i < rest.size(); ++i) {
-    if (verdicts[i] == EmbeddingVerdict::Crossing) out.crossing.push_back(rest[i]);
-    if (verdicts[i] == EmbeddingVerdict::Undecided) out.undecided.push_back(rest[i]);
-  }
+  out.pairs_tested = tested;
+  out.pairs_by_filter = tested - left;
 }
 
 }  // namespace

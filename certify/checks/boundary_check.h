@@ -19,6 +19,8 @@ namespace bzg::certify {
 class MeshView;
 class Workers;
 
+inline constexpr std::size_t kCrossingWitnessLimit = 1000;
+
 struct BoundaryCheck {
   bool closed = false;         // every boundary edge is shared by exactly two boundary facets
   std::size_t components = 0;  // connected components of the boundary surface (via edges)
@@ -26,8 +28,10 @@ struct BoundaryCheck {
   bool checked = false;        // every pair of boundary facets whose boxes meet was decided
   bool embedded = false;       // when checked: no two boundary facets meet outside what they share
   std::string problem;         // first failure, if any
-  // Pairs of indices into the boundary list: proven crossing, and undecided (budget).
+  // Pairs of indices into the boundary list: proven crossing, and undecided (budget). At
+  // kCrossingWitnessLimit crossing pairs the testing stops (stopped): pairs after them untested.
   std::vector<std::pair<std::size_t, std::size_t>> crossing, undecided;
+  bool stopped = false;
   std::size_t pairs_tested = 0;     // facet pairs whose (outward-rounded) boxes meet
   std::size_t pairs_by_filter = 0;  // of those, proven by the filter alone
   std::size_t exact_facets = 0;     // boundary facets converted exactly

@@ -233,7 +233,7 @@ std::optional<bool> flat_by_filter(const Net& net, int n) {
   return std::nullopt;
 }
 
-std::array<std::array<double, 3>, 2> enclosing_box(const Net& net) {
+std::array<std::array<double, 3>, 2> enclosing_box(std::span<const BoundedPoint> net) {
   std::array<std::array<double, 3>, 2> box{
       {{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}}};
   for (const BoundedPoint& p : net)

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "certify/bernstein/bounded_double.h"
@@ -29,7 +30,7 @@ bool separate_by_filter(const std::vector<BoundedPoint>& a, const std::vector<Bo
 // nothing when the filter cannot tell (the exact is_flat decides).
 std::optional<bool> flat_by_filter(const std::vector<BoundedPoint>& net, int n);
 
-// A box that contains every exact control point: each bounded coordinate's enclosure.
-std::array<std::array<double, 3>, 2> enclosing_box(const std::vector<BoundedPoint>& net);
+// A box that contains every exact point: each bounded coordinate's enclosure.
+std::array<std::array<double, 3>, 2> enclosing_box(std::span<const BoundedPoint> net);
 
 }  // namespace bzg::certify

@@ -8,6 +8,7 @@
 
 #include <gmpxx.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -131,5 +132,9 @@ class LagrangeToBernstein {
   // point on an edge or a facet depends only on the nodes there).
   std::vector<std::vector<std::size_t>> nonzero_rows_;
 };
+
+// The conversions of a mesh's tetrahedron blocks, one per block, shared by the checks that need
+// them (const: read by several threads at once; lagrange_conversions in mesh_view.h).
+using SharedConversions = std::vector<std::shared_ptr<const LagrangeToBernstein>>;
 
 }  // namespace bzg::certify

@@ -51,7 +51,7 @@ MeshCheckResult check_mesh_geometry(const MeshView& mesh, unsigned threads) {
   return check_mesh_geometry(mesh, workers);
 }
 
-MeshCheckResult check_mesh_geometry(const MeshView& mesh, Workers& workers) {
+MeshCheckResult check_mesh_geometry(const MeshView& mesh, Workers& workers, PairwiseTest pairwise) {
   MeshCheckResult r;
   auto start = std::chrono::steady_clock::now();
   const auto lap = [&start] {
@@ -61,12 +61,28 @@ MeshCheckResult check_mesh_geometry(const MeshView& mesh, Workers& workers) {
     return t;
   };
   r.facets = check_facets(mesh, workers);
-  r.overlaps = overlapping_pairs(mesh, &r.overlap_stats);
+  if (pairwise == PairwiseTest::run)
+    r.overlaps = overlapping_pairs(mesh, workers, &r.overlap_stats);
+  else
+    r.pairwise_deferred = true;
   for (std::size_t i = 0; i < mesh.size(); ++i) r.pairwise_elements += mesh.pairwise(i) ? 1 : 0;
   r.facet_seconds = lap();
   r.boundary = check_boundary(mesh, r.facets.boundary, workers);
   r.boundary_seconds = lap();
   return r;
+}
+
+void finish_overlaps(MeshCheckResult& r, const MeshView& mesh, Workers& workers) {
+  if (!r.pairwise_deferred) return;
+  r.pairwise_deferred = false;
+  if (r.injectivity == "certified") {
+    r.overlaps_by_certificate = true;
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  r.overlaps = overlapping_pairs(mesh, workers, &r.overlap_stats);
+  r.facet_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void set_injectivity(MeshCheckResult& r, const MeshView& mesh, bool all_regular) {
@@ -82,6 +98,7 @@ void set_injectivity(MeshCheckResult& r, const MeshView& mesh, bool all_regular)
   else if (!r.boundary.crossing.empty())
     r.injectivity = "not certified: boundary facets cross (" +
                     facet_pair_text(r, tags, r.boundary.crossing[0]) + ", " +
+                    (r.boundary.stopped ? "at least " : "") +
                     std::to_string(r.boundary.crossing.size()) + " pairs)";
   else if (!r.boundary.undecided.empty())
     r.injectivity = "not certified: the boundary's embedding is undecided for " +

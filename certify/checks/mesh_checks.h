@@ -18,6 +18,8 @@ struct MeshCheckResult {
   std::vector<OverlapPair> overlaps;  // linear versions whose interiors intersect
   std::size_t pairwise_elements = 0;  // elements in the pairwise test
   OverlapStats overlap_stats;         // how the pairwise test was decided
+  bool pairwise_deferred = false;     // left to finish_overlaps (PairwiseTest::when_needed)
+  bool overlaps_by_certificate = false;  // not tested pairwise: the certificate excludes them
   BoundaryCheck boundary;
   // The injectivity certificate: "certified" (every hypothesis checked), or "not certified:
   // <first failed or unchecked hypothesis>".
@@ -36,8 +38,22 @@ MeshCheckResult check_mesh(const MeshView& mesh, bool all_regular, unsigned thre
 // not need its result): the facet, overlap and boundary checks, with `injectivity` left
 // empty; then the injectivity verdict from them and the regularity result.
 MeshCheckResult check_mesh_geometry(const MeshView& mesh, unsigned threads = 1);
-MeshCheckResult check_mesh_geometry(const MeshView& mesh, Workers& workers);
 void set_injectivity(MeshCheckResult& r, const MeshView& mesh, bool all_regular);
+
+// The pairwise overlap test at once (run), or only where the injectivity certificate leaves it
+// something to find (when_needed). when_needed is for views whose pairwise elements are all
+// straight (MshView): a straight element is its own linear version, so an overlapping pair
+// contradicts the injective mesh map that the certificate proves
+// (proofs_notes/injectivity_certificate.md). With a certificate the test adds nothing; without
+// one it finds the witnesses. It took 1.25 of the 1.3 s of an 89,323-element linear sphere.
+// (In the exact format a linear version of a curved element can overlap where the elements do
+// not: run.)
+enum class PairwiseTest { run, when_needed };
+MeshCheckResult check_mesh_geometry(const MeshView& mesh, Workers& workers,
+                                    PairwiseTest pairwise = PairwiseTest::run);
+// After set_injectivity, for PairwiseTest::when_needed: the pairwise test when the
+// certificate does not hold, otherwise overlaps_by_certificate. Nothing for run.
+void finish_overlaps(MeshCheckResult& r, const MeshView& mesh, Workers& workers);
 
 // The same on exact nets. pairwise[i]: element i takes part in the pairwise overlap test
 // (straight elements, and in the exact format every element's linear version).

@@ -155,9 +155,14 @@ struct MeshRegularityRun::State {
   State(const MshFile& m, const MeshRegularityOptions& o) : mesh(m), options(o) {}
   const MshFile& mesh;
   MeshRegularityOptions options;
-  std::vector<std::unique_ptr<LagrangeToBernstein>> conversions;
+  SharedConversions conversions;
   std::vector<std::unique_ptr<LagrangeJacobianFilter>> filters;
-  std::vector<Job> jobs;
+  // Element i of the mesh (blocks one after another) is element i - starts[b] of block b, for
+  // the last b with starts[b] <= i. Not a list of jobs: writing one for every element was
+  // 0.1 ms on the order-2 sphere when its memory was already there, up to 1.9 ms when it
+  // was fresh, before any thread could help (issue 14).
+  std::vector<std::size_t> starts;
+  std::size_t elements = 0;
   std::set<int> orders;
   std::size_t piece_size = 1;
   std::atomic<std::size_t> next{0}, done{0};
@@ -174,25 +179,33 @@ struct MeshRegularityRun::State {
     const auto now = std::chrono::steady_clock::now();
     if (now - last_progress < std::chrono::seconds(1)) return;
     last_progress = now;
-    options.progress(done.load(), jobs.size());
+    options.progress(done.load(), elements);
+  }
+
+  Job job(std::size_t i) const {
+    const auto b = static_cast<std::size_t>(std::upper_bound(starts.begin(), starts.end(), i) -
+                                            starts.begin()) - 1;
+    return Job{&mesh.tetrahedra[b], conversions[b].get(), filters[b].get(), i - starts[b]};
   }
 };
 
-MeshRegularityRun::MeshRegularityRun(const MshFile& mesh, const MeshRegularityOptions& options)
+MeshRegularityRun::MeshRegularityRun(const MshFile& mesh, const MeshRegularityOptions& options,
+                                     SharedConversions conversions)
     : state_(std::make_unique<State>(mesh, options)) {
   check_certifiable(mesh, options);
   State& s = *state_;
+  s.conversions = conversions.empty() ? lagrange_conversions(mesh) : std::move(conversions);
   int highest = 1;
-  for (const MshTetrahedra& block : mesh.tetrahedra) {
-    s.conversions.push_back(lagrange_conversion(block.type));
-    s.filters.push_back(std::make_unique<LagrangeJacobianFilter>(*s.conversions.back()));
+  for (std::size_t b = 0; b < mesh.tetrahedra.size(); ++b) {
+    const MshTetrahedra& block = mesh.tetrahedra[b];
+    s.filters.push_back(std::make_unique<LagrangeJacobianFilter>(*s.conversions[b]));
     s.orders.insert(block.type.order);
     highest = std::max(highest, block.type.order);
-    for (std::size_t e = 0; e < block.tags.size(); ++e)
-      s.jobs.push_back(Job{&block, s.conversions.back().get(), s.filters.back().get(), e});
+    s.starts.push_back(s.elements);
+    s.elements += block.tags.size();
   }
   s.piece_size = std::max<std::size_t>(1, kPieceCoefficients / simplex3_count(3 * (highest - 1)));
-  s.rest.resize((s.jobs.size() + s.piece_size - 1) / s.piece_size);
+  s.rest.resize((s.elements + s.piece_size - 1) / s.piece_size);
 }
 
 MeshRegularityRun::~MeshRegularityRun() = default;
@@ -201,13 +214,15 @@ bool MeshRegularityRun::piece() {
   State& s = *state_;
   if (s.failed.load(std::memory_order_relaxed)) return false;
   const std::size_t begin = s.next.fetch_add(s.piece_size);
-  if (begin >= s.jobs.size()) return false;
-  const std::size_t end = std::min(s.jobs.size(), begin + s.piece_size);
+  if (begin >= s.elements) return false;
+  const std::size_t end = std::min(s.elements, begin + s.piece_size);
   auto& rest = s.rest[begin / s.piece_size];  // this piece's alone: no lock
   try {
-    for (std::size_t i = begin; i < end; ++i)
-      if (!(s.options.element.use_filter && fast_filter_regular(s.mesh, s.jobs[i])))
-        rest.emplace_back(i, certify_job(s.mesh, s.jobs[i], s.options.element));
+    for (std::size_t i = begin; i < end; ++i) {
+      const Job job = s.job(i);
+      if (!(s.options.element.use_filter && fast_filter_regular(s.mesh, job)))
+        rest.emplace_back(i, certify_job(s.mesh, job, s.options.element));
+    }
     s.done += end - begin;
     if (s.options.progress) s.report_progress();
   } catch (...) {  // the other pieces stop; the caller gets the exception (workers.h)
@@ -221,17 +236,17 @@ MeshRegularity MeshRegularityRun::result() const {
   const State& s = *state_;
   // The elements the fast filter decided are counted as the rest's complement: only once
   // every element has been through a piece.
-  if (s.failed || s.done != s.jobs.size())
+  if (s.failed || s.done != s.elements)
     throw std::logic_error("MeshRegularityRun::result: not every element has been checked");
   std::vector<RegularityResult> results;
   std::vector<std::size_t> tags;
   for (const auto& piece : s.rest)
     for (const auto& [k, r] : piece) {
       results.push_back(r);
-      tags.push_back(s.jobs[k].block->tags[s.jobs[k].element]);
+      tags.push_back(s.job(k).block->tags[s.job(k).element]);
     }
   MeshRegularity out = summarize(results, tags, std::vector<int>(s.orders.begin(), s.orders.end()));
-  const std::size_t by_fast_filter = s.jobs.size() - results.size();
+  const std::size_t by_fast_filter = s.elements - results.size();
   out.elements += by_fast_filter;
   out.regular += by_fast_filter;
   out.by_filter += by_fast_filter;

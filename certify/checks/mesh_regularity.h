@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "certify/checks/lagrange.h"
 #include "certify/checks/regularity.h"
 #include "certify/io/msh_file.h"
 
@@ -58,7 +59,9 @@ MeshRegularity certify_mesh_regularity(const MshFile& mesh, const MeshRegularity
 // certify_mesh_regularity is this on a team of its own.
 class MeshRegularityRun {
  public:
-  MeshRegularityRun(const MshFile& mesh, const MeshRegularityOptions& options);
+  // With the blocks' conversions when the caller has them already (lagrange_conversions).
+  MeshRegularityRun(const MshFile& mesh, const MeshRegularityOptions& options,
+                    SharedConversions conversions = {});
   ~MeshRegularityRun();
   MeshRegularityRun(const MeshRegularityRun&) = delete;
   MeshRegularityRun& operator=(const MeshRegularityRun&) = delete;

@@ -181,6 +181,12 @@ std::unique_ptr<LagrangeToBernstein> lagrange_conversion(const MshElementType& t
   }
 }
 
+SharedConversions lagrange_conversions(const MshFile& mesh) {
+  SharedConversions out;
+  for (const MshTetrahedra& block : mesh.tetrahedra) out.push_back(lagrange_conversion(block.type));
+  return out;
+}
+
 NetsView::NetsView(const std::vector<ElementNet>& nets, const std::vector<std::size_t>& tags,
                    const std::vector<bool>& pairwise)
     : nets_(nets), tags_(tags), pairwise_(pairwise) {
@@ -219,7 +225,8 @@ MshView::MshView(const MshFile& mesh, unsigned threads) : mesh_(mesh) {
   build(workers);
 }
 
-MshView::MshView(const MshFile& mesh, Workers& workers) : mesh_(mesh) {
+MshView::MshView(const MshFile& mesh, Workers& workers, SharedConversions conversions)
+    : mesh_(mesh), conversions_(std::move(conversions)) {
   build(workers);
 }
 
@@ -227,10 +234,10 @@ void MshView::build(Workers& workers) {
   const MshFile& mesh = mesh_;
   // Node coordinates are exact doubles: equal doubles, equal points.
   const std::vector<std::uint32_t> node_id = canonical_ids(mesh.coordinates);
+  if (conversions_.empty()) conversions_ = lagrange_conversions(mesh);
   for (std::size_t b = 0; b < mesh.tetrahedra.size(); ++b) {
     const MshTetrahedra& block = mesh.tetrahedra[b];
-    conversions_.push_back(lagrange_conversion(block.type));
-    const LagrangeToBernstein& conversion = *conversions_.back();
+    const LagrangeToBernstein& conversion = *conversions_[b];
     const int n = conversion.order();
     const std::size_t count = conversion.num_nodes();
     std::vector<std::size_t> position(count);  // node k -> its control point's storage index

@@ -70,7 +70,9 @@ class MshView final : public MeshView {
  public:
   // Straightness is decided on `threads` threads. Throws std::invalid_argument as exact_nets.
   explicit MshView(const MshFile& mesh, unsigned threads = 1);
-  MshView(const MshFile& mesh, Workers& workers);  // on the team's threads
+  // On the team's threads; with the blocks' conversions when the caller has them already
+  // (lagrange_conversions: certify_msh makes them once for this and the regularity check).
+  MshView(const MshFile& mesh, Workers& workers, SharedConversions conversions = {});
   std::size_t size() const override { return elements_.size(); }
   int degree(std::size_t e) const override;
   std::size_t tag(std::size_t e) const override;
@@ -88,7 +90,7 @@ class MshView final : public MeshView {
   bool straight(std::size_t e) const;
 
   const MshFile& mesh_;
-  std::vector<std::unique_ptr<LagrangeToBernstein>> conversions_;  // one per block
+  SharedConversions conversions_;  // one per block
   std::vector<Element> elements_;
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> ids_;
@@ -100,5 +102,10 @@ class MshView final : public MeshView {
 // checked alone by require_supported, at no cost), or reference nodes off the lattice.
 std::unique_ptr<LagrangeToBernstein> lagrange_conversion(const MshElementType& t);
 void require_supported(const MshElementType& t);
+
+// lagrange_conversion of every tetrahedron block of the mesh, in order. The exact inverse
+// behind each costs 0.1 ms at order 2, 0.6 ms at order 4 and 30 ms at order 7, serially:
+// made once per certificate, not once per check that needs them.
+SharedConversions lagrange_conversions(const MshFile& mesh);
 
 }  // namespace bzg::certify

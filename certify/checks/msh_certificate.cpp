@@ -20,7 +20,11 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 MshCertificate certify_msh(const MshFile& mesh, const MeshRegularityOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   MshCertificate out;
-  MeshRegularityRun run(mesh, options);
+  // The refusals first (the conversions below would name an unsupported type before a
+  // hexahedron), then the conversions, once for both checks.
+  check_certifiable(mesh, options);
+  const SharedConversions conversions = lagrange_conversions(mesh);
+  MeshRegularityRun run(mesh, options, conversions);
   const std::function<bool()> piece = [&] { return run.piece(); };
   Workers workers(options.threads);
   BackgroundWork regularity(workers, piece);
@@ -34,9 +38,9 @@ MshCertificate certify_msh(const MshFile& mesh, const MeshRegularityOptions& opt
   std::exception_ptr checks_failure;
   try {
     const auto view_start = std::chrono::steady_clock::now();
-    out.view = std::make_unique<MshView>(mesh, workers);
+    out.view = std::make_unique<MshView>(mesh, workers, conversions);
     out.conversion_seconds = seconds_since(view_start);
-    out.checks = check_mesh_geometry(*out.view, workers);
+    out.checks = check_mesh_geometry(*out.view, workers, PairwiseTest::when_needed);
   } catch (...) {
     checks_failure = std::current_exception();
   }
@@ -48,6 +52,7 @@ MshCertificate certify_msh(const MshFile& mesh, const MeshRegularityOptions& opt
   if (checks_failure) std::rethrow_exception(checks_failure);
   out.regularity = run.result();
   set_injectivity(out.checks, *out.view, out.regularity.regular == out.regularity.elements);
+  finish_overlaps(out.checks, *out.view, workers);
   return out;
 }
 

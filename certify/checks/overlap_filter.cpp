@@ -59,34 +59,46 @@ BVec axis(const FilterTet& a, const FilterTet& b, int k, Classes& c) {
   return cross(sub(a.corners[ea[1]], a.corners[ea[0]]), sub(b.corners[eb[1]], b.corners[eb[0]]));
 }
 
-}  // namespace
+// The classes of equal ids between a's corners (0..3) and b's (4..7), and the sixteen
+// differences b_j - a_i: the same on every axis of a pair, so made once per pair.
+struct PairTerms {
+  Classes shared;
+  std::array<std::array<BVec, 4>, 4> diff;  // diff[i][j] = b_j - a_i
+};
+
+PairTerms pair_terms(const FilterTet& a, const FilterTet& b) {
+  PairTerms t;
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = 0; j < 4; ++j) {
+      if (a.ids[i] == b.ids[j]) t.shared.unite(static_cast<int>(i), 4 + static_cast<int>(j));
+      t.diff[i][j] = sub(b.corners[j], a.corners[i]);
+    }
+  return t;
+}
+
+// The same edge in both (equal ids at its ends, either way round): m = e x (+-e) = 0, which
+// the exact test never calls separating. Needs only ids.
+bool same_edge_axis(const FilterTet& a, const FilterTet& b, int k) {
+  if (k < 8) return false;
+  const auto& ea = kTetEdges[static_cast<std::size_t>(k - 8) / 6];
+  const auto& eb = kTetEdges[static_cast<std::size_t>(k - 8) % 6];
+  const std::array<std::uint32_t, 2> ia{a.ids[ea[0]], a.ids[ea[1]]};
+  const std::array<std::uint32_t, 2> ib{b.ids[eb[0]], b.ids[eb[1]]};
+  return ia == ib || (ia[0] == ib[1] && ia[1] == ib[0]);
+}
 
 // Weakly separated on m iff max_i m.a_i <= min_j m.b_j or the other way round, i.e. iff the
 // sixteen d_ij = m.(b_j - a_i) are all >= 0 (or all <= 0), with m != 0. The filter knows
-// d_ij = 0 for a_i, b_j in one class and otherwise only a certain sign or nothing.
-AxisVerdict filter_axis(const FilterTet& a, const FilterTet& b, int k) {
-  if (k >= 8) {
-    // The same edge in both (equal ids at its ends, either way round): m = e x (+-e) = 0,
-    // which the exact test never calls separating.
-    const auto& ea = kTetEdges[static_cast<std::size_t>(k - 8) / 6];
-    const auto& eb = kTetEdges[static_cast<std::size_t>(k - 8) % 6];
-    const std::array<std::uint32_t, 2> ia{a.ids[ea[0]], a.ids[ea[1]]};
-    const std::array<std::uint32_t, 2> ib{b.ids[eb[0]], b.ids[eb[1]]};
-    if (ia == ib || (ia[0] == ib[1] && ia[1] == ib[0])) return AxisVerdict::does_not_separate;
-  }
-  if (!a.usable || !b.usable) return AxisVerdict::undecided;
-  Classes c;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      if (a.ids[static_cast<std::size_t>(i)] == b.ids[static_cast<std::size_t>(j)])
-        c.unite(i, 4 + j);
+// d_ij = 0 for a_i, b_j in one class and otherwise only a certain sign or nothing. Both signs
+// certain decide "does not separate" whatever the other d_ij are, so the loop stops there.
+AxisVerdict usable_axis_verdict(const FilterTet& a, const FilterTet& b, int k, const PairTerms& t) {
+  Classes c = t.shared;
   const BVec m = axis(a, b, k, c);
   bool positive = false, negative = false, unknown = false;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
       if (c.find(i) == c.find(4 + j)) continue;
-      const auto s = dot(m, sub(b.corners[static_cast<std::size_t>(j)],
-                                a.corners[static_cast<std::size_t>(i)]))
+      const auto s = dot(m, t.diff[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)])
                          .sign_if_certain();
       if (!s)
         unknown = true;
@@ -94,20 +106,36 @@ AxisVerdict filter_axis(const FilterTet& a, const FilterTet& b, int k) {
         positive = true;
       else
         negative = true;
+      // A certain nonzero d_ij also proves m != 0.
+      if (positive && negative) return AxisVerdict::does_not_separate;
     }
-  // A certain nonzero d_ij also proves m != 0.
-  if (positive && negative) return AxisVerdict::does_not_separate;
   if (!unknown && (positive || negative)) return AxisVerdict::separates;
   return AxisVerdict::undecided;
 }
 
-bool interiors_disjoint(const Tet& a, const Tet& b, const FilterTet& fa, const FilterTet& fb,
-                        OverlapStats* stats) {
-  std::array<bool, kAxes> left{};
+AxisVerdict axis_verdict(const FilterTet& a, const FilterTet& b, int k, const PairTerms* t) {
+  if (same_edge_axis(a, b, k)) return AxisVerdict::does_not_separate;
+  if (t == nullptr) return AxisVerdict::undecided;
+  return usable_axis_verdict(a, b, k, *t);
+}
+
+}  // namespace
+
+AxisVerdict filter_axis(const FilterTet& a, const FilterTet& b, int k) {
+  if (!a.usable || !b.usable) return axis_verdict(a, b, k, nullptr);
+  const PairTerms t = pair_terms(a, b);
+  return axis_verdict(a, b, k, &t);
+}
+
+std::optional<bool> disjoint_by_filter(const FilterTet& fa, const FilterTet& fb,
+                                       std::array<bool, kAxes>& left, OverlapStats* stats) {
+  left.fill(false);
   bool any_left = false;
   if (stats) ++stats->pairs;
+  std::optional<PairTerms> terms;
+  if (fa.usable && fb.usable) terms = pair_terms(fa, fb);
   for (int k = 0; k < kAxes; ++k) {
-    const AxisVerdict v = filter_axis(fa, fb, k);
+    const AxisVerdict v = axis_verdict(fa, fb, k, terms ? &*terms : nullptr);
     if (v == AxisVerdict::separates) {
       if (stats) ++stats->filter_decided;
       return true;
@@ -115,13 +143,26 @@ bool interiors_disjoint(const Tet& a, const Tet& b, const FilterTet& fa, const F
     left[static_cast<std::size_t>(k)] = v == AxisVerdict::undecided;
     any_left = any_left || left[static_cast<std::size_t>(k)];
   }
-  if (!any_left && stats) ++stats->filter_decided;
+  if (any_left) return std::nullopt;
+  if (stats) ++stats->filter_decided;
+  return false;
+}
+
+bool separated_on_axes(const Tet& a, const Tet& b, const std::array<bool, kAxes>& left,
+                       OverlapStats* stats) {
   for (int k = 0; k < kAxes; ++k) {
     if (!left[static_cast<std::size_t>(k)]) continue;
     if (stats) ++stats->exact_axes;
     if (separated_on_axis(a, b, k)) return true;
   }
   return false;
+}
+
+bool interiors_disjoint(const Tet& a, const Tet& b, const FilterTet& fa, const FilterTet& fb,
+                        OverlapStats* stats) {
+  std::array<bool, kAxes> left{};
+  const std::optional<bool> by_filter = disjoint_by_filter(fa, fb, left, stats);
+  return by_filter ? *by_filter : separated_on_axes(a, b, left, stats);
 }
 
 namespace {

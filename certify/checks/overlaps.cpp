@@ -2,11 +2,16 @@
 #include "certify/checks/overlaps.h"
 
 #include <algorithm>
+#include <atomic>
 #include <map>
+#include <optional>
+#include <stdexcept>
 
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/aabb_tree.h"
+#include "certify/checks/embedding_filter.h"
 #include "certify/checks/mesh_view.h"
+#include "certify/checks/parallel_jobs.h"
 
 namespace bzg::certify {
 
@@ -71,11 +76,6 @@ Box box_of(const Points& pts) {
       b.hi[c] = std::max(b.hi[c], p[c]);
     }
   return b;
-}
-
-// Pairs of indices whose boxes meet, from the AABB tree (not all pairs).
-std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(const std::vector<Box>& boxes) {
-  return AabbTree(boxes).meeting_pairs();
 }
 
 // Points of segment/polygon clipping: keep the part of `poly` (a convex polygon in the plane
@@ -185,22 +185,115 @@ bool is_straight(const ElementNet& e) {
   return ok;
 }
 
-std::vector<OverlapPair> overlapping_pairs(const MeshView& mesh, OverlapStats* stats) {
-  std::vector<std::size_t> ids;
-  std::vector<Tet> tets;
-  std::vector<FilterTet> filters;
-  std::vector<Box> boxes;
-  for (std::size_t i = 0; i < mesh.size(); ++i) {
-    if (!mesh.pairwise(i)) continue;
-    ids.push_back(i);
-    tets.push_back(linear_version(mesh.exact(i)));
-    filters.push_back(filter_tet(mesh, i));
-    boxes.push_back(box_of(tets.back()));
+namespace {
+
+// Parts of the AABB tree's traversal per thread (load balance: parts differ in size).
+constexpr std::size_t kOverlapPartsPerThread = 32;
+
+// A pairwise element's linear version for the filter, and a double box that contains its
+// exact corners.
+struct LinearElement {
+  FilterTet filter;
+  DoubleBox box;
+};
+
+LinearElement linear_element(const MeshView& mesh, std::size_t e) {
+  LinearElement l{filter_tet(mesh, e), {}};
+  if (!l.filter.usable) {
+    l.box = enclosing(box_of(linear_version(mesh.exact(e))));
+    return l;
   }
+  const auto box = enclosing_box(l.filter.corners);
+  l.box = DoubleBox{box[0], box[1]};
+  return l;
+}
+
+// One part of the traversal: its overlapping pairs (indices into the pairwise list), at most
+// `limit` of them, and its counts.
+struct PartOverlaps {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  std::vector<OverlapStats> at;  // the part's counts when each of its pairs was found
+  OverlapStats stats;
+};
+
+void add(OverlapStats& to, const OverlapStats& s) {
+  to.pairs += s.pairs;
+  to.filter_decided += s.filter_decided;
+  to.exact_axes += s.exact_axes;
+}
+
+// The pairwise elements' linear versions, the tree of their boxes and its parts.
+struct PairwiseSetup {
+  const MeshView& mesh;
+  std::vector<std::size_t> ids;  // the pairwise elements
+  std::vector<LinearElement> linear;
+  std::optional<AabbTree> tree;
+  std::vector<AabbTree::Part> parts;
+};
+
+// Part p's pairs in the tree's order, until `limit` overlap or a part before it has reached the
+// limit (first_full: the smallest such part, lowered here when p reaches it).
+PartOverlaps part_overlaps(const PairwiseSetup& t, std::size_t p, std::size_t limit,
+                           std::atomic<std::size_t>& first_full) {
+  PartOverlaps r;
+  std::map<std::size_t, Tet> exact;  // the corners of the few elements the filter leaves
+  const auto tet = [&](std::size_t k) -> const Tet& {
+    auto it = exact.find(k);
+    if (it == exact.end()) it = exact.emplace(k, linear_version(t.mesh.exact(t.ids[k]))).first;
+    return it->second;
+  };
+  t.tree->for_each_part_pair(t.parts[p], [&](std::size_t a, std::size_t b) {
+    if (p > first_full.load(std::memory_order_relaxed)) return false;
+    std::array<bool, kAxes> left{};
+    const std::optional<bool> by_filter =
+        disjoint_by_filter(t.linear[a].filter, t.linear[b].filter, left, &r.stats);
+    if (!(by_filter ? *by_filter : separated_on_axes(tet(a), tet(b), left, &r.stats))) {
+      r.pairs.emplace_back(a, b);
+      r.at.push_back(r.stats);
+    }
+    if (r.pairs.size() < limit) return true;
+    for (std::size_t f = first_full.load(); p < f && !first_full.compare_exchange_weak(f, p);) {
+    }
+    return false;
+  });
+  return r;
+}
+
+}  // namespace
+
+std::vector<OverlapPair> overlapping_pairs(const MeshView& mesh, Workers& workers,
+                                           OverlapStats* stats, std::size_t limit) {
+  if (limit == 0)
+    throw std::invalid_argument("overlapping_pairs: the witness limit must be positive");
+  PairwiseSetup t{mesh, {}, {}, {}, {}};
+  for (std::size_t i = 0; i < mesh.size(); ++i)
+    if (mesh.pairwise(i)) t.ids.push_back(i);
+  t.linear = parallel_map<LinearElement>(
+      t.ids.size(), workers, [&](std::size_t k) { return linear_element(mesh, t.ids[k]); });
+  std::vector<DoubleBox> boxes(t.linear.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k) boxes[k] = t.linear[k].box;
+  t.tree.emplace(std::move(boxes));
+  t.parts = t.tree->parts(kOverlapPartsPerThread * workers.size());
+  // The parts after the first that reaches the limit cannot change the result (the parts up to
+  // it already hold `limit` pairs), so they stop; those before it run to the end.
+  std::atomic<std::size_t> first_full{t.parts.size()};
+  const auto found = parallel_map<PartOverlaps>(t.parts.size(), workers, [&](std::size_t p) {
+    return part_overlaps(t, p, limit, first_full);
+  });
+  // The parts in order are the whole traversal in order: the pairs and the counts of a serial
+  // run that stops at the limit-th pair, whatever the cut into parts (the number of threads).
   std::vector<OverlapPair> out;
-  for (const auto& [a, b] : candidate_pairs(boxes))
-    if (!interiors_disjoint(tets[a], tets[b], filters[a], filters[b], stats))
-      out.push_back(OverlapPair{mesh.tag(ids[std::min(a, b)]), mesh.tag(ids[std::max(a, b)])});
+  OverlapStats all;
+  for (std::size_t p = 0; p <= first_full.load() && p < found.size() && out.size() < limit; ++p) {
+    const PartOverlaps& part = found[p];
+    const std::size_t take = std::min(part.pairs.size(), limit - out.size());
+    for (std::size_t k = 0; k < take; ++k)
+      out.push_back(
+          OverlapPair{mesh.tag(t.ids[part.pairs[k].first]), mesh.tag(t.ids[part.pairs[k].second])});
+    add(all, out.size() == limit ? part.at[take - 1] : part.stats);
+  }
+  all.stopped = out.size() == limit;
+  if (stats != nullptr) *stats = all;
   return out;
 }
 

@@ -5,7 +5,8 @@
 //     elements, whose union equals the union of the elements, Sec. 4.6): interiors disjoint iff
 //     a plane weakly separates them; by the separating axis theorem for convex polyhedra it can
 //     be taken normal to a facet of either or to the cross product of an edge of each.
-//     Candidate pairs come from an AABB tree of exact bounding boxes (aabb_tree.h).
+//     Candidate pairs come from an AABB tree of boxes that contain the exact corners
+//     (aabb_tree.h, proofs_notes/overlap_filter.md).
 // (b) Injectivity (proofs_notes/injectivity_certificate.md): all elements regular, facets
 //     conforming with opposite orientations, and a boundary that is a closed embedded surface.
 #pragma once
@@ -13,6 +14,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,10 +59,19 @@ struct OverlapStats {
   std::size_t pairs = 0;           // candidate pairs tested
   std::size_t filter_decided = 0;  // pairs decided without exact arithmetic
   std::size_t exact_axes = 0;      // axes the filter left to the exact test
+  bool stopped = false;            // the witness limit was reached: no pair after it tested
 };
-// interiors_disjoint(a, b), decided by the filter where it can, exactly on the axes it leaves.
+// interiors_disjoint(a, b), decided by the filter where it can, exactly on the axes it leaves:
+// disjoint_by_filter, then separated_on_axes when it says nothing.
 bool interiors_disjoint(const Tet& a, const Tet& b, const FilterTet& fa, const FilterTet& fb,
                         OverlapStats* stats = nullptr);
+// The filter's half: true or false when it decides the pair alone (some axis separates; every
+// axis certainly does not); nothing when the axes it marks in `left` need the exact test.
+std::optional<bool> disjoint_by_filter(const FilterTet& fa, const FilterTet& fb,
+                                       std::array<bool, kAxes>& left, OverlapStats* stats);
+// The exact half: some axis marked in `left` separates a and b (separated_on_axis).
+bool separated_on_axes(const Tet& a, const Tet& b, const std::array<bool, kAxes>& left,
+                       OverlapStats* stats);
 
 // The corners of an element: p_000, p_N00, p_0N0, p_00N.
 Tet linear_version(const ElementNet& e);
@@ -72,10 +83,19 @@ struct OverlapPair {
 };
 
 class MeshView;
+class Workers;
 // Element e's linear version for the filter: corners from mesh.bounded, ids from mesh.ids.
 FilterTet filter_tet(const MeshView& mesh, std::size_t e);
-// Pairs among the mesh's pairwise elements whose linear versions' interiors intersect.
-std::vector<OverlapPair> overlapping_pairs(const MeshView& mesh, OverlapStats* stats = nullptr);
+// Pairs among the mesh's pairwise elements whose linear versions' interiors intersect, in the
+// AABB tree's pair order (the same list on any number of threads), the first `limit` of them:
+// one overlapping pair already makes the mesh NOT CERTIFIED, and N copies of one element have
+// N (N - 1) / 2 (2,000 copies took 8.4 s and 20,000 copies 571 s and 7.4 GB before the
+// limit). At the limit, stats->stopped is set and the testing stops. Candidates come from an
+// AABB tree of the filter's boxes; exact corners are made only for the pairs the filter leaves.
+inline constexpr std::size_t kOverlapWitnessLimit = 1000;
+std::vector<OverlapPair> overlapping_pairs(const MeshView& mesh, Workers& workers,
+                                           OverlapStats* stats = nullptr,
+                                           std::size_t limit = kOverlapWitnessLimit);
 
 // The set of points two triangles have in common lies within the simplex they share (their
 // common corners: nothing, a vertex, or an edge). Exact, by clipping.

@@ -23,6 +23,7 @@
 #include "certify/io/exit_code.h"
 #include "certify/io/input_error.h"
 #include "certify/io/msh_file.h"
+#include "certify/io/part_team.h"
 #include "certify/io/patch_file.h"
 
 namespace {
@@ -64,6 +65,9 @@ double seconds_of(F&& f) {
 
 int run(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
+  // The reader's threads, joined only when run() returns: the reader stops them, and by then
+  // they have ended (part_team.h).
+  bzg::PartTeam reader_team(o.threads);
   bzg::certify::CertifyReport report;
   report.input = o.mesh;
   bzg::certify::MeshRegularityOptions options;
@@ -121,7 +125,7 @@ int run(const Options& o) {
       bzg::certify::set_injectivity(checks, view,
                                     report.regularity.regular == report.regularity.elements);
     } else {
-      const bzg::MshFile mesh = bzg::read_msh(o.mesh, o.threads);
+      const bzg::MshFile mesh = bzg::read_msh(o.mesh, reader_team);
       report.stages.read = lap();
       bzg::certify::MshCertificate c = bzg::certify::certify_msh(mesh, options);
       report.regularity = std::move(c.regularity);

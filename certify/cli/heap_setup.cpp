@@ -29,6 +29,7 @@ constexpr std::size_t kHeapPadBytes = std::size_t{64} << 20;  // a 20 MB mesh's 
 // the checks' large arrays land in advised memory rather than in fresh 4 KiB-page mappings.
 constexpr std::size_t kMmapThresholdBytes = std::size_t{32} << 20;
 constexpr std::size_t kProbeBytes = std::size_t{64} << 10;
+constexpr std::size_t kFillerSlackBytes = 64;  // more than malloc's header and alignment
 // glibc's own defaults (DEFAULT_TOP_PAD, DEFAULT_MMAP_THRESHOLD_MIN).
 constexpr int kDefaultTopPad = 128 << 10;
 constexpr std::size_t kDefaultMmapThreshold = std::size_t{128} << 10;
@@ -82,10 +83,19 @@ void prepare_heap() {
   const bool advised =
       in_heap && hi > lo && ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE) == 0;
   std::free(probe);
-  if (advised)
+  if (advised) {
     ::mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapThresholdBytes));
-  else
+    // The heap below the first advised huge page (up to 2 MiB) has 4 KiB pages, and the first
+    // blocks asked for came from it: the reader's node arrays and the certificate's first
+    // tables faulted in some 300 pages one by one (perf, order-2 sphere). A block that is
+    // never touched (its header aside) and never freed fills it, so that later blocks start
+    // in the advised pages. Address space only: its pages are never faulted in.
+    // Volatile: GCC removes a malloc whose block is never used.
+    [[maybe_unused]] static void* volatile below_huge_pages = nullptr;
+    if (lo - at > kFillerSlackBytes) below_huge_pages = std::malloc(lo - at - kFillerSlackBytes);
+  } else {
     ::mallopt(M_TOP_PAD, kDefaultTopPad);  // glibc's default again: nothing gained by the pad
+  }
 #endif
 }
 

@@ -49,6 +49,21 @@ nlohmann::ordered_json failure_json(const ElementFailure& f) {
   return j;
 }
 
+// How overlaps were excluded or found: the pairwise test's counts, or the certificate.
+std::string overlaps_detail(const MeshCheckResult& m) {
+  if (m.overlaps_by_certificate)
+    return "excluded by the injectivity certificate; " + std::to_string(m.pairwise_elements) +
+           " straight elements, no pairwise test needed";
+  const OverlapStats& s = m.overlap_stats;
+  std::string text =
+      std::to_string(m.pairwise_elements) + " straight or linear elements tested pairwise; " +
+      std::to_string(s.pairs) + " candidate pairs, " + std::to_string(s.filter_decided) +
+      " decided by the filter, " + std::to_string(s.exact_axes) + " axes tested exactly";
+  if (s.stopped)
+    text += "; testing stopped at " + std::to_string(m.overlaps.size()) + " overlapping pairs";
+  return text;
+}
+
 }  // namespace
 
 void set_mesh_checks(CertifyReport& r, MeshCheckResult mesh) {
@@ -81,10 +96,7 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
       << " elements; the others by exact Bernstein bounds and subdivision\n"
       << "facets         " << r.checks.facet_errors << " (" << r.mesh.facets.interior
       << " interior, " << r.mesh.facets.boundary.size() << " boundary)\n"
-      << "overlaps       " << r.checks.overlaps << " (" << r.mesh.pairwise_elements
-      << " straight or linear elements tested pairwise; " << r.mesh.overlap_stats.pairs
-      << " candidate pairs, " << r.mesh.overlap_stats.filter_decided << " decided by the filter, "
-      << r.mesh.overlap_stats.exact_axes << " axes tested exactly)\n"
+      << "overlaps       " << r.checks.overlaps << " (" << overlaps_detail(r.mesh) << ")\n"
       << "injectivity    " << r.mesh.injectivity << '\n'
       << "conformance    " << r.checks.conformance << '\n'
       << "time           " << r.seconds << " s (read " << r.stages.read << ", regularity "
@@ -102,7 +114,8 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
   } else {
     out << "verdict        NOT CERTIFIED: " << m.irregular << " irregular, " << m.inconclusive
         << " inconclusive, " << r.mesh.facets.failures.size() << " facet errors, "
-        << r.mesh.overlaps.size() << " overlapping pairs";
+        << (r.mesh.overlap_stats.stopped ? "at least " : "") << r.mesh.overlaps.size()
+        << " overlapping pairs";
     const std::string prefix = "not certified: ";
     if (r.mesh.injectivity.rfind(prefix, 0) == 0)
       out << "; " << r.mesh.injectivity.substr(prefix.size());
@@ -180,6 +193,9 @@ void write_json(std::ostream& out, const CertifyReport& r) {
       {"overlap_pairs_tested", r.mesh.overlap_stats.pairs},
       {"overlap_pairs_by_filter", r.mesh.overlap_stats.filter_decided},
       {"overlap_axes_exact", r.mesh.overlap_stats.exact_axes},
+      {"overlaps_excluded_by_certificate", r.mesh.overlaps_by_certificate},
+      {"overlap_pairs_found", r.mesh.overlaps.size()},
+      {"overlap_pairs_stopped_at_limit", r.mesh.overlap_stats.stopped},
       {"injectivity",
        {{"verdict", r.mesh.injectivity},
         {"boundary_closed", r.mesh.boundary.closed},
@@ -189,6 +205,7 @@ void write_json(std::ostream& out, const CertifyReport& r) {
         {"boundary_pairs_by_filter", r.mesh.boundary.pairs_by_filter},
         {"boundary_facets_exact", r.mesh.boundary.exact_facets},
         {"boundary_pairs_crossing", r.mesh.boundary.crossing.size()},
+        {"boundary_crossing_stopped_at_limit", r.mesh.boundary.stopped},
         {"boundary_pairs_undecided", r.mesh.boundary.undecided.size()},
         {"boundary_component_volumes", component_volumes(r.mesh.boundary)},
         {"boundary_embedded", r.mesh.boundary.checked

@@ -7,6 +7,7 @@
 // reader's threads then write.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <memory>
@@ -52,5 +53,16 @@ struct BulkAllocator {
 
 template <class T>
 using BulkVector = std::vector<T, BulkAllocator<T>>;
+
+// Room for `more` elements after the last: at least double the capacity when it grows, so that
+// many small reservations (a file of many small element blocks) cost amortized constant time
+// each. reserve(size() + more) reallocated to the exact size every time: the token reader
+// took quadratic time on a file of many small tetrahedron blocks (20,000 blocks of one
+// element: 0.27 s, now 0.006 s).
+template <class V>
+void reserve_more(V& v, std::size_t more) {
+  const std::size_t needed = v.size() + more;
+  if (needed > v.capacity()) v.reserve(std::max(needed, 2 * v.capacity()));
+}
 
 }  // namespace bzg

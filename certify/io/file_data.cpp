@@ -18,18 +18,32 @@
 
 #include "certify/io/fresh_memory.h"
 #include "certify/io/input_error.h"
-#include "certify/io/run_parts.h"
+#include "certify/io/part_team.h"
 
 namespace bzg {
 
 namespace {
 constexpr std::size_t kMinParallelBytes = std::size_t{1} << 20;  // below 1 MiB, one read
-constexpr std::size_t kPieceChunks = 1;  // chunks per read(2) call while counting newlines
 
 // Read in parts on threads: large enough, and threads to read with.
 bool in_parts(std::size_t file_size, unsigned threads) {
   return file_size >= kMinParallelBytes && threads > 1;
 }
+
+// Reads [begin, end) of the file into data + begin: the bytes read (fewer when the file
+// ended first, -1 on a read error).
+long long read_range(int fd, char* data, std::size_t begin, std::size_t end) {
+  std::size_t at = begin;
+  while (at < end) {
+    const ssize_t got = ::pread(fd, data + at, end - at, static_cast<off_t>(at));
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) return -1;
+    if (got == 0) break;
+    at += static_cast<std::size_t>(got);
+  }
+  return static_cast<long long>(at - begin);
+}
+}  // namespace
 
 std::uint32_t count_newlines(const char* data, std::size_t n) {
   // A loop the compiler vectorizes (GCC with -fvect-cost-model=dynamic, CMakeLists.txt).
@@ -38,32 +52,7 @@ std::uint32_t count_newlines(const char* data, std::size_t n) {
   return newlines;
 }
 
-// Reads [begin, end) of the file into data + begin: the bytes read (fewer when the file
-// ended first, -1 on a read error). With counts, also the newlines of each kLineChunk bytes
-// read (begin is then a chunk start), counted a piece at a time while it is in the cache.
-long long read_range(int fd, char* data, std::size_t begin, std::size_t end,
-                     std::vector<std::uint32_t>* counts) {
-  const std::size_t piece = counts ? kPieceChunks * kLineChunk : end - begin;
-  std::size_t at = begin;
-  while (at < end) {
-    const std::size_t stop = std::min(end, at + piece);
-    const std::size_t piece_start = at;
-    while (at < stop) {
-      const ssize_t got = ::pread(fd, data + at, stop - at, static_cast<off_t>(at));
-      if (got < 0 && errno == EINTR) continue;
-      if (got < 0) return -1;
-      if (got == 0) return static_cast<long long>(at - begin);
-      at += static_cast<std::size_t>(got);
-    }
-    if (counts)
-      for (std::size_t c = piece_start; c < stop; c += kLineChunk)
-        (*counts)[c / kLineChunk] = count_newlines(data + c, std::min(stop, c + kLineChunk) - c);
-  }
-  return static_cast<long long>(at - begin);
-}
-}  // namespace
-
-FileData::FileData(const std::string& path, unsigned threads) {
+FileData::FileData(const std::string& path, PartTeam& team) {
   require_regular_file(path);
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   struct stat st {};
@@ -72,6 +61,7 @@ FileData::FileData(const std::string& path, unsigned threads) {
     throw InputError(path, 0, "cannot open: Permission denied or unreadable");
   }
   const auto file_size = static_cast<std::size_t>(st.st_size);
+  if (in_parts(file_size, team.size())) team.start();  // starting while the buffer is mapped
   capacity_ = file_size + 1;
   try {
     data_ = static_cast<char*>(map_fresh(capacity_));
@@ -80,7 +70,7 @@ FileData::FileData(const std::string& path, unsigned threads) {
     throw;
   }
   try {
-    read_all(fd, file_size, threads);
+    read_all(fd, file_size, team);
   } catch (...) {  // std::bad_alloc included: neither the mapping nor the file is left open
     ::close(fd);
     unmap_fresh(data_, capacity_);
@@ -94,18 +84,21 @@ FileData::FileData(const std::string& path, unsigned threads) {
   }
 }
 
-void FileData::read_all(int fd, std::size_t file_size, unsigned threads) {
-  // Parts of whole chunks, one per thread; newlines counted only for parallel parsing.
-  const bool parallel = in_parts(file_size, threads);
-  const std::size_t parts = parallel ? threads : 1;
+void FileData::read_all(int fd, std::size_t file_size, PartTeam& team) {
+  // Parts of one chunk each, claimed by the team's threads in turn, its newlines counted as
+  // soon as it is read (while in the cache); newlines counted only for parallel parsing.
+  const bool parallel = in_parts(file_size, team.size());
   const std::size_t chunks = (file_size + kLineChunk - 1) / kLineChunk;
+  const std::size_t parts = parallel ? chunks : 1;
   if (parallel) newlines_.assign(chunks, 0);
   const auto bound = [&](std::size_t k) { return std::min(file_size, k * chunks / parts * kLineChunk); };
   std::vector<long long> got(parts, 0);
   const auto part = [&](std::size_t k) {
-    got[k] = read_range(fd, data_, bound(k), bound(k + 1), parallel ? &newlines_ : nullptr);
+    got[k] = read_range(fd, data_, bound(k), bound(k + 1));
+    if (parallel && got[k] > 0)
+      newlines_[k] = count_newlines(data_ + bound(k), static_cast<std::size_t>(got[k]));
   };
-  run_parts(parts, part);
+  team.run(parts, part);
   // The bytes read without a gap: up to the first part that came back short.
   for (std::size_t k = 0; k < parts; ++k) {
     if (got[k] < 0) {

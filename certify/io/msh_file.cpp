@@ -29,6 +29,17 @@ bool is_tetrahedron(const GmshElementType& t) {
   return t.dim == kVolumeDim && std::string_view(t.name).rfind("Tetrahedron", 0) == 0;
 }
 
+const GmshElementType& element_type(MshCursor& in, int type) {
+  const GmshElementType* t = gmsh_element_type(type);
+  if (t == nullptr) in.fail("element type " + std::to_string(type) + " is not a Gmsh element type");
+  if (t->num_nodes == 0)
+    in.fail("element type " + std::to_string(type) + " (" + t->name +
+            ") has a variable number of nodes, which the certifier does not read");
+  if (t->order == 0 && t->dim > 0)  // Gmsh's one-node types, not mesh elements (Gmsh refuses them)
+    in.fail("element type " + std::to_string(type) + " (" + t->name + ") is not a mesh element");
+  return *t;
+}
+
 void count_other_element(const GmshElementType& t, RawMesh& mesh, std::size_t count) {
   if (t.dim == kVolumeDim && !is_tetrahedron(t)) mesh.other_volume[t.type] += count;
   if (t.dim == kSurfaceDim && std::string_view(t.name).rfind("Triangle", 0) == 0)
@@ -117,6 +128,9 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh, const LineIndex& l
   using Size = std::uint64_t;
   const BlocksHeader header = read_blocks_header(in, binary);
   const auto [blocks, total, min_tag, max_tag] = header;
+  if (!binary && lines.parallel() && total >= kMinParallelLines &&
+      read_node_section_by_lines(in, mesh, header, lines))
+    return;
   const std::size_t hint = capped(total, in, node_bytes(binary, sizeof(std::uint64_t)));
   mesh.node_tags.reserve(hint);
   mesh.coordinates.reserve(hint);
@@ -132,9 +146,6 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh, const LineIndex& l
     if (count > in.remaining() / (binary ? sizeof(Size) : 2))
       in.fail("a node block claims more nodes than the file holds");
     const int skipped = parametric ? dim : 0;
-    if (!binary && lines.parallel() && count >= kMinParallelLines &&
-        read_node_block_by_lines(in, mesh, count, skipped, header, lines))
-      continue;
     tags.resize(static_cast<std::size_t>(count));
     for (auto& t : tags) {
       t = in.value<Size>(binary, "a node tag");
@@ -171,16 +182,6 @@ void read_nodes_v2(MshCursor& in, bool binary, RawMesh& mesh) {
   }
 }
 
-const GmshElementType& element_type(MshCursor& in, int type) {
-  const GmshElementType* t = gmsh_element_type(type);
-  if (t == nullptr) in.fail("element type " + std::to_string(type) + " is not a Gmsh element type");
-  if (t->num_nodes == 0)
-    in.fail("element type " + std::to_string(type) + " (" + t->name +
-            ") has a variable number of nodes, which the certifier does not read");
-  if (t->order == 0 && t->dim > 0)  // Gmsh's one-node types, not mesh elements (Gmsh refuses them)
-    in.fail("element type " + std::to_string(type) + " (" + t->name + ") is not a mesh element");
-  return *t;
-}
 
 // Keeps a tetrahedron (its tag and node indices), counts the rest; `next` yields the values.
 // Every element's nodes must be in the file, whatever its type (Gmsh refuses the file too).
@@ -207,14 +208,17 @@ void reserve(const GmshElementType& t, RawMesh& mesh, std::uint64_t count, const
   auto& [tags, nodes] = mesh.tetrahedra[t.type];
   // Its tag and nodes, each at least two bytes ("v "; more in binary), 8 bytes each kept.
   const std::size_t n = capped(count, in, 2 * (1 + static_cast<std::size_t>(t.num_nodes)));
-  tags.reserve(tags.size() + n);
-  nodes.reserve(nodes.size() + n * static_cast<std::size_t>(t.num_nodes));
+  reserve_more(tags, n);
+  reserve_more(nodes, n * static_cast<std::size_t>(t.num_nodes));
 }
 
 void read_elements_v4(MshCursor& in, bool binary, RawMesh& mesh, const LineIndex& lines) {
   using Size = std::uint64_t;
   const BlocksHeader header = read_blocks_header(in, binary);
   const auto [blocks, total, min_tag, max_tag] = header;
+  if (!binary && lines.parallel() && total >= kMinParallelLines &&
+      read_element_section_by_lines(in, mesh, header, lines))
+    return;
   Size read = 0;
   for (Size b = 0; b < blocks; ++b) {
     in.value<std::int32_t>(binary, "an entity dimension");
@@ -223,9 +227,6 @@ void read_elements_v4(MshCursor& in, bool binary, RawMesh& mesh, const LineIndex
     const auto count = in.value<Size>(binary, "a block's number of elements");
     if (count > total - read) in.fail("the element blocks hold more elements than the header says");
     read += count;
-    if (!binary && lines.parallel() && count >= kMinParallelLines &&
-        read_element_block_by_lines(in, t, mesh, count, header, lines))
-      continue;
     reserve(t, mesh, count, in);
     for (Size e = 0; e < count; ++e) {
       int k = 0;
@@ -395,9 +396,19 @@ RawMesh read_sections(MshCursor& in, const LineIndex& lines) {
 }  // namespace
 
 MshFile read_msh(const std::string& path, unsigned threads) {
-  const FileData file(path, threads);
+  PartTeam team(threads);
+  return read_msh(path, team);
+}
+
+MshFile read_msh(const std::string& path, PartTeam& team) {
+  // The team is stopped however the read ends (an InputError included).
+  struct StopAtEnd {
+    PartTeam& team;
+    ~StopAtEnd() { team.stop(); }
+  } stop_at_end{team};
+  const FileData file(path, team);
   MshCursor in(path, file.view());
-  const LineIndex lines{file.view(), &file.newlines_per_chunk(), threads};
+  const LineIndex lines{file.view(), &file.newlines_per_chunk(), &team};
   MshFile out = assemble(path, read_sections(in, lines));
   if (out.tetrahedra.empty()) {
     std::string others;

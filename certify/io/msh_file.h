@@ -17,6 +17,8 @@
 
 namespace bzg {
 
+class PartTeam;
+
 struct MshElementType {
   int gmsh_type = 0;
   std::string name;  // Gmsh's, e.g. "Tetrahedron 20"
@@ -57,5 +59,8 @@ struct MshFile {
 // large file is read, and its large MSH 4.1 ASCII blocks parsed, in parts on that many
 // threads (msh_lines.h); what is read, and every error, is the same on any number.
 MshFile read_msh(const std::string& path, unsigned threads = 1);
+// The same, on the caller's team (its size is the threads), which stays the caller's: the
+// reader leaves it stopped (PartTeam::stop), so that its threads end while the caller goes on.
+MshFile read_msh(const std::string& path, PartTeam& team);
 
 }  // namespace bzg

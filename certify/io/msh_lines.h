@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Reading a large MSH 4.1 ASCII block on several threads (issue 14: the certifier's reading
-// was serial, so two threads could not reach 1.7x one on the whole process). The block's
-// lines are cut into parts at line starts and each part is parsed line by line, every line
-// holding exactly the record's number of fields. Gmsh's files are written that way, but the
-// format only asks for whitespace between values: where any line does not hold exactly one
-// record (a blank line, a record spread over two lines, a bad value), the caller reads the
-// block again with its token reader (msh_cursor.h), which gives the same values whenever
-// every line holds one record, and names the error otherwise. So the values read, and the
-// errors, never depend on the number of threads.
+// Reading a large MSH 4.1 ASCII section ($Nodes or $Elements) on several threads (issue 14:
+// the certifier's reading was serial, so two threads could not reach 1.7x one on the whole
+// process). The section's block headers are read first, on one thread, each block's lines
+// found from the newline counts (after_lines); then the lines of all its blocks, cut into
+// units, are parsed on the reader's team (part_team.h), every line holding exactly the
+// record's number of fields. Gmsh's files are written that way, but the format only asks for
+// whitespace between values: where any line does not hold exactly one record (a blank line,
+// a record spread over two lines, a bad value), the caller reads the section again with its
+// token reader (msh_cursor.h), which gives the same values whenever every line holds one
+// record, and names the error otherwise. So the values read, and the errors, never depend on
+// the number of threads.
 #pragma once
 
+#include <atomic>
 #include <charconv>
 #include <cstddef>
 #include <cstdint>
@@ -21,11 +24,11 @@
 #include <vector>
 
 #include "certify/io/file_data.h"
-#include "certify/io/run_parts.h"
+#include "certify/io/part_team.h"
 
 namespace bzg {
 
-// Below this many lines a block is read on one thread (a thread's start costs more).
+// Below this many records (nodes or elements) a section is read on one thread.
 constexpr std::uint64_t kMinParallelLines = 4096;
 
 // The fields of one line, read in order, from its start up to its newline (or the end of the
@@ -65,60 +68,68 @@ class LineFields {
 };
 
 // A file's data with its newlines counted per kLineChunk bytes (FileData::newlines_per_chunk),
-// and the threads its blocks may be parsed on.
+// and the team its sections may be parsed on.
 struct LineIndex {
   std::string_view data;
   const std::vector<std::uint32_t>* newlines_per_chunk = nullptr;  // covers all of data
-  unsigned threads = 1;
-  // Blocks may be read line by line: several threads and newlines counted.
+  PartTeam* team = nullptr;
+  // Sections may be read line by line: several threads and newlines counted.
   bool parallel() const {
-    return threads > 1 && newlines_per_chunk != nullptr && !newlines_per_chunk->empty();
+    return team != nullptr && team->size() > 1 && newlines_per_chunk != nullptr &&
+           !newlines_per_chunk->empty();
   }
 };
 
-// The next `lines` lines of the data from pos, cut into parts (index.threads of them, one when
-// there are fewer lines): parts + 1 positions, part k being lines [k * lines / parts,
-// (k + 1) * lines / parts), the last position just past the last line. nullopt when the data
-// holds fewer lines (the token reader then says why).
-std::optional<std::vector<std::size_t>> split_lines(const LineIndex& index, std::size_t pos,
-                                                    std::uint64_t lines);
+// Just past the n-th line from pos: after its newline, or at the end of the data for a last
+// line without one (pos itself for n = 0). nullopt when the data holds fewer lines.
+std::optional<std::size_t> after_lines(const LineIndex& index, std::size_t pos, std::uint64_t n);
 
-// Parses the lines of a split: parse_line(i, fields) for line i (counted from the split's
-// start), returning false when the line is not one record. Parts run on their own threads
-// (an exception in one reaches the caller). Returns false when any line failed; otherwise
-// true, with `end` just past the last field of the last line.
+// The lines of one block's records: bytes [begin, end), each line starting in them one record.
+struct LineRange {
+  std::size_t begin = 0, end = 0;
+};
+
+// A piece of a range for one thread: the lines that start in [begin, end), the first of them
+// line `first_line` of range `range` (lines counted from 0 at the range's begin).
+struct LineUnit {
+  std::size_t range = 0, begin = 0, end = 0;
+  std::uint64_t first_line = 0;
+};
+
+// The ranges (in order, each as after_lines found it) cut into units at the first line start
+// from each kLineChunk boundary on: a few tens of microseconds of parsing each, many more
+// units than threads, so the threads share the work by claiming units (part_team.h).
+std::vector<LineUnit> cut_into_units(const LineIndex& index, const std::vector<LineRange>& ranges);
+
+// Parses the units' lines on the index's team: parse_line(range, i, fields) for line i of the
+// range, returning false when the line is not one record. Returns false when any line failed;
+// otherwise true, with `end` just past the last field of the last unit's last line (unchanged
+// when there are no units). An exception in a part reaches the caller.
 template <class ParseLine>
-bool parse_split_lines(std::string_view data, const std::vector<std::size_t>& split,
-                       std::uint64_t lines, ParseLine&& parse_line, std::size_t& end) {
-  const std::size_t parts = split.size() - 1;
-  std::vector<char> ok(parts, 0);
-  std::vector<std::exception_ptr> failures(parts);
-  std::size_t last_end = 0;
-  // Each part writes what it shares with the others once, at its end: the last part writing
-  // last_end on every line put it in the cache line of what the other parts read on every
-  // line, and two threads parsed no faster than one (issue 14).
-  const auto run = [&](std::size_t k) {
-    try {
-      const char* stop = data.data() + split[k + 1];
-      const char* at = data.data() + split[k];
-      const char* fields_end = at;
-      for (std::uint64_t i = k * lines / parts; at != stop; ++i) {
-        LineFields fields(at, stop);
-        if (!parse_line(i, fields) || !fields.done()) return;
-        fields_end = fields.end_of_fields();
-        at = fields.next_line();
+bool parse_units(const LineIndex& index, const std::vector<LineUnit>& units, ParseLine&& parse_line,
+                 std::size_t& end) {
+  const std::string_view data = index.data;
+  std::atomic<bool> failed{false};
+  std::size_t last_end = end;
+  index.team->run(units.size(), [&](std::size_t u) {
+    if (failed.load(std::memory_order_relaxed)) return;
+    const LineUnit& unit = units[u];
+    const char* at = data.data() + unit.begin;
+    const char* const stop = data.data() + unit.end;
+    const char* fields_end = at;
+    for (std::uint64_t i = unit.first_line; at != stop; ++i) {
+      LineFields fields(at, stop);
+      if (!parse_line(unit.range, i, fields) || !fields.done()) {
+        failed.store(true, std::memory_order_relaxed);
+        return;
       }
-      if (k + 1 == parts) last_end = static_cast<std::size_t>(fields_end - data.data());
-      ok[k] = 1;
-    } catch (...) {
-      failures[k] = std::current_exception();
+      fields_end = fields.end_of_fields();
+      at = fields.next_line();
     }
-  };
-  run_parts(parts, run);
-  for (const auto& f : failures)
-    if (f) std::rethrow_exception(f);
-  for (char k : ok)
-    if (!k) return false;
+    // Written once, by the one unit that ends the last range (the team's run() publishes it).
+    if (u + 1 == units.size()) last_end = static_cast<std::size_t>(fields_end - data.data());
+  });
+  if (failed.load()) return false;
   end = last_end;
   return true;
 }

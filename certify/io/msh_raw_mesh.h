@@ -92,14 +92,18 @@ void count_other_element(const GmshElementType& t, RawMesh& mesh, std::size_t co
 
 bool is_tetrahedron(const GmshElementType& t);
 
-// A 4.1 ASCII block read line by line on the index's threads (msh_lines.h), the cursor then
-// just past it: a node block (its tags, then its coordinates, `skipped` parametric values per
-// node), or an element block of type t. False, with nothing added and the cursor unmoved,
-// when a line is not exactly one record or a value is refused: the caller then reads the
-// block with the token reader, which names the error.
-bool read_node_block_by_lines(MshCursor& in, RawMesh& mesh, std::uint64_t count, int skipped,
-                              const BlocksHeader& range, const LineIndex& lines);
-bool read_element_block_by_lines(MshCursor& in, const GmshElementType& t, RawMesh& mesh,
-                                 std::uint64_t count, const BlocksHeader& range, const LineIndex& lines);
+// Gmsh's element type `type`, if the certifier reads its elements: a Gmsh type, of a fixed
+// number of nodes, not a one-node type; otherwise fails (InputError) naming the type.
+const GmshElementType& element_type(MshCursor& in, int type);
+
+// A 4.1 ASCII section read line by line on the index's team (msh_lines.h), the cursor just
+// after its header line's values and, on success, just past its last value: the $Nodes or the
+// $Elements section of that header. False, with nothing added and the cursor unmoved, when a
+// line is not exactly one record or a value is refused: the caller then reads the section
+// with the token reader, which names the error.
+bool read_node_section_by_lines(MshCursor& in, RawMesh& mesh, const BlocksHeader& header,
+                                const LineIndex& lines);
+bool read_element_section_by_lines(MshCursor& in, RawMesh& mesh, const BlocksHeader& header,
+                                   const LineIndex& lines);
 
 }  // namespace bzg::msh

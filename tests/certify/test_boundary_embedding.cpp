@@ -9,12 +9,17 @@
 
 #include <array>
 #include <map>
+#include <optional>
+#include <random>
 
 #include "certify/bernstein/simplex.h"
+#include "certify/checks/aabb_tree.h"
+#include "certify/checks/boundary_check.h"
 #include "certify/checks/boundary_embedding.h"
 #include "certify/checks/enclosed_volume.h"
 #include "certify/checks/facets.h"
 #include "certify/checks/lagrange.h"
+#include "certify/checks/mesh_view.h"
 #include "generators/certify_generators.h"
 
 using namespace bzg::certify;
@@ -239,4 +244,65 @@ TEST_CASE("the volume filter encloses the exact volume term, degrees 1 to 7") {
     RC_ASSERT(exact <= mpq_class(hi));
     RC_CLASSIFY(true, "degree " + std::to_string(n));
   }));
+}
+
+TEST_CASE(
+    "tetrahedra lying on one another: the boundary check stops at the crossing witness limit") {
+  // 150 tetrahedra, each with corners of its own, at pseudo-random points of a 1/1009 lattice
+  // in the unit cube: every tetrahedron's four facets close up on their own (closed, 150
+  // components), and facets of different tetrahedra cross far more than 1,000 times (the
+  // pieces lie on one another).
+  std::mt19937 random(20261222);
+  std::uniform_int_distribution<long> coordinate(0, 1008);
+  std::vector<ElementNet> nets;
+  std::vector<std::size_t> tags;
+  for (std::size_t t = 0; t < 150; ++t) {
+    std::array<RawPoint, 4> c;
+    for (RawPoint& p : c)
+      for (auto& x : p) x = rational(coordinate(random), 1009);
+    nets.push_back(gen::affine_element(1, c));
+    tags.push_back(t + 1);
+  }
+  const std::vector<bool> pairwise(nets.size(), false);
+  const NetsView view(nets, tags, pairwise);
+  const FacetCheck facets = check_facets(view);
+  REQUIRE(facets.failures.empty());
+  REQUIRE(facets.boundary.size() == 4 * nets.size());
+  // The pairs of boundary facets whose exact boxes meet: at most the pairs the check's
+  // outward-rounded boxes give, all of which a pass without the limit would test.
+  std::vector<Box> boxes;
+  for (const BoundaryFacet& f : facets.boundary) {
+    const auto points = element_facet(nets[f.element_index], f.facet);
+    Box box{points[0], points[0]};
+    for (const RawPoint& p : points)
+      for (std::size_t c = 0; c < 3; ++c) {
+        box.lo[c] = std::min(box.lo[c], p[c]);
+        box.hi[c] = std::max(box.hi[c], p[c]);
+      }
+    boxes.push_back(box);
+  }
+  const std::size_t all_pairs = AabbTree(boxes).meeting_pairs().size();
+  std::vector<std::pair<std::size_t, std::size_t>> first;
+  std::optional<BoundaryCheck> one;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    CAPTURE(threads);
+    const BoundaryCheck b = check_boundary(view, facets.boundary, threads);
+    CHECK(b.closed);
+    CHECK(b.components == nets.size());
+    CHECK(b.stopped);
+    CHECK(b.checked);
+    CHECK_FALSE(b.embedded);
+    REQUIRE(b.crossing.size() == kCrossingWitnessLimit);
+    for (const auto& [i, j] : b.crossing)
+      CHECK(facets.boundary[i].element_index != facets.boundary[j].element_index);
+    if (first.empty()) first = b.crossing;
+    CHECK(b.crossing == first);
+    // The counts of one serial pass that stops at the limit-th crossing pair, on any threads:
+    // fewer pairs tested than the boxes give.
+    if (!one) one = b;
+    CHECK(b.pairs_tested == one->pairs_tested);
+    CHECK(b.pairs_by_filter == one->pairs_by_filter);
+    CHECK(b.undecided == one->undecided);
+    CHECK(b.pairs_tested < all_pairs);
+  }
 }

@@ -171,6 +171,13 @@ TEST_CASE("prepare_heap advises glibc's heap, and leaves it alone under an addre
   REQUIRE(setrlimit(RLIMIT_AS, &saved) == 0);
   bzg::certify::prepare_heap();
   CHECK(any_thp_eligible(heap));
+  // The next blocks come from the advised pages, not from the 4 KiB pages below the first
+  // huge page boundary (up to 2 MiB, where they came from before the filler block).
+  constexpr std::size_t kBlock = std::size_t{1} << 20;
+  char* next = static_cast<char*>(std::malloc(kBlock));
+  REQUIRE(next != nullptr);
+  CHECK(thp_eligible(next + kBlock / 16));
+  std::free(next);
 }
 
 namespace {

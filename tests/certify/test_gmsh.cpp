@@ -264,6 +264,12 @@ void compare_with_parts(const std::string& what) {
     CHECK(c.checks.facets.boundary.size() == checks.facets.boundary.size());
     CHECK(c.checks.facets.failures.size() == checks.facets.failures.size());
     CHECK(c.checks.overlaps.size() == checks.overlaps.size());
+    // certify_msh tests straight pairs only where the certificate fails (PairwiseTest::
+    // when_needed); check_mesh always does, and finds no overlap where the certificate holds.
+    CHECK(c.checks.overlaps_by_certificate == (checks.injectivity == "certified"));
+    CHECK(c.checks.overlap_stats.pairs ==
+          (c.checks.overlaps_by_certificate ? 0 : checks.overlap_stats.pairs));
+    CHECK(c.checks.pairwise_elements == checks.pairwise_elements);
     CHECK(c.checks.boundary.crossing == checks.boundary.crossing);
     CHECK(c.checks.injectivity == checks.injectivity);
   }
@@ -308,6 +314,10 @@ TEST_CASE("certify_msh on one to three threads gives the certificate of its part
   compare_with_parts("sphere, order 2");
   test::add_shifted_copy(1.6, 0, 0);
   compare_with_parts("overlapping sphere copies, order 2");
+  test::make_mesh(MeshSpec{Shape::Sphere, 1, false, 0.5, false});
+  compare_with_parts("sphere, order 1 (every element straight)");
+  test::add_shifted_copy(1.6, 0, 0);
+  compare_with_parts("overlapping sphere copies, order 1");
 }
 
 namespace {

@@ -7,6 +7,8 @@
 #include <rapidcheck.h>
 
 #include <algorithm>
+#include <optional>
+#include <set>
 
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/aabb_tree.h"
@@ -14,6 +16,8 @@
 #include "certify/checks/mesh_regularity.h"
 #include "certify/checks/mesh_view.h"
 #include "certify/checks/facets.h"
+#include "certify/checks/overlaps.h"
+#include "certify/checks/workers.h"
 #include "generators/certify_generators.h"
 
 using namespace bzg::certify;
@@ -188,6 +192,142 @@ TEST_CASE("the AABB tree's parts give meeting_pairs' pairs in its order") {
       RC_TAG(parts.size() >= k ? "k parts or more" : "fewer than k parts (small tree)");
     }
   }));
+}
+
+TEST_CASE("the AABB tree's visitor gives meeting_pairs' pairs in its order and stops when asked") {
+  CHECK(rc::check("for_each_meeting_pair == meeting_pairs; a visit returning false stops it", [] {
+    const int count = *rc::gen::inRange(0, 200);
+    std::vector<Box> boxes;
+    for (int i = 0; i < count; ++i) {
+      const RawPoint lo = *gen::small_point(*rc::gen::element(4, 32), 4);
+      RawPoint hi = lo;
+      for (auto& x : hi) x += gen::rational(*rc::gen::inRange(0, 8), 4);
+      boxes.push_back(Box{lo, hi});
+    }
+    const AabbTree tree(boxes);
+    const auto all = tree.meeting_pairs();
+    const std::size_t stop_after = *rc::gen::inRange<std::size_t>(1, all.size() + 2);
+    std::vector<std::pair<std::size_t, std::size_t>> seen;
+    const bool finished = tree.for_each_meeting_pair([&](std::size_t i, std::size_t j) {
+      seen.emplace_back(i, j);
+      return seen.size() < stop_after;
+    });
+    RC_ASSERT(finished == (stop_after > all.size()));
+    RC_ASSERT(seen.size() == std::min(stop_after, all.size()));
+    RC_ASSERT(std::equal(seen.begin(), seen.end(), all.begin()));
+    RC_TAG(finished ? "ran to the end" : "stopped");
+  }));
+}
+
+namespace {
+
+// Random straight tetrahedra, clustered so that many overlap: fresh corners (on a lattice of
+// step 1/3, so the filter rounds), copies of an earlier one (all its pairs overlap), ones that
+// share a corner or a facet with an earlier one, and now and then one far above the filter's
+// range (exact boxes and tests only).
+std::vector<std::array<RawPoint, 4>> random_tets() {
+  const int count = *rc::gen::inRange(1, 48);
+  std::vector<std::array<RawPoint, 4>> tets;
+  for (int i = 0; i < count; ++i) {
+    std::array<RawPoint, 4> t;
+    for (auto& c : t) c = *gen::small_point(6, 3);
+    const int kind = *rc::gen::inRange(0, 8);
+    if (!tets.empty() && kind < 2) {
+      t = tets[*rc::gen::inRange<std::size_t>(0, tets.size())];
+    } else if (!tets.empty() && kind < 4) {
+      const auto& other = tets[*rc::gen::inRange<std::size_t>(0, tets.size())];
+      const int shared = kind == 2 ? 1 : 3;
+      for (int k = 0; k < shared; ++k) t[static_cast<std::size_t>(k)] = other[static_cast<std::size_t>(k)];
+    } else if (kind == 4) {
+      const mpz_class huge = mpz_class(1) << 70;
+      for (auto& c : t)
+        for (auto& x : c) x *= huge;
+    }
+    tets.push_back(t);
+  }
+  return tets;
+}
+
+}  // namespace
+
+TEST_CASE("overlapping_pairs finds every overlapping pair (exact brute force) and with a limit the first ones on any threads") {
+  CHECK(rc::check("overlapping_pairs == exact test over all pairs; a limit keeps a prefix", [] {
+    const auto corners = random_tets();
+    std::vector<ElementNet> nets;
+    std::vector<std::size_t> tags;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      nets.push_back(gen::affine_element(*rc::gen::inRange(1, 3), corners[i]));
+      tags.push_back(10 * i + 7);
+    }
+    const std::vector<bool> pairwise(nets.size(), true);
+    const NetsView view(nets, tags, pairwise);
+    std::set<std::pair<std::size_t, std::size_t>> expected;
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      for (std::size_t j = i + 1; j < corners.size(); ++j)
+        if (!interiors_disjoint(corners[i], corners[j])) expected.emplace(tags[i], tags[j]);
+    const auto as_pairs = [](const std::vector<OverlapPair>& v) {
+      std::vector<std::pair<std::size_t, std::size_t>> out;
+      for (const OverlapPair& p : v) out.emplace_back(p.first, p.second);
+      return out;
+    };
+    Workers one(1);
+    OverlapStats stats;
+    const auto all = as_pairs(overlapping_pairs(view, one, &stats, expected.size() + 1));
+    RC_ASSERT(std::set(all.begin(), all.end()) == expected);
+    RC_ASSERT(all.size() == expected.size());
+    RC_ASSERT(!stats.stopped);
+    // The counts too are those of one serial run that stops at the limit-th pair, whatever
+    // the cut into parts: the same on any number of threads.
+    const std::size_t limit = *rc::gen::inRange<std::size_t>(1, expected.size() + 3);
+    std::optional<OverlapStats> serial;
+    for (unsigned threads : {1u, 2u, 3u}) {
+      Workers workers(threads);
+      OverlapStats limited_stats;
+      const auto limited = as_pairs(overlapping_pairs(view, workers, &limited_stats, limit));
+      RC_ASSERT(limited.size() == std::min(limit, all.size()));
+      RC_ASSERT(std::equal(limited.begin(), limited.end(), all.begin()));
+      RC_ASSERT(limited_stats.stopped == (limit <= all.size()));
+      if (!serial) serial = limited_stats;
+      RC_ASSERT(limited_stats.pairs == serial->pairs);
+      RC_ASSERT(limited_stats.filter_decided == serial->filter_decided);
+      RC_ASSERT(limited_stats.exact_axes == serial->exact_axes);
+    }
+    if (limit > all.size()) RC_ASSERT(serial->pairs == stats.pairs);
+    // A serial run stopped at the limit-th pair tests fewer pairs than one stopped at the next.
+    if (limit < all.size()) {
+      OverlapStats next;
+      overlapping_pairs(view, one, &next, limit + 1);
+      RC_ASSERT(serial->pairs < next.pairs);
+    }
+    RC_TAG(limit <= all.size() ? "limit reached" : "all pairs tested");
+    RC_TAG(stats.exact_axes > 0 ? "some axes exact" : "filter only");
+    RC_TAG(std::any_of(corners.begin(), corners.end(),
+                       [](const auto& t) { return abs(t[0][0]) > (mpz_class(1) << 64); })
+               ? "a tetrahedron above the filter's range"
+               : "all in the filter's range");
+  }));
+}
+
+TEST_CASE("3,000 copies of one element: the overlap test stops at the witness limit") {
+  // Every pair of copies overlaps: 4,498,500 pairs. The first kOverlapWitnessLimit candidates
+  // tested are all overlapping, so on one thread exactly that many are tested, then it stops.
+  const ElementNet copy = gen::affine_element(
+      2, {RawPoint{0, 0, 0}, RawPoint{1, 0, 0}, RawPoint{0, 1, 0}, RawPoint{0, 0, 1}});
+  const std::vector<ElementNet> nets(3000, copy);
+  std::vector<std::size_t> tags(nets.size());
+  for (std::size_t i = 0; i < tags.size(); ++i) tags[i] = i + 1;
+  const std::vector<bool> pairwise(nets.size(), true);
+  const NetsView view(nets, tags, pairwise);
+  for (unsigned threads : {1u, 2u}) {
+    CAPTURE(threads);
+    Workers workers(threads);
+    OverlapStats stats;
+    const auto pairs = overlapping_pairs(view, workers, &stats);
+    CHECK(pairs.size() == kOverlapWitnessLimit);
+    CHECK(stats.stopped);
+    if (threads == 1) CHECK(stats.pairs == kOverlapWitnessLimit);
+    for (const OverlapPair& p : pairs) CHECK(p.first < p.second);
+  }
 }
 
 namespace {

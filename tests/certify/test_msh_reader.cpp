@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "certify/io/bulk_vector.h"
 #include "certify/io/input_error.h"
 #include "certify/io/msh_element_types.h"
 #include "certify/io/msh_file.h"
@@ -316,4 +317,23 @@ TEST_CASE("the element-type table is sorted and Gmsh's tetrahedra have the simpl
   CHECK(tetrahedra == 10);  // orders 1 to 10
   CHECK(bzg::gmsh_element_type(0) == nullptr);
   CHECK(bzg::gmsh_element_type(201) == nullptr);
+}
+
+TEST_CASE("reserve_more grows a vector geometrically, as many small element blocks need") {
+  // The reader reserves room block by block; one element at a time for 100,000 blocks must
+  // not reallocate for each (it did, reserving exactly size() + more: quadratic time).
+  bzg::BulkVector<std::size_t> v;
+  int reallocations = 0;
+  bool room = true;
+  for (std::size_t i = 0; i < 100000; ++i) {
+    const std::size_t capacity = v.capacity();
+    bzg::reserve_more(v, 1);
+    reallocations += v.capacity() != capacity ? 1 : 0;
+    room = room && v.capacity() >= i + 1;
+    v.push_back(i);
+  }
+  CHECK(room);
+  CHECK(reallocations <= 20);  // doubling from 1 reaches 100,000 in 17 steps
+  bzg::reserve_more(v, 0);
+  CHECK(v.capacity() >= v.size());
 }

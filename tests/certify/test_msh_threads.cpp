@@ -1,23 +1,28 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Reading a .msh on several threads (msh_lines.h, file_data.h): large MSH 4.1 ASCII blocks are
-// parsed line by line in parts, with the token reader as the fallback. What is read, and
-// every error message, must not depend on the number of threads, whatever the layout of the
-// file: the property mutates a large file (records split over lines, joined on one line,
-// blank lines, \r, tabs, bad values, missing nodes, lost lines) and compares 1, 2 and 3
-// threads. The values pinned are the generator's own doubles, printed with 17 digits, so
-// reading them back exactly is an independent check.
+// Reading a .msh on several threads (msh_lines.h, file_data.h, part_team.h): large MSH 4.1
+// ASCII sections are parsed line by line in units, with the token reader as the fallback.
+// What is read, and every error message, must not depend on the number of threads, whatever
+// the layout of the file: the property mutates a large file (records split over lines,
+// joined on one line, blank lines, \r, tabs, bad values, missing nodes, lost lines) and
+// compares 1, 2 and 3 threads. The values pinned are the generator's own doubles, printed
+// with 17 digits, so reading them back exactly is an independent check.
 #include <doctest/doctest.h>
 #include <rapidcheck.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <random>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "certify/checks/mesh_view.h"
@@ -25,6 +30,7 @@
 #include "certify/io/input_error.h"
 #include "certify/io/msh_file.h"
 #include "certify/io/msh_lines.h"
+#include "certify/io/part_team.h"
 
 namespace {
 
@@ -148,6 +154,28 @@ void check_the_large_mesh(const bzg::MshFile& m) {
   CHECK(same);
 }
 
+// The file read on 1, 2 and 3 threads: the large mesh's values on one thread, the same
+// outcome on all three.
+struct ReadAlike {
+  std::string outcome;
+  std::array<bzg::MshFile, 3> meshes;  // on 1, 2 and 3 threads
+};
+
+ReadAlike read_alike(const std::string& path) {
+  ReadAlike r;
+  r.outcome = outcome(path, 1, &r.meshes[0]);
+  check_the_large_mesh(r.meshes[0]);
+  CHECK(outcome(path, 2, &r.meshes[1]) == r.outcome);
+  CHECK(outcome(path, 3, &r.meshes[2]) == r.outcome);
+  return r;
+}
+
+// `bytes` with its first `from` replaced by `to` (which must be there).
+void replace_once(std::string& bytes, const std::string& from, const std::string& to) {
+  const std::size_t at = bytes.find(from);
+  REQUIRE(at != std::string::npos);
+  bytes.replace(at, from.size(), to);
+}
 
 }  // namespace
 
@@ -155,31 +183,69 @@ TEST_CASE("a large 4.1 ASCII .msh reads the same on 1, 2 and 3 threads, block by
   const std::string bytes = large_v41();
   REQUIRE(bytes.size() > (std::size_t{1} << 20));  // large enough to be read in parts
   const std::string path = write_temp(bytes);
-  bzg::MshFile one, two, three;
-  const std::string a = outcome(path, 1, &one), b = outcome(path, 2, &two),
-                    c = outcome(path, 3, &three);
-  check_the_large_mesh(one);
-  CHECK(a == b);
-  CHECK(a == c);
+  const ReadAlike read = read_alike(path);
   // The parallel path ran on every large block (two of nodes, two of elements).
-  CHECK(one.blocks_read_by_lines == 0);
-  CHECK(two.blocks_read_by_lines == 4);
-  CHECK(three.blocks_read_by_lines == 4);
+  CHECK(read.meshes[0].blocks_read_by_lines == 0);
+  CHECK(read.meshes[1].blocks_read_by_lines == 4);
+  CHECK(read.meshes[2].blocks_read_by_lines == 4);
   // CRLF line ends (as written on Windows): still line by line, the same values.
   std::string crlf;
   for (char ch : bytes) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
   const std::string crlf_path = write_temp(crlf);
   bzg::MshFile from_crlf;
-  CHECK(outcome(crlf_path, 2, &from_crlf) == a);
+  CHECK(outcome(crlf_path, 2, &from_crlf) == read.outcome);
   CHECK(from_crlf.blocks_read_by_lines == 4);
   std::filesystem::remove(path);
   std::filesystem::remove(crlf_path);
 }
 
-TEST_CASE("split_lines finds the lines of a block across chunks, as a count of newlines does") {
-  // Lines of lengths 1..200 (some empty), over several 64 KiB chunks, the last unterminated.
+TEST_CASE("small and empty blocks, the last ones too, read the same on 1, 2 and 3 threads") {
+  // The large file with an empty node block at the end, and element blocks of one point
+  // element first and of none at the end: the cursor must stop after the last block's header
+  // when that block is empty, as the token reader's does.
+  std::string bytes = large_v41();
+  const std::string n = std::to_string(node_count());
+  const std::string e = std::to_string(kTriangles + static_cast<int>(grid_tetrahedra().size()));
+  const std::string e1 = std::to_string(std::stoi(e) + 1);
+  replace_once(bytes, "$Nodes\n2 " + n + " 1 " + n + "\n", "$Nodes\n3 " + n + " 1 " + n + "\n");
+  replace_once(bytes, "$EndNodes\n", "0 7 0 0\n$EndNodes\n");
+  replace_once(bytes, "$Elements\n2 " + e + " 1 " + e + "\n",
+               "$Elements\n4 " + e1 + " 1 " + e1 + "\n0 8 15 1\n" + e1 + " 1\n");
+  replace_once(bytes, "$EndElements\n", "0 7 15 0\n$EndElements\n");
+  const std::string path = write_temp(bytes);
+  const ReadAlike read = read_alike(path);
+  CHECK(read.meshes[1].blocks_read_by_lines == 7);  // three node blocks, four element blocks
+  CHECK(read.meshes[2].blocks_read_by_lines == 7);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("a section of many small blocks is left to the token reader, and reads the same") {
+  // 3,000 empty node blocks after the large ones: the plan would keep more per block than the
+  // blocks bring (msh_line_blocks.cpp), so $Nodes is read by the token reader on any number
+  // of threads, and $Elements, two large blocks, still line by line.
+  std::string bytes = large_v41();
+  const std::string n = std::to_string(node_count());
+  constexpr int kEmpty = 3000;
+  replace_once(bytes, "$Nodes\n2 " + n + " 1 " + n + "\n",
+               "$Nodes\n" + std::to_string(2 + kEmpty) + " " + n + " 1 " + n + "\n");
+  std::string empty;
+  for (int b = 0; b < kEmpty; ++b) empty += "0 9 0 0\n";
+  replace_once(bytes, "$EndNodes\n", empty + "$EndNodes\n");
+  const std::string path = write_temp(bytes);
+  const ReadAlike read = read_alike(path);
+  CHECK(read.meshes[1].blocks_read_by_lines == 2);  // the element blocks only
+  CHECK(read.meshes[2].blocks_read_by_lines == 2);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("after_lines and cut_into_units find lines across chunks as a naive scan does") {
+  // Lines of lengths 0..199 over several 64 KiB chunks, one line three chunks long, and a
+  // last line without its newline.
   std::string data;
-  for (int i = 0; data.size() < 5 * bzg::kLineChunk; ++i) data += std::string(static_cast<std::size_t>((i * 37) % 200), 'x') + "\n";
+  for (int i = 0; data.size() < 5 * bzg::kLineChunk; ++i) {
+    data += std::string(static_cast<std::size_t>((i * 37) % 200), 'x') + "\n";
+    if (i == 900) data += std::string(3 * bzg::kLineChunk + 5000, 'y') + "\n";
+  }
   data += "tail";
   std::vector<std::uint32_t> counts((data.size() + bzg::kLineChunk - 1) / bzg::kLineChunk, 0);
   for (std::size_t i = 0; i < data.size(); ++i) counts[i / bzg::kLineChunk] += data[i] == '\n';
@@ -188,18 +254,96 @@ TEST_CASE("split_lines finds the lines of a block across chunks, as a count of n
     if (data[i] == '\n') starts.push_back(i + 1);
   const std::size_t lines = starts.size();  // the last, "tail", has no newline
   starts.push_back(data.size());            // just past it
-  for (unsigned threads : {2u, 3u, 7u}) {
-    const bzg::LineIndex index{data, &counts, threads};
-    for (std::size_t first : {std::size_t{0}, std::size_t{1}, std::size_t{777}, lines - 2 * threads}) {
-      for (std::size_t n : {std::size_t{2} * threads, (lines - first) / 2, lines - first}) {
-        const auto split = bzg::split_lines(index, starts[first], n);
-        REQUIRE(split);
-        REQUIRE(split->size() == threads + 1);
-        for (unsigned k = 0; k <= threads; ++k) CHECK((*split)[k] == starts[first + k * n / threads]);
-      }
-      CHECK_FALSE(bzg::split_lines(index, starts[first], lines - first + 1));  // one line too many
+  bzg::PartTeam team(2);
+  const bzg::LineIndex index{data, &counts, &team};
+  for (std::size_t first : {std::size_t{0}, std::size_t{1}, std::size_t{777}, lines - 5}) {
+    for (std::size_t n :
+         {std::size_t{0}, std::size_t{1}, std::size_t{4}, (lines - first) / 2, lines - first}) {
+      const auto after = bzg::after_lines(index, starts[first], n);
+      REQUIRE(after);
+      CHECK(*after == starts[first + n]);
     }
+    CHECK_FALSE(bzg::after_lines(index, starts[first], lines - first + 1));  // one line too many
   }
+  // Units: contiguous, each from a line start, numbered as the naive scan numbers the lines,
+  // and cut at the first line start from each chunk boundary inside the range.
+  const std::vector<std::pair<std::size_t, std::size_t>> line_ranges{
+      {0, 3}, {3, 3}, {3, 1000}, {1000, lines}};
+  std::vector<bzg::LineRange> ranges;
+  for (const auto& [a, b] : line_ranges) ranges.push_back({starts[a], starts[b]});
+  const auto units = bzg::cut_into_units(index, ranges);
+  std::size_t u = 0;
+  int long_line_cuts = 0;
+  for (std::size_t r = 0; r < ranges.size(); ++r) {
+    const auto [a, b] = line_ranges[r];
+    if (a == b) continue;  // an empty range has no unit
+    std::size_t at = ranges[r].begin;
+    std::vector<std::size_t> expected_cuts;  // line starts where units begin, the naive way
+    for (std::size_t c = ranges[r].begin / bzg::kLineChunk + 1; c * bzg::kLineChunk < ranges[r].end;
+         ++c) {
+      const std::size_t line = static_cast<std::size_t>(
+          std::lower_bound(starts.begin(), starts.end(), c * bzg::kLineChunk) - starts.begin());
+      if (line < b && (expected_cuts.empty() || starts[line] > expected_cuts.back()))
+        expected_cuts.push_back(starts[line]);
+      else if (line < b)
+        ++long_line_cuts;  // the boundary fell inside the long line: no new unit
+    }
+    std::size_t cut = 0;
+    for (; u < units.size() && units[u].range == r; ++u, ++cut) {
+      CHECK(units[u].begin == at);
+      const std::size_t line = static_cast<std::size_t>(
+          std::lower_bound(starts.begin(), starts.end(), units[u].begin) - starts.begin());
+      CHECK(starts[line] == units[u].begin);
+      CHECK(units[u].first_line == line - a);
+      if (cut > 0) CHECK(units[u].begin == expected_cuts[cut - 1]);
+      at = units[u].end;
+    }
+    CHECK(cut == expected_cuts.size() + 1);
+    CHECK(at == ranges[r].end);
+  }
+  CHECK(u == units.size());
+  CHECK(long_line_cuts >= 2);  // chunk boundaries inside the long line
+}
+
+TEST_CASE("a PartTeam runs every part once, on several threads, and carries a part's exception") {
+  for (unsigned threads : {1u, 2u, 3u}) {
+    bzg::PartTeam team(threads);
+    CHECK(team.size() == threads);
+    for (std::size_t parts : {std::size_t{0}, std::size_t{1}, std::size_t{5}, std::size_t{2000}}) {
+      std::vector<std::atomic<int>> runs(parts);
+      team.run(parts, [&](std::size_t k) { runs[k].fetch_add(1); });
+      bool once = true;
+      for (const auto& r : runs) once = once && r.load() == 1;
+      CHECK(once);
+    }
+    std::atomic<int> ran{0};
+    CHECK_THROWS_WITH_AS(team.run(100,
+                                  [&](std::size_t k) {
+                                    ran.fetch_add(1);
+                                    if (k == 37) throw std::runtime_error("part 37");
+                                  }),
+                         "part 37", std::runtime_error);
+    CHECK(ran.load() == 100);  // the other parts still ran: the caller's data is complete
+  }
+  // Parts that take a while are shared: another thread than the caller's takes some.
+  bzg::PartTeam team(2);
+  const auto caller = std::this_thread::get_id();
+  std::atomic<int> elsewhere{0};
+  team.run(50, [&](std::size_t) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (std::this_thread::get_id() != caller) elsewhere.fetch_add(1);
+  });
+  CHECK(elsewhere.load() > 0);
+  // Stopped, the team's threads end; a later step runs on the caller alone, every part once.
+  team.stop();
+  std::vector<int> after(50, 0);
+  std::atomic<int> not_caller{0};
+  team.run(after.size(), [&](std::size_t k) {
+    ++after[k];
+    if (std::this_thread::get_id() != caller) not_caller.fetch_add(1);
+  });
+  CHECK(std::count(after.begin(), after.end(), 1) == 50);
+  CHECK(not_caller.load() == 0);
 }
 
 TEST_CASE("every layout and every error reads the same on 1, 2 and 3 threads") {

@@ -392,6 +392,12 @@ bzg_certify_test(shell 0 "injectivity    certified" ${gm}/shell_order2.msh)
 bzg_certify_test(overlap_flat 1 "injectivity    not certified: boundary facets cross (element" ${gm}/sphere_overlap_order1.msh)
 bzg_certify_test(overlap_curved 3 "the boundary's embedding is undecided for" ${gm}/sphere_overlap_order2.msh)
 bzg_certify_test(overlap_curved_not_checked 3 "overlaps       not-checked" ${gm}/sphere_overlap_order2.msh)
+# The pairwise overlap test runs where the certificate fails, for witnesses; where it holds it
+# excludes overlaps of straight elements (proofs_notes/injectivity_certificate.md). 50 copies
+# of one tetrahedron overlap in 1,225 pairs: the test stops at 1,000 witnesses.
+bzg_certify_test(overlap_flat_witnesses 1 ": interiors intersect" ${gm}/sphere_overlap_order1.msh)
+bzg_certify_test(shell_overlaps_by_certificate 0 "overlaps       ok (excluded by the injectivity certificate" ${gm}/shell_order2.msh)
+bzg_certify_test(copies_witness_limit 1 "at least 1000 overlapping pairs" ${fx}/meshes/copies_50.msh)
 bzg_certify_test(pinched_vertex 1 "the boundary is pinched at the vertex (0.000000, 0.000000, 0.000000)" ${fx}/meshes/touching_vertex.bzg)
 
 # Inverted (det J < 0 everywhere: a node-order convention) vs tangled (both signs).
