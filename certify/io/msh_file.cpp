@@ -291,6 +291,8 @@ MshFile assemble(const std::string& path, RawMesh&& raw) {
   out.path = path;
   out.coordinates = std::move(raw.coordinates);
   for (auto& [type, kept] : raw.tetrahedra) {
+    // A block that declares none of its elements adds no tetrahedra (and no order to report).
+    if (kept.first.empty()) continue;
     const GmshElementType& t = *gmsh_element_type(type);
     MshTetrahedra block;
     block.type.gmsh_type = type;

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -425,4 +426,24 @@ TEST_CASE("the native .msh reader reads what the Gmsh SDK reads, orders 1-7, all
   test::make_mesh(MeshSpec{Shape::Sphere, 2, true, 1.0, false});
   test::add_shifted_copy(1.6, 0, 0);
   compare("two volumes");
+}
+
+TEST_CASE("an empty block of tetrahedra adds none, in both readers (from review)") {
+  GmshSession session;
+  // One linear tetrahedron, then a block of order-2 tetrahedra that declares none (Gmsh's
+  // model lists no type for it; the native reader used to list it, with no elements).
+  const std::string path = temp_path("empty_block.msh");
+  std::ofstream(path) << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+                      << "$Nodes\n1 4 1 4\n3 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                      << "$EndNodes\n$Elements\n2 1 1 1\n3 1 4 1\n1 1 2 3 4\n3 1 11 0\n"
+                      << "$EndElements\n";
+  const auto check = [](const MshFile& m) {
+    REQUIRE(m.tetrahedra.size() == 1);
+    CHECK(m.tetrahedra[0].type.gmsh_type == 4);
+    REQUIRE(m.tetrahedra[0].tags.size() == 1);
+    CHECK(m.tetrahedra[0].tags[0] == 1);
+  };
+  check(read_msh(path));
+  check(read_msh_with_gmsh(path));
+  std::filesystem::remove(path);
 }

@@ -258,6 +258,9 @@ TEST_CASE("malformed .msh files get one line naming the file and the line") {
   CHECK(refusal(head + "$Nodes\n1 2 1 1\n3 1 0 2\n1\n1\n0 0 0\n1 0 0\n$EndNodes\n" +
                 elements("3 1 4 1\n1 1 1 1 1\n")) == ": node tag 1 occurs twice");
   CHECK(refusal(head + nodes + elements("2 1 2 1\n1 1 2 3\n")) == ": no tetrahedra in the mesh");
+  // A block of tetrahedra that declares none adds none (from review: it made "0 tetrahedra").
+  CHECK(refusal(head + nodes + "$Elements\n2 1 1 1\n2 1 2 1\n1 1 2 3\n3 1 4 0\n$EndElements\n") ==
+        ": no tetrahedra in the mesh");
   CHECK(refusal(head + nodes) == ": no $Elements section (truncated file?)");
   CHECK(refusal(head + nodes + "$Comments\nno end\n") ==
         ":17: truncated file: it ends inside $Comments");

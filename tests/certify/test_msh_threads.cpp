@@ -202,7 +202,8 @@ TEST_CASE("a large 4.1 ASCII .msh reads the same on 1, 2 and 3 threads, block by
 TEST_CASE("small and empty blocks, the last ones too, read the same on 1, 2 and 3 threads") {
   // The large file with an empty node block at the end, and element blocks of one point
   // element first and of none at the end: the cursor must stop after the last block's header
-  // when that block is empty, as the token reader's does.
+  // when that block is empty, as the token reader's does. An empty block of order-2
+  // tetrahedra adds no tetrahedra (check_the_large_mesh: one block, of order 1).
   std::string bytes = large_v41();
   const std::string n = std::to_string(node_count());
   const std::string e = std::to_string(kTriangles + static_cast<int>(grid_tetrahedra().size()));
@@ -210,12 +211,12 @@ TEST_CASE("small and empty blocks, the last ones too, read the same on 1, 2 and 
   replace_once(bytes, "$Nodes\n2 " + n + " 1 " + n + "\n", "$Nodes\n3 " + n + " 1 " + n + "\n");
   replace_once(bytes, "$EndNodes\n", "0 7 0 0\n$EndNodes\n");
   replace_once(bytes, "$Elements\n2 " + e + " 1 " + e + "\n",
-               "$Elements\n4 " + e1 + " 1 " + e1 + "\n0 8 15 1\n" + e1 + " 1\n");
-  replace_once(bytes, "$EndElements\n", "0 7 15 0\n$EndElements\n");
+               "$Elements\n5 " + e1 + " 1 " + e1 + "\n0 8 15 1\n" + e1 + " 1\n");
+  replace_once(bytes, "$EndElements\n", "3 1 11 0\n0 7 15 0\n$EndElements\n");
   const std::string path = write_temp(bytes);
   const ReadAlike read = read_alike(path);
-  CHECK(read.meshes[1].blocks_read_by_lines == 7);  // three node blocks, four element blocks
-  CHECK(read.meshes[2].blocks_read_by_lines == 7);
+  CHECK(read.meshes[1].blocks_read_by_lines == 8);  // three node blocks, five element blocks
+  CHECK(read.meshes[2].blocks_read_by_lines == 8);
   std::filesystem::remove(path);
 }
 
