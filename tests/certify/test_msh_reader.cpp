@@ -18,6 +18,7 @@
 #include "certify/io/input_error.h"
 #include "certify/io/msh_element_types.h"
 #include "certify/io/msh_file.h"
+#include "tests/support/temp_file.h"
 
 namespace {
 
@@ -148,19 +149,10 @@ std::string v22(bool binary) {
   return b.text("\n$EndElements\n").s;
 }
 
-// One file per process (ctest runs the test cases of this file side by side), removed as the
-// process ends.
-struct TempFile {
-  std::filesystem::path path;
-  ~TempFile() {
-    std::error_code ignored;
-    std::filesystem::remove(path, ignored);
-  }
-};
-
 std::string write_temp(const std::string& content) {
-  static const TempFile file{std::filesystem::temp_directory_path() /
-                             ("bzg_test_msh_reader_" + std::to_string(::getpid()) + ".msh")};
+  static const bzg::test::TempFile file{
+      std::filesystem::temp_directory_path() /
+      ("bzg_test_msh_reader_" + std::to_string(::getpid()) + ".msh")};
   std::ofstream(file.path, std::ios::binary | std::ios::trunc) << content;
   return file.path.string();
 }

@@ -31,6 +31,7 @@
 #include "certify/io/msh_file.h"
 #include "certify/io/msh_lines.h"
 #include "certify/io/part_team.h"
+#include "tests/support/temp_file.h"
 
 namespace {
 
@@ -109,10 +110,10 @@ std::string large_v41() {
 }
 
 std::string write_temp(const std::string& bytes) {
-  const std::string path = std::filesystem::temp_directory_path().string() + "/bzg_msh_threads_" +
-                           std::to_string(::getpid()) + ".msh";
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
+  static const bzg::test::TempFile file{std::filesystem::temp_directory_path() /
+                                        ("bzg_msh_threads_" + std::to_string(::getpid()) + ".msh")};
+  std::ofstream(file.path, std::ios::binary | std::ios::trunc) << bytes;
+  return file.path.string();
 }
 
 // What a read gives: the error message, or everything read, as comparable text.
