@@ -17,6 +17,12 @@
 
 namespace bzg {
 
+// `text` without the spaces and tabs at its end.
+inline std::string_view without_trailing_blanks(std::string_view text) {
+  const std::size_t last = text.find_last_not_of(" \t");
+  return text.substr(0, last == std::string_view::npos ? 0 : last + 1);
+}
+
 class MshCursor {
  public:
   MshCursor(std::string path, std::string_view data) : path_(std::move(path)), data_(data) {}
@@ -104,13 +110,23 @@ class MshCursor {
     truncated();
   }
 
-  // The next line must be `marker` (leading whitespace, e.g. a binary block's newline, skipped).
-  void expect_line(std::string_view marker) {
+  // How an end line must match its marker (msh_file.cpp, section_end).
+  enum class Blanks { exact, trailing_allowed };
+
+  // The next line must be `marker`, with trailing blanks where `blanks` allows them (leading
+  // whitespace, e.g. a binary block's newline, skipped).
+  void expect_line(std::string_view marker, Blanks blanks = Blanks::exact) {
     skip_space();
     const std::size_t at = pos_;
-    if (line() != marker) {
+    const std::string_view found = line();
+    if ((blanks == Blanks::exact ? found : without_trailing_blanks(found)) != marker) {
       pos_ = at;
-      fail("expected " + std::string(marker));
+      const std::string_view name = without_trailing_blanks(marker);
+      if (blanks == Blanks::exact && without_trailing_blanks(found) == name)
+        fail("expected " + std::string(name) + " with the trailing blanks of its opening line (" +
+             std::to_string(marker.size() - name.size()) + "), found " +
+             std::to_string(found.size() - name.size()) + " (Gmsh would read no later section)");
+      fail("expected " + std::string(name));
     }
   }
 

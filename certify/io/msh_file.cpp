@@ -59,10 +59,33 @@ struct Header {
   bool binary = false;
 };
 
+// The line that ends a section opened by the line `opening`, as Gmsh 4.8 reads it.
+// MSH 4: "$End" and the opening line's text after its "$", trailing blanks included: its
+// reader skips to exactly that line, so a file whose "$Nodes " is ended by "$EndNodes", or whose
+// "$MeshFormat " by "$EndMeshFormat", is read by Gmsh as if the rest were not there (no
+// elements: checked with the Gmsh SDK in test_gmsh.cpp); such a file is refused here.
+// MSH 2: its reader takes the next "$" line, whatever it says, as the end; here "$End" and the
+// name, with trailing blanks allowed, a part of what it accepts.
+struct SectionEnd {
+  std::string marker;
+  MshCursor::Blanks blanks = MshCursor::Blanks::exact;
+};
+SectionEnd section_end(std::string_view opening, bool v4) {
+  if (v4) return {"$End" + std::string(opening.substr(1)), MshCursor::Blanks::exact};
+  return {"$End" + std::string(without_trailing_blanks(opening).substr(1)),
+          MshCursor::Blanks::trailing_allowed};
+}
+
 Header read_header(MshCursor& in) {
   if (in.token() != "$MeshFormat")
     in.fail("not a Gmsh .msh file: it does not begin with $MeshFormat");
   in.set_section("$MeshFormat");
+  const std::size_t format_line = in.position();
+  const std::string opening = "$MeshFormat" + std::string(in.line());
+  if (without_trailing_blanks(opening) != "$MeshFormat") {
+    in.seek(format_line);
+    in.fail("$MeshFormat must be alone on its line (Gmsh reads the format from the next line)");
+  }
   const std::string_view version = in.token();
   Header h;
   if (version == "4.1")
@@ -84,7 +107,8 @@ Header read_header(MshCursor& in) {
     if (in.binary<std::int32_t>() != 1)
       in.fail("a binary .msh of the other byte order (its test integer is not 1)");
   }
-  in.expect_line("$EndMeshFormat");
+  const SectionEnd end = section_end(opening, h.version == MshVersion::V4);
+  in.expect_line(end.marker, end.blanks);
   return h;
 }
 
@@ -330,7 +354,7 @@ bool read_by_gmsh_as_mesh_data(const std::string& name, bool v4) {
 // $Comments). Such a section is refused rather than skipped past them.
 void skip_v2_section(MshCursor& in, const std::string& end) {
   for (;;) {
-    const std::string_view line = in.line();
+    const std::string_view line = without_trailing_blanks(in.line());
     if (line == end) return;
     if (line.empty() || line[0] != '$') continue;
     const std::string name(line);
@@ -359,10 +383,12 @@ RawMesh read_sections(MshCursor& in, const LineIndex& lines) {
   RawMesh raw;
   bool nodes = false, elements = false;
   while (!in.at_end()) {
-    const std::string name(in.line());
+    const std::string_view opening = in.line();
+    // Gmsh tells sections by a prefix of their line, so trailing blanks do not change which.
+    const std::string name(without_trailing_blanks(opening));
     check_section_name(in, name, v4);
     in.set_section(name.substr(0, kMaxSectionName));
-    const std::string end = "$End" + name.substr(1);
+    const SectionEnd end = section_end(opening, v4);
     if (name == "$Nodes" || name == "$Elements") {
       if (name == "$Nodes" ? std::exchange(nodes, true) : std::exchange(elements, true))
         in.fail("a second " + name + " section");
@@ -385,10 +411,10 @@ RawMesh read_sections(MshCursor& in, const LineIndex& lines) {
       in.fail("section " + name.substr(0, kMaxSectionName) +
               " before $Elements in a binary file cannot be skipped safely (save as ASCII)");
     } else {
-      v4 ? in.skip_past_line(end) : skip_v2_section(in, end);
+      v4 ? in.skip_past_line(end.marker) : skip_v2_section(in, end.marker);
       continue;
     }
-    in.expect_line(end);
+    in.expect_line(end.marker, end.blanks);
   }
   in.set_section("");
   if (!nodes) throw InputError(in.path(), 0, "no $Nodes section (truncated file?)");

@@ -19,6 +19,7 @@
 #include "certify/checks/mesh_regularity.h"
 #include "certify/checks/mesh_view.h"
 #include "certify/checks/msh_certificate.h"
+#include "certify/io/input_error.h"
 #include "certify/io/msh_element_types.h"
 #include "certify/io/msh_gmsh.h"
 #include "tests/certify/gmsh_meshes.h"
@@ -445,5 +446,58 @@ TEST_CASE("an empty block of tetrahedra adds none, in both readers (from review)
   };
   check(read_msh(path));
   check(read_msh_with_gmsh(path));
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("blanks after section markers: the native reader reads what Gmsh reads, or refuses") {
+  GmshSession session;
+  // Gmsh 4.8's MSH 4 reader ends a section only at "$End" and its opening line's exact text:
+  // a blank after one of the two makes it read no later section (no elements here), and the
+  // native reader refuses the file (test_msh_reader.cpp). The same blank after both: the mesh.
+  // Its MSH 2 reader ends a section at the next "$" line: a blank anywhere changes nothing.
+  test::make_mesh(MeshSpec{Shape::Sphere, 2, false, 0.9, false});
+  const std::string path = temp_path("blanks.msh");
+  const auto elements_read_by_gmsh = [&] {
+    gmsh::clear();
+    gmsh::open(path);
+    std::vector<int> types;
+    std::vector<std::vector<std::size_t>> tags, nodes;
+    gmsh::model::mesh::getElements(types, tags, nodes, 3);
+    std::size_t n = 0;
+    for (const auto& t : tags) n += t.size();
+    return n;
+  };
+  const auto blank_after = [&](const std::string& file, const std::string& marker) {
+    std::string out = file;
+    const std::size_t at = out.find("\n" + marker + "\n");
+    REQUIRE(at != std::string::npos);
+    return out.insert(at + 1 + marker.size(), " ");
+  };
+  std::map<double, std::string> written;  // before any gmsh::open replaces the model
+  for (double version : {4.1, 2.2}) {
+    test::write_msh(path, version, false);
+    std::stringstream text;
+    text << std::ifstream(path).rdbuf();
+    written[version] = text.str();
+  }
+  for (const auto& [version, original] : written) {
+    CAPTURE(version);
+    std::ofstream(path, std::ios::trunc) << original;
+    const MeshContent whole = content(read_msh(path));
+    REQUIRE(whole.elements.size() == 1);
+    const std::string both = blank_after(blank_after(original, "$Nodes"), "$EndNodes");
+    for (const std::string& file :
+         {blank_after(original, "$Nodes"), blank_after(original, "$EndNodes"), both}) {
+      std::ofstream(path, std::ios::trunc) << file;
+      const bool gmsh_reads_all = elements_read_by_gmsh() == whole.elements.begin()->second.size();
+      CHECK(gmsh_reads_all == (version == 2.2 || file == both));
+      if (gmsh_reads_all) {
+        CHECK(content(read_msh(path)) == whole);
+        CHECK(content(read_msh_with_gmsh(path)) == whole);
+      } else {
+        CHECK_THROWS_AS(read_msh(path), InputError);
+      }
+    }
+  }
   std::filesystem::remove(path);
 }

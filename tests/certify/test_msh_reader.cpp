@@ -280,7 +280,7 @@ TEST_CASE("sections Gmsh would read as nodes or elements are refused, not skippe
   const std::string v4 = v41(false), v2 = v22(false);
   CHECK(refusal(v4 + "$ElementsX\n1 1 1 1\n3 1 4 1\n9 10 11 12 13\n$EndElementsX\n").find(
             "section $ElementsX: Gmsh reads it as nodes or elements") != std::string::npos);
-  CHECK(refusal(v4 + "$Elements \n$EndElements \n").find("section $Elements : Gmsh reads it") !=
+  CHECK(refusal(v4 + "$Elements \n$EndElements \n").find("a second $Elements section") !=
         std::string::npos);
   std::string between = v4;
   between.insert(between.find("$Elements\n"), "$NodesX\n0\n$EndNodesX\n");
@@ -294,6 +294,72 @@ TEST_CASE("sections Gmsh would read as nodes or elements are refused, not skippe
   // Names that only look alike are other sections, skipped as before.
   check_the_written_mesh(bzg::read_msh(write_temp(v4 + "$NodeData\n1\n$EndNodeData\n")));
   check_the_written_mesh(bzg::read_msh(write_temp(v2 + "$ElementData\n1\n$EndElementData\n")));
+}
+
+namespace {
+
+// `file` with `blanks` after the section marker on line `index` (counted from 0) alone, or after
+// every marker when index is npos. ASCII files only: a binary block can hold a "$" line's bytes.
+std::string with_blanks(const std::string& file, std::size_t index, const std::string& blanks) {
+  std::string out;
+  std::size_t marker = 0;
+  for (std::size_t begin = 0; begin < file.size();) {
+    const std::size_t end = std::min(file.find('\n', begin), file.size());
+    out += file.substr(begin, end - begin);
+    if (file[begin] == '$' && (index == std::string::npos || marker++ == index)) out += blanks;
+    out += file.substr(end, 1);
+    begin = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("blanks after section markers: read as Gmsh 4.8 reads them, or refused") {
+  const std::string v4 = v41(false), v2 = v22(false);
+  const std::size_t markers = 10, markers_v2 = 6;  // in v41(false) and v22(false)
+  const std::size_t every = std::string::npos;
+  REQUIRE(with_blanks(v4, every, " ").size() == v4.size() + markers);
+  REQUIRE(with_blanks(v2, every, " ").size() == v2.size() + markers_v2);
+  for (const std::string blanks : {" ", "\t", " \t "}) {
+    CAPTURE(blanks.size());
+    // The same blanks after a section's opening and end lines: Gmsh's MSH 4 reader ends the
+    // section at "$End" and the opening line's text, so it reads the whole mesh.
+    check_the_written_mesh(bzg::read_msh(write_temp(with_blanks(v4, every, blanks))));
+    // Blanks after one of the two alone: Gmsh skips to the end of the file looking for the end
+    // line, and reads no later section (test_gmsh.cpp); refused, naming the line.
+    for (std::size_t m = 0; m < markers; ++m) {
+      CAPTURE(m);
+      const std::string why = refusal(with_blanks(v4, m, blanks));
+      const bool opening = m % 2 == 0;
+      CHECK(why.find(std::string("with the trailing blanks of its opening line (") +
+                     (opening ? std::to_string(blanks.size()) + "), found 0"
+                              : "0), found " + std::to_string(blanks.size()))) !=
+            std::string::npos);
+    }
+    // MSH 2: Gmsh's reader ends a section at the next "$" line; blanks after either are read.
+    check_the_written_mesh(bzg::read_msh(write_temp(with_blanks(v2, every, blanks))));
+    for (std::size_t m = 0; m < markers_v2; ++m) {
+      CAPTURE(m);
+      check_the_written_mesh(bzg::read_msh(write_temp(with_blanks(v2, m, blanks))));
+    }
+  }
+  // In a binary file, as in ASCII: the same blanks after $Nodes and $EndNodes, or refused.
+  const auto replace = [](std::string file, const std::string& from, const std::string& to) {
+    const std::size_t at = file.find(from);
+    REQUIRE(at != std::string::npos);
+    return file.replace(at, from.size(), to);
+  };
+  const std::string binary = v41(true);
+  const std::string opened = replace(binary, "\n$Nodes\n", "\n$Nodes \n");
+  check_the_written_mesh(
+      bzg::read_msh(write_temp(replace(opened, "\n$EndNodes\n", "\n$EndNodes \n"))));
+  CHECK(refusal(opened).find(
+            "expected $EndNodes with the trailing blanks of its opening line (1), found 0") !=
+        std::string::npos);
+  // The format on the opening line itself: Gmsh reads it from the next line.
+  CHECK(refusal("$MeshFormat 4.1 0 8\n$EndMeshFormat\n") ==
+        ":1: $MeshFormat must be alone on its line (Gmsh reads the format from the next line)");
 }
 
 TEST_CASE("the element-type table is sorted and Gmsh's tetrahedra have the simplex node counts") {
