@@ -349,10 +349,25 @@ bool read_by_gmsh_as_mesh_data(const std::string& name, bool v4) {
   return !v4 && (starts("$NO") || starts("$ELM") || starts("$ParametricNodes"));
 }
 
+// A section of post-processing data to Gmsh 4.8 (its readers match these prefixes). At the
+// first one, its MSH 2 and MSH 4 readers stop reading the mesh and read the rest of the file as
+// data on it: before $Elements, Gmsh reads no elements (checked with the Gmsh SDK in
+// test_gmsh.cpp), so such a file is refused rather than certified as the mesh after it.
+bool read_by_gmsh_as_post_processing(const std::string& name) {
+  const auto starts = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
+  return starts("$NodeData") || starts("$ElementData") || starts("$ElementNodeData");
+}
+
+void refuse_post_processing_before_elements(MshCursor& in, const std::string& name, bool elements) {
+  if (!elements && read_by_gmsh_as_post_processing(name))
+    in.fail("section " + name.substr(0, kMaxSectionName) +
+            " before $Elements: Gmsh stops reading the mesh there (it reads no elements)");
+}
+
 // Gmsh's MSH 2 reader does not skip an unknown section: it reads every "$" line it meets as a
 // section, so nodes or elements inside one are read by Gmsh (review 1: a mesh inside
 // $Comments). Such a section is refused rather than skipped past them.
-void skip_v2_section(MshCursor& in, const std::string& end) {
+void skip_v2_section(MshCursor& in, const std::string& end, bool elements) {
   for (;;) {
     const std::string_view line = without_trailing_blanks(in.line());
     if (line == end) return;
@@ -361,6 +376,7 @@ void skip_v2_section(MshCursor& in, const std::string& end) {
     if (name == "$Nodes" || name == "$Elements" || read_by_gmsh_as_mesh_data(name, false))
       in.fail("a line " + name.substr(0, kMaxSectionName) +
               " inside an unknown section: Gmsh's MSH 2 reader reads it; not read here");
+    refuse_post_processing_before_elements(in, name, elements);
   }
 }
 
@@ -383,10 +399,15 @@ RawMesh read_sections(MshCursor& in, const LineIndex& lines) {
   RawMesh raw;
   bool nodes = false, elements = false;
   while (!in.at_end()) {
+    const std::size_t opening_at = in.position();
     const std::string_view opening = in.line();
     // Gmsh tells sections by a prefix of their line, so trailing blanks do not change which.
     const std::string name(without_trailing_blanks(opening));
+    const std::size_t after_opening = in.position();
+    in.seek(opening_at);  // an error about the name names its line
     check_section_name(in, name, v4);
+    refuse_post_processing_before_elements(in, name, elements);
+    in.seek(after_opening);
     in.set_section(name.substr(0, kMaxSectionName));
     const SectionEnd end = section_end(opening, v4);
     if (name == "$Nodes" || name == "$Elements") {
@@ -411,7 +432,7 @@ RawMesh read_sections(MshCursor& in, const LineIndex& lines) {
       in.fail("section " + name.substr(0, kMaxSectionName) +
               " before $Elements in a binary file cannot be skipped safely (save as ASCII)");
     } else {
-      v4 ? in.skip_past_line(end.marker) : skip_v2_section(in, end.marker);
+      v4 ? in.skip_past_line(end.marker) : skip_v2_section(in, end.marker, elements);
       continue;
     }
     in.expect_line(end.marker, end.blanks);

@@ -449,6 +449,50 @@ TEST_CASE("an empty block of tetrahedra adds none, in both readers (from review)
   std::filesystem::remove(path);
 }
 
+namespace {
+
+// How many 3-D elements Gmsh 4.8 reads from the file (its model replaced by the file's). Its
+// MSH 2 reader throws "Model is empty" at post-processing data before $Elements, and every
+// file opened after that in the process reads as empty: none read, and Gmsh started afresh.
+std::size_t elements_read_by_gmsh(const std::string& path) {
+  gmsh::clear();
+  bool threw = false;
+  try {
+    gmsh::open(path);
+  } catch (const std::string&) {
+    threw = true;
+  } catch (const std::exception&) {
+    threw = true;
+  }
+  if (threw) {
+    gmsh::finalize();
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    return 0;
+  }
+  std::vector<int> types;
+  std::vector<std::vector<std::size_t>> tags, nodes;
+  gmsh::model::mesh::getElements(types, tags, nodes, 3);
+  std::size_t n = 0;
+  for (const auto& t : tags) n += t.size();
+  return n;
+}
+
+// Gmsh's current model as a .msh file of each version, ASCII (before any gmsh::open replaces
+// the model).
+std::map<double, std::string> written_ascii(const std::string& path) {
+  std::map<double, std::string> out;
+  for (double version : {4.1, 2.2}) {
+    test::write_msh(path, version, false);
+    std::stringstream text;
+    text << std::ifstream(path).rdbuf();
+    out[version] = text.str();
+  }
+  return out;
+}
+
+}  // namespace
+
 TEST_CASE("blanks after section markers: the native reader reads what Gmsh reads, or refuses") {
   GmshSession session;
   // Gmsh 4.8's MSH 4 reader ends a section only at "$End" and its opening line's exact text:
@@ -457,30 +501,13 @@ TEST_CASE("blanks after section markers: the native reader reads what Gmsh reads
   // Its MSH 2 reader ends a section at the next "$" line: a blank anywhere changes nothing.
   test::make_mesh(MeshSpec{Shape::Sphere, 2, false, 0.9, false});
   const std::string path = temp_path("blanks.msh");
-  const auto elements_read_by_gmsh = [&] {
-    gmsh::clear();
-    gmsh::open(path);
-    std::vector<int> types;
-    std::vector<std::vector<std::size_t>> tags, nodes;
-    gmsh::model::mesh::getElements(types, tags, nodes, 3);
-    std::size_t n = 0;
-    for (const auto& t : tags) n += t.size();
-    return n;
-  };
   const auto blank_after = [&](const std::string& file, const std::string& marker) {
     std::string out = file;
     const std::size_t at = out.find("\n" + marker + "\n");
     REQUIRE(at != std::string::npos);
     return out.insert(at + 1 + marker.size(), " ");
   };
-  std::map<double, std::string> written;  // before any gmsh::open replaces the model
-  for (double version : {4.1, 2.2}) {
-    test::write_msh(path, version, false);
-    std::stringstream text;
-    text << std::ifstream(path).rdbuf();
-    written[version] = text.str();
-  }
-  for (const auto& [version, original] : written) {
+  for (const auto& [version, original] : written_ascii(path)) {
     CAPTURE(version);
     std::ofstream(path, std::ios::trunc) << original;
     const MeshContent whole = content(read_msh(path));
@@ -489,7 +516,8 @@ TEST_CASE("blanks after section markers: the native reader reads what Gmsh reads
     for (const std::string& file :
          {blank_after(original, "$Nodes"), blank_after(original, "$EndNodes"), both}) {
       std::ofstream(path, std::ios::trunc) << file;
-      const bool gmsh_reads_all = elements_read_by_gmsh() == whole.elements.begin()->second.size();
+      const bool gmsh_reads_all =
+          elements_read_by_gmsh(path) == whole.elements.begin()->second.size();
       CHECK(gmsh_reads_all == (version == 2.2 || file == both));
       if (gmsh_reads_all) {
         CHECK(content(read_msh(path)) == whole);
@@ -498,6 +526,43 @@ TEST_CASE("blanks after section markers: the native reader reads what Gmsh reads
         CHECK_THROWS_AS(read_msh(path), InputError);
       }
     }
+  }
+  std::filesystem::remove(path);
+}
+
+TEST_CASE(
+    "post-processing data before $Elements: Gmsh reads no elements, the native reader refuses") {
+  GmshSession session;
+  // At a $NodeData, $ElementData or $ElementNodeData section (by prefix) Gmsh 4.8's readers stop
+  // reading the mesh: before $Elements it has none. After $Elements nothing changes.
+  test::make_mesh(MeshSpec{Shape::Sphere, 2, false, 0.9, false});
+  const std::string path = temp_path("post_processing.msh");
+  const std::string data = "1\n\"x\"\n1\n0.0\n3\n0\n1\n1\n1 0.5\n";
+  for (const auto& [version, original] : written_ascii(path)) {
+    std::ofstream(path, std::ios::trunc) << original;
+    const MeshContent whole = content(read_msh(path));
+    REQUIRE(whole.elements.size() == 1);
+    const std::size_t n = whole.elements.begin()->second.size();
+    for (const std::string name : {"NodeData", "ElementData", "ElementNodeData", "NodeDataX"})
+      for (const std::string before : {"$Nodes\n", "$Elements\n", ""}) {
+        CAPTURE(version);
+        CAPTURE(name);
+        CAPTURE(before);
+        std::string file = original;
+        const std::size_t at = before.empty() ? file.size() : file.find(before);
+        REQUIRE(at != std::string::npos);
+        file.insert(at, "$" + name + "\n" + data + "$End" + name + "\n");
+        std::ofstream(path, std::ios::trunc) << file;
+        const bool after_elements = before.empty();
+        CHECK(elements_read_by_gmsh(path) == (after_elements ? n : 0));
+        if (after_elements) {
+          CHECK(content(read_msh(path)) == whole);
+        } else {
+          CHECK_THROWS_WITH_AS(
+              read_msh(path),
+              doctest::Contains("before $Elements: Gmsh stops reading the mesh there"), InputError);
+        }
+      }
   }
   std::filesystem::remove(path);
 }

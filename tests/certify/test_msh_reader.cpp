@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -245,8 +246,9 @@ TEST_CASE("malformed .msh files get one line naming the file and the line") {
         ":19: the header says 2 elements, the blocks hold 1");
   CHECK(refusal(head + "$Nodes\n1 4 1 3\n3 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n$EndNodes\n") ==
         ":10: node tag 4 is outside the header's range 1 to 3");
-  CHECK(refusal("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$ParametricNodes\n0\n$EndParametricNodes\n") ==
-        ":5: MSH 2.2's $ParametricNodes is not read (save without Mesh.SaveParametric, or as 4.1)");
+  CHECK(
+      refusal("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$ParametricNodes\n0\n$EndParametricNodes\n") ==
+      ":4: MSH 2.2's $ParametricNodes is not read (save without Mesh.SaveParametric, or as 4.1)");
   CHECK(refusal(head + "$Nodes\n1 2 1 1\n3 1 0 2\n1\n1\n0 0 0\n1 0 0\n$EndNodes\n" +
                 elements("3 1 4 1\n1 1 1 1 1\n")) == ": node tag 1 occurs twice");
   CHECK(refusal(head + nodes + elements("2 1 2 1\n1 1 2 3\n")) == ": no tetrahedra in the mesh");
@@ -360,6 +362,37 @@ TEST_CASE("blanks after section markers: read as Gmsh 4.8 reads them, or refused
   // The format on the opening line itself: Gmsh reads it from the next line.
   CHECK(refusal("$MeshFormat 4.1 0 8\n$EndMeshFormat\n") ==
         ":1: $MeshFormat must be alone on its line (Gmsh reads the format from the next line)");
+}
+
+TEST_CASE("post-processing sections before $Elements are refused: Gmsh reads no elements then") {
+  // Gmsh 4.8 stops reading the mesh at $NodeData, $ElementData or $ElementNodeData (prefixes);
+  // with the Gmsh SDK in test_gmsh.cpp.
+  for (const std::string& file : {v41(false), v22(false), v41(true), v22(true)})
+    for (const std::string name : {"NodeData", "ElementData", "ElementNodeData", "ElementDataX"}) {
+      CAPTURE(file.substr(0, 20));
+      CAPTURE(name);
+      const std::string section = "$" + name + "\n1\n$End" + name + "\n";
+      for (const std::string before : {"$Nodes\n", "$Elements\n"}) {
+        std::string early = file;
+        const std::size_t at = early.find(before);
+        early.insert(at, section);
+        const bool binary = file.find(" 1 8\n") != std::string::npos;
+        const std::size_t line =
+            1 + static_cast<std::size_t>(std::count(early.begin(), early.begin() + at, '\n'));
+        CHECK(refusal(early) ==
+              (binary ? ": section $" : ":" + std::to_string(line) + ": section $") + name +
+                  " before $Elements: Gmsh stops reading the mesh there (it reads no "
+                  "elements)" +
+                  (binary ? " (byte " + std::to_string(at) + ")" : ""));
+      }
+      check_the_written_mesh(bzg::read_msh(write_temp(file + section)));
+    }
+  // MSH 2: a "$" line inside an unknown section is a section to Gmsh.
+  std::string hidden = v22(false);
+  hidden.insert(hidden.find("$Elements\n"), "$Comments\n$NodeData\n$EndComments\n");
+  CHECK(refusal(hidden).find("section $NodeData before $Elements") != std::string::npos);
+  check_the_written_mesh(
+      bzg::read_msh(write_temp(v22(false) + "$Comments\n$NodeData\n$EndComments\n")));
 }
 
 TEST_CASE("the element-type table is sorted and Gmsh's tetrahedra have the simplex node counts") {
