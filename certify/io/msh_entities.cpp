@@ -35,7 +35,8 @@ void read_physical_names(MshCursor& in) {
   for (std::uint64_t i = 0; i < count; ++i) in.line();
 }
 
-void read_entities(MshCursor& in, bool binary, bool partitioned) {
+void read_entities(MshCursor& in, bool binary, bool partitioned,
+                   std::set<std::pair<int, int>>& entities) {
   if (partitioned) {
     in.value<Size>(binary, "the number of partitions");
     const Size ghosts = int_count(in, binary, "the number of ghost entities");
@@ -45,7 +46,7 @@ void read_entities(MshCursor& in, bool binary, bool partitioned) {
   for (Size& c : counts) c = int_count(in, binary, "a number of entities");
   for (int dim = 0; dim < 4; ++dim)
     for (Size e = 0; e < counts[static_cast<std::size_t>(dim)]; ++e) {
-      in.value<std::int32_t>(binary, "an entity tag");
+      entities.emplace(dim, in.value<std::int32_t>(binary, "an entity tag"));
       if (partitioned) {
         ints(in, binary, 2, "a parent entity");  // dimension and tag
         ints(in, binary, int_count(in, binary, "a number of partitions"), "a partition tag");

@@ -5,6 +5,9 @@
 // the data (a physical tag), and skipping to them would read a different mesh than Gmsh does.
 #pragma once
 
+#include <set>
+#include <utility>
+
 #include "certify/io/msh_cursor.h"
 
 namespace bzg {
@@ -13,7 +16,8 @@ namespace bzg {
 void read_physical_names(MshCursor& in);
 
 // After the "$Entities" (partitioned: "$PartitionedEntities") line of a 4.1 file; binary as the
-// file is. The values are read and dropped.
-void read_entities(MshCursor& in, bool binary, bool partitioned);
+// file is. Each entity's dimension and tag go into `entities`; the other values are dropped.
+void read_entities(MshCursor& in, bool binary, bool partitioned,
+                   std::set<std::pair<int, int>>& entities);
 
 }  // namespace bzg

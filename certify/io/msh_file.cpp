@@ -40,6 +40,19 @@ const GmshElementType& element_type(MshCursor& in, int type) {
   return *t;
 }
 
+std::optional<std::string> refused_element_block(const RawMesh& mesh, int dim, int tag,
+                                                 const GmshElementType& t) {
+  const std::string entity =
+      "entity " + std::to_string(tag) + " of dimension " + std::to_string(dim);
+  if (dim != t.dim)
+    return "a block of " + std::string(t.name) + " elements in " + entity +
+           ": Gmsh 4.8 refuses the file (it adds elements only to entities of their dimension)";
+  if (!mesh.partitioned && mesh.entities.count({dim, tag}) == 0)
+    return "a block of elements in " + entity +
+           ", which neither $Entities nor a node block declares: Gmsh 4.8 refuses the file";
+  return std::nullopt;
+}
+
 void count_other_element(const GmshElementType& t, RawMesh& mesh, std::size_t count) {
   if (t.dim == kVolumeDim && !is_tetrahedron(t)) mesh.other_volume[t.type] += count;
   if (t.dim == kSurfaceDim && std::string_view(t.name).rfind("Triangle", 0) == 0)
@@ -161,10 +174,11 @@ void read_nodes_v4(MshCursor& in, bool binary, RawMesh& mesh, const LineIndex& l
   std::vector<std::size_t> tags;
   for (Size b = 0; b < blocks; ++b) {
     const auto dim = in.value<std::int32_t>(binary, "an entity dimension");
-    in.value<std::int32_t>(binary, "an entity tag");
+    const auto entity = in.value<std::int32_t>(binary, "an entity tag");
     const auto parametric = in.value<std::int32_t>(binary, "the parametric flag");
     const auto count = in.value<Size>(binary, "a block's number of nodes");
     if (dim < 0 || dim > kVolumeDim) in.fail("entity dimension " + std::to_string(dim));
+    mesh.entities.emplace(dim, entity);
     // Every node takes at least a byte of the file: a larger count is a lie, refused before
     // any allocation it would ask for.
     if (count > in.remaining() / (binary ? sizeof(Size) : 2))
@@ -245,9 +259,10 @@ void read_elements_v4(MshCursor& in, bool binary, RawMesh& mesh, const LineIndex
     return;
   Size read = 0;
   for (Size b = 0; b < blocks; ++b) {
-    in.value<std::int32_t>(binary, "an entity dimension");
-    in.value<std::int32_t>(binary, "an entity tag");
+    const auto dim = in.value<std::int32_t>(binary, "an entity dimension");
+    const auto entity = in.value<std::int32_t>(binary, "an entity tag");
     const GmshElementType& t = element_type(in, in.value<std::int32_t>(binary, "an element type"));
+    if (const auto why = refused_element_block(mesh, dim, entity, t)) in.fail(*why);
     const auto count = in.value<Size>(binary, "a block's number of elements");
     if (count > total - read) in.fail("the element blocks hold more elements than the header says");
     read += count;
@@ -425,7 +440,8 @@ RawMesh read_sections(MshCursor& in, const LineIndex& lines) {
     } else if (name == "$PhysicalNames") {
       read_physical_names(in);
     } else if (v4 && (name == "$Entities" || name == "$PartitionedEntities")) {
-      read_entities(in, h.binary, name == "$PartitionedEntities");
+      raw.partitioned = raw.partitioned || name == "$PartitionedEntities";
+      read_entities(in, h.binary, raw.partitioned, raw.entities);
     } else if (h.binary && !elements) {
       // Skipping to the end marker could land inside binary data (the marker's bytes can occur
       // there) and read a different mesh than Gmsh does: refused instead.

@@ -85,6 +85,7 @@ bool read_node_section_by_lines(MshCursor& in, RawMesh& mesh, const BlocksHeader
   };
   std::vector<Block> blocks;
   std::vector<LineRange> ranges;  // block b: its tags (2b), its coordinates (2b + 1)
+  std::vector<std::pair<int, int>> entities;  // the blocks' (dimension, tag), kept on success
   std::uint64_t nodes = 0;
   BlockHeaderLine last;
   for (std::uint64_t b = 0; b < header.blocks; ++b) {
@@ -100,6 +101,7 @@ bool read_node_section_by_lines(MshCursor& in, RawMesh& mesh, const BlocksHeader
     if (!holds_fields(tags, h->count) ||
         !holds_fields(xyz, h->count * (3 + static_cast<std::uint64_t>(skipped))))
       return false;
+    entities.emplace_back(h->dim, h->entity);
     blocks.push_back({static_cast<std::size_t>(nodes), skipped});
     ranges.push_back(tags);
     ranges.push_back(xyz);
@@ -139,6 +141,7 @@ bool read_node_section_by_lines(MshCursor& in, RawMesh& mesh, const BlocksHeader
   }
   in.seek(section_end(last.fields_end, last.count, end));
   mesh.blocks_read_by_lines += blocks.size();
+  mesh.entities.insert(entities.begin(), entities.end());
   return true;
 }
 
@@ -167,6 +170,7 @@ bool read_element_section_by_lines(MshCursor& in, RawMesh& mesh, const BlocksHea
     } catch (const InputError&) {  // the token reader fails there too, naming the line
       return false;
     }
+    if (refused_element_block(mesh, h->dim, h->entity, *t)) return false;  // as above
     if (h->count > header.total - read) return false;
     read += h->count;
     const auto range_end = after_lines(lines, h->next, h->count);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -78,6 +79,10 @@ struct RawMesh {
   std::map<int, std::size_t> other_volume;  // type -> count
   std::size_t surface_triangles = 0;
   std::size_t blocks_read_by_lines = 0;
+  // MSH 4.1: the entities (dimension, tag) an element block may name, those of $Entities and
+  // of the node blocks (Gmsh 4.8 makes one for a node block that names an unknown entity).
+  std::set<std::pair<int, int>> entities;
+  bool partitioned = false;  // $PartitionedEntities: its entities are not checked
 };
 
 // The first line of a 4.1 $Nodes or $Elements section: number of blocks, of items, smallest
@@ -91,6 +96,13 @@ struct BlocksHeader {
 void count_other_element(const GmshElementType& t, RawMesh& mesh, std::size_t count);
 
 bool is_tetrahedron(const GmshElementType& t);
+
+// MSH 4.1: why Gmsh 4.8 refuses the file for an element block of type t in entity (dim, tag),
+// or nothing. Its reader adds elements only to an entity that exists ("Unknown entity") and is
+// of their own dimension ("Trying to add unsupported element"): a certificate of such a file
+// would be of a mesh that Gmsh does not read.
+std::optional<std::string> refused_element_block(const RawMesh& mesh, int dim, int tag,
+                                                 const GmshElementType& t);
 
 // Gmsh's element type `type`, if the certifier reads its elements: a Gmsh type, of a fixed
 // number of nodes, not a one-node type; otherwise fails (InputError) naming the type.

@@ -566,3 +566,50 @@ TEST_CASE(
   }
   std::filesystem::remove(path);
 }
+
+TEST_CASE(
+    "element blocks in unknown entities or of another dimension: Gmsh refuses, and so does the "
+    "native reader") {
+  GmshSession session;
+  const std::string head = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  const std::string surface_and_volume =
+      "$Entities\n0 0 1 1\n1 0 0 0 1 1 1 0 0\n1 0 0 0 1 1 1 0 0\n$EndEntities\n";
+  const auto nodes_in = [](const std::string& entity) {
+    return "$Nodes\n1 4 1 4\n" + entity +
+           " 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n$EndNodes\n";
+  };
+  const auto elements = [](const std::string& blocks, int count, int n) {
+    return "$Elements\n" + std::to_string(count) + " " + std::to_string(n) + " 1 " +
+           std::to_string(n) + "\n" + blocks + "$EndElements\n";
+  };
+  const std::string tet = "1 1 2 3 4\n";
+  struct Case {
+    std::string what, file;
+    bool read;  // by Gmsh 4.8, as checked below
+  };
+  const std::vector<Case> cases = {
+      {"entity of a node block, no $Entities",
+       head + nodes_in("3 1") + elements("3 1 4 1\n" + tet, 1, 1), true},
+      {"entity of $Entities, nodes elsewhere",
+       head + surface_and_volume + nodes_in("3 9") + elements("3 1 4 1\n" + tet, 1, 1), true},
+      {"entity of neither", head + nodes_in("3 1") + elements("3 2 4 1\n" + tet, 1, 1), false},
+      {"entity of neither, with $Entities",
+       head + surface_and_volume + nodes_in("3 1") + elements("3 7 4 1\n" + tet, 1, 1), false},
+      {"tetrahedra in a surface",
+       head + surface_and_volume + nodes_in("3 1") + elements("2 1 4 1\n" + tet, 1, 1), false},
+      {"triangles in a volume",
+       head + nodes_in("3 1") + elements("3 1 4 1\n" + tet + "3 1 2 1\n2 1 2 3\n", 2, 2), false}};
+  const std::string path = temp_path("entities.msh");
+  for (const Case& c : cases) {
+    CAPTURE(c.what);
+    std::ofstream(path, std::ios::trunc) << c.file;
+    CHECK(elements_read_by_gmsh(path) == (c.read ? 1u : 0u));
+    if (c.read) {
+      CHECK(read_msh(path).tetrahedra.size() == 1);
+    } else {
+      CHECK_THROWS_WITH_AS(read_msh(path), doctest::Contains("Gmsh 4.8 refuses the file"),
+                           InputError);
+    }
+  }
+  std::filesystem::remove(path);
+}

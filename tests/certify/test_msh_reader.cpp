@@ -64,20 +64,31 @@ std::string v41(bool binary) {
   b.text("$EndMeshFormat\n$PhysicalNames\n1\n3 1 \"volume\"\n$EndPhysicalNames\n$Entities\n");
   using U = std::uint64_t;
   using I = std::int32_t;
-  // One volume entity; its four physical tags are the bytes of "\n$EndEntities\n\0\0".
+  // A surface entity and two volume entities, those of the element blocks (Gmsh refuses a
+  // block in an entity it does not know); volume 1's four physical tags are the bytes of
+  // "\n$EndEntities\n\0\0".
   const char marker[17] = "\n$EndEntities\n\0";
   std::array<I, 4> physical{};
   std::memcpy(physical.data(), marker, sizeof physical);
   if (binary) {
-    b.raw<U>(0).raw<U>(0).raw<U>(0).raw<U>(1).raw<I>(1);
+    const auto plain_entity = [&](I tag) {
+      b.raw<I>(tag);
+      for (int c = 0; c < 6; ++c) b.raw<double>(c);
+      b.raw<U>(0).raw<U>(0);  // no physical tags, no bounding entities
+    };
+    b.raw<U>(0).raw<U>(0).raw<U>(1).raw<U>(2);
+    plain_entity(1);
+    b.raw<I>(1);
     for (int c = 0; c < 6; ++c) b.raw<double>(c);
     b.raw<U>(4);
     for (I p : physical) b.raw<I>(p);
-    b.raw<U>(0).text("\n$EndEntities\n$Nodes\n");
+    b.raw<U>(0);
+    plain_entity(2);
+    b.text("\n$EndEntities\n$Nodes\n");
   } else {
-    b.text("0 0 0 1\n1 0 0 0 1 1 1 4");
+    b.text("0 0 1 2\n1 0 0 0 1 1 1 0 0\n1 0 0 0 1 1 1 4");
     for (I p : physical) b.text(" " + std::to_string(p));
-    b.text(" 0\n$EndEntities\n$Nodes\n");
+    b.text(" 0\n2 0 0 0 1 1 1 0 0\n$EndEntities\n$Nodes\n");
   }
   if (binary) {
     b.raw<U>(1).raw<U>(kNodes).raw<U>(10).raw<U>(23);
@@ -236,8 +247,12 @@ TEST_CASE("malformed .msh files get one line naming the file and the line") {
         ":18: element type 999 is not a Gmsh element type");
   CHECK(refusal(head + nodes + elements("3 1 4 1\n1 1 2 3 9\n")) ==
         ":19: element 1 uses node 9, which is not in the file");
-  CHECK(refusal(head + nodes + "$Elements\n2 2 1 2\n1 1 1 1\n1 9\n3 1 4 1\n2 1 2 3 4\n$EndElements\n") ==
-        ":19: element 1 uses node 9, which is not in the file");  // a point element, too
+  // A curve, a surface and a volume entity, each tag 1 (the nodes are in volume 1).
+  const std::string entities =
+      "$Entities\n0 1 1 1\n1 0 0 0 1 1 1 0 0\n1 0 0 0 1 1 1 0 0\n1 0 0 0 1 1 1 0 0\n$EndEntities\n";
+  CHECK(refusal(head + entities + nodes +
+                "$Elements\n2 2 1 2\n1 1 1 1\n1 9\n3 1 4 1\n2 1 2 3 4\n$EndElements\n") ==
+        ":25: element 1 uses node 9, which is not in the file");  // a line element, too
   CHECK(refusal(head + nodes + elements("3 1 87 1\n1 1\n")) ==
         ":18: element type 87 (Tetrahedron 1) is not a mesh element");
   CHECK(refusal(head + "$Nodes\n1 5 1 4\n3 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n$EndNodes\n") ==
@@ -251,10 +266,30 @@ TEST_CASE("malformed .msh files get one line naming the file and the line") {
       ":4: MSH 2.2's $ParametricNodes is not read (save without Mesh.SaveParametric, or as 4.1)");
   CHECK(refusal(head + "$Nodes\n1 2 1 1\n3 1 0 2\n1\n1\n0 0 0\n1 0 0\n$EndNodes\n" +
                 elements("3 1 4 1\n1 1 1 1 1\n")) == ": node tag 1 occurs twice");
-  CHECK(refusal(head + nodes + elements("2 1 2 1\n1 1 2 3\n")) == ": no tetrahedra in the mesh");
-  // A block of tetrahedra that declares none adds none (from review: it made "0 tetrahedra").
-  CHECK(refusal(head + nodes + "$Elements\n2 1 1 1\n2 1 2 1\n1 1 2 3\n3 1 4 0\n$EndElements\n") ==
+  CHECK(refusal(head + entities + nodes + elements("2 1 2 1\n1 1 2 3\n")) ==
         ": no tetrahedra in the mesh");
+  // A block of tetrahedra that declares none adds none (from review: it made "0 tetrahedra").
+  CHECK(refusal(head + entities + nodes +
+                "$Elements\n2 1 1 1\n2 1 2 1\n1 1 2 3\n3 1 4 0\n$EndElements\n") ==
+        ": no tetrahedra in the mesh");
+  // Element blocks that Gmsh 4.8 refuses: in an entity that neither $Entities nor a node block
+  // declares, or of another dimension than their elements (with the Gmsh SDK in test_gmsh.cpp).
+  CHECK(refusal(head + nodes + elements("3 7 4 1\n1 1 2 3 4\n")) ==
+        ":18: a block of elements in entity 7 of dimension 3, which neither $Entities nor a node "
+        "block declares: Gmsh 4.8 refuses the file");
+  CHECK(refusal(head + entities + nodes + elements("3 7 4 1\n1 1 2 3 4\n")) ==
+        ":24: a block of elements in entity 7 of dimension 3, which neither $Entities nor a node "
+        "block declares: Gmsh 4.8 refuses the file");
+  CHECK(refusal(head + nodes + elements("2 1 2 1\n1 1 2 3\n")) ==
+        ":18: a block of elements in entity 1 of dimension 2, which neither $Entities nor a node "
+        "block declares: Gmsh 4.8 refuses the file");
+  CHECK(refusal(head + entities + nodes + elements("2 1 4 1\n1 1 2 3 4\n")) ==
+        ":24: a block of Tetrahedron 4 elements in entity 1 of dimension 2: Gmsh 4.8 refuses the "
+        "file (it adds elements only to entities of their dimension)");
+  CHECK(refusal(head + nodes +
+                "$Elements\n2 2 1 2\n3 1 4 1\n1 1 2 3 4\n3 1 2 1\n2 1 2 3\n$EndElements\n") ==
+        ":20: a block of Triangle 3 elements in entity 1 of dimension 3: Gmsh 4.8 refuses the file "
+        "(it adds elements only to entities of their dimension)");
   CHECK(refusal(head + nodes) == ": no $Elements section (truncated file?)");
   CHECK(refusal(head + nodes + "$Comments\nno end\n") ==
         ":17: truncated file: it ends inside $Comments");

@@ -212,7 +212,7 @@ TEST_CASE("small and empty blocks, the last ones too, read the same on 1, 2 and 
   replace_once(bytes, "$Nodes\n2 " + n + " 1 " + n + "\n", "$Nodes\n3 " + n + " 1 " + n + "\n");
   replace_once(bytes, "$EndNodes\n", "0 7 0 0\n$EndNodes\n");
   replace_once(bytes, "$Elements\n2 " + e + " 1 " + e + "\n",
-               "$Elements\n5 " + e1 + " 1 " + e1 + "\n0 8 15 1\n" + e1 + " 1\n");
+               "$Elements\n5 " + e1 + " 1 " + e1 + "\n0 7 15 1\n" + e1 + " 1\n");
   replace_once(bytes, "$EndElements\n", "3 1 11 0\n0 7 15 0\n$EndElements\n");
   const std::string path = write_temp(bytes);
   const ReadAlike read = read_alike(path);
@@ -238,6 +238,23 @@ TEST_CASE("a section of many small blocks is left to the token reader, and reads
   CHECK(read.meshes[1].blocks_read_by_lines == 2);  // the element blocks only
   CHECK(read.meshes[2].blocks_read_by_lines == 2);
   std::filesystem::remove(path);
+}
+
+TEST_CASE("element blocks Gmsh refuses are refused alike on 1, 2 and 3 threads") {
+  // The tetrahedra's block in a volume no node block names (there is no $Entities), then in a
+  // surface: the line-by-line reader leaves such a block to the token reader, which names it.
+  const std::string tets = std::to_string(grid_tetrahedra().size());
+  for (const std::string& header : {"3 2 4 " + tets + "\n", "2 1 4 " + tets + "\n"}) {
+    CAPTURE(header);
+    std::string bytes = large_v41();
+    replace_once(bytes, "3 1 4 " + tets + "\n", header);
+    const std::string path = write_temp(bytes);
+    const std::string one = outcome(path, 1);
+    CHECK(one.find("Gmsh 4.8 refuses the file") != std::string::npos);
+    CHECK(outcome(path, 2) == one);
+    CHECK(outcome(path, 3) == one);
+    std::filesystem::remove(path);
+  }
 }
 
 TEST_CASE("after_lines and cut_into_units find lines across chunks as a naive scan does") {
