@@ -77,6 +77,12 @@ class MshCursor {
     return value;
   }
 
+  // ASCII: nothing but blanks from the read position to the end of its line.
+  bool at_line_end() {
+    while (pos_ < data_.size() && (data_[pos_] == ' ' || data_[pos_] == '\t')) ++pos_;
+    return pos_ == data_.size() || data_[pos_] == '\n' || data_[pos_] == '\r';
+  }
+
   // A raw value of the file's byte order (checked to be this machine's by the caller).
   template <class T>
   T binary() {

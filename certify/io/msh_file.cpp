@@ -216,6 +216,8 @@ void read_nodes_v2(MshCursor& in, bool binary, RawMesh& mesh) {
     if (tag < 0) in.fail("a negative node tag");
     std::array<double, 3> xyz{};
     for (double& c : xyz) c = in.value<double>(binary, "a coordinate");
+    if (!binary && !in.at_line_end())
+      in.fail("node " + std::to_string(tag) + ": more values on its line than x y z");
     add_node(in, mesh, static_cast<std::size_t>(tag), xyz);
   }
 }
@@ -295,6 +297,13 @@ void read_elements_v2_ascii(MshCursor& in, RawMesh& mesh) {
     add_element(in, t, mesh, [&] {
       return std::exchange(first, false) ? tag : in.number<std::size_t>("a node tag");
     });
+    // Records are self-describing (type, number of tags): with a value too many, the rest of
+    // the file parses as other elements (from review: a tetrahedron and a phantom triangle,
+    // certified, where Gmsh reads no mesh). Gmsh writes one element per line.
+    if (!in.at_line_end())
+      in.fail("element " + std::to_string(tag) + ": more values on its line than a " + t.name +
+              " has");
+    mesh.v2_element_tags.push_back(tag);
   }
 }
 
@@ -314,8 +323,10 @@ void read_elements_v2_binary(MshCursor& in, RawMesh& mesh) {
       add_element(in, t, mesh, [&] {
         const auto v = in.binary<std::int32_t>();
         if (v < 0) in.fail(k == 0 ? "a negative element tag" : "a negative node tag");
-        if (k++ == 0)
+        if (k++ == 0) {
           for (int s = 0; s < tags; ++s) in.binary<std::int32_t>();
+          mesh.v2_element_tags.push_back(static_cast<std::size_t>(v));
+        }
         return static_cast<std::size_t>(v);
       });
     }
@@ -362,6 +373,18 @@ bool read_by_gmsh_as_mesh_data(const std::string& name, bool v4) {
   const auto starts = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
   if (starts("$Nodes") || starts("$Elements")) return true;
   return !v4 && (starts("$NO") || starts("$ELM") || starts("$ParametricNodes"));
+}
+
+// MSH 2.2: an element tag used twice, refused (RawMesh::v2_element_tags).
+void refuse_repeated_tags(const MshCursor& in, std::vector<std::size_t>& tags) {
+  std::sort(tags.begin(), tags.end());
+  const auto twice = std::adjacent_find(tags.begin(), tags.end());
+  if (twice != tags.end())
+    throw InputError(
+        in.path(), 0,
+        "element tag " + std::to_string(*twice) +
+            " occurs twice (Gmsh's MSH 2 reader keeps only the last element of a tag)");
+  tags = {};
 }
 
 // A section of post-processing data to Gmsh 4.8 (its readers match these prefixes). At the
@@ -436,6 +459,7 @@ RawMesh read_sections(MshCursor& in, const LineIndex& lines) {
         read_elements_v4(in, h.binary, raw, lines);
       } else {
         h.binary ? read_elements_v2_binary(in, raw) : read_elements_v2_ascii(in, raw);
+        refuse_repeated_tags(in, raw.v2_element_tags);
       }
     } else if (name == "$PhysicalNames") {
       read_physical_names(in);

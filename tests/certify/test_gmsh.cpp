@@ -613,3 +613,26 @@ TEST_CASE(
   }
   std::filesystem::remove(path);
 }
+
+TEST_CASE("MSH 2.2 keeps one element per tag in Gmsh: a repeated tag is refused natively") {
+  GmshSession session;
+  const std::string path = temp_path("repeated_tag.msh");
+  const std::string head =
+      "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n5\n1 0 0 0\n2 1 0 0\n"
+      "3 0 1 0\n4 0 0 1\n5 0 0 -1\n$EndNodes\n$Elements\n";
+  // Two tetrahedra of tag 1; a tetrahedron and a triangle of tag 1 and a tetrahedron of tag 2.
+  for (const auto& [elements, gmsh_reads] :
+       {std::pair{std::string("2\n1 4 2 0 1 1 2 3 4\n1 4 2 0 1 1 3 2 5\n"), 1u},
+        std::pair{std::string("3\n1 4 2 0 1 1 2 3 4\n1 2 2 0 2 1 2 3\n2 4 2 0 1 1 3 2 5\n"), 1u},
+        std::pair{std::string("2\n1 4 2 0 1 1 2 3 4\n2 4 2 0 1 1 3 2 5\n"), 2u}}) {
+    CAPTURE(elements);
+    std::ofstream(path, std::ios::trunc) << head << elements << "$EndElements\n";
+    CHECK(elements_read_by_gmsh(path) == gmsh_reads);
+    if (gmsh_reads == 2) {
+      CHECK(read_msh(path).tetrahedra.at(0).tags.size() == 2);
+    } else {
+      CHECK_THROWS_WITH_AS(read_msh(path), doctest::Contains("occurs twice"), InputError);
+    }
+  }
+  std::filesystem::remove(path);
+}

@@ -430,6 +430,41 @@ TEST_CASE("post-processing sections before $Elements are refused: Gmsh reads no 
       bzg::read_msh(write_temp(v22(false) + "$Comments\n$NodeData\n$EndComments\n")));
 }
 
+TEST_CASE("MSH 2.2: a repeated element tag or a value too many on a line is refused") {
+  // Gmsh's MSH 2 reader keeps one element per tag, the last (test_gmsh.cpp): a repeated tag,
+  // even a triangle's, would change the mesh.
+  std::string ascii = v22(false);
+  const std::size_t second = ascii.find("\n2 11 2 99 1");
+  REQUIRE(second != std::string::npos);
+  CHECK(refusal(std::string(ascii).replace(second + 1, 1, "1")) ==
+        ": element tag 1 occurs twice (Gmsh's MSH 2 reader keeps only the last element of a tag)");
+  const std::size_t triangle = ascii.find("\n3 2 0 10 11 12");
+  REQUIRE(triangle != std::string::npos);
+  CHECK(refusal(std::string(ascii).replace(triangle + 1, 1, "2"))
+            .find("element tag 2 occurs twice") != std::string::npos);
+  std::string binary = v22(true);
+  const auto int32 = [](std::int32_t v) {
+    return std::string(reinterpret_cast<const char*>(&v), 4);
+  };
+  const std::size_t tag2 = binary.find(int32(2) + int32(99) + int32(1));
+  REQUIRE(tag2 != std::string::npos);
+  CHECK(refusal(binary.replace(tag2, 4, int32(1))).find("element tag 1 occurs twice") !=
+        std::string::npos);
+  // A value too many: the self-describing records (type, number of tags) would read the rest
+  // as other elements (from review: a tetrahedron and a phantom triangle, certified).
+  const std::string head = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  const std::string nodes = "$Nodes\n5\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n5 0 0 -1\n$EndNodes\n";
+  CHECK(refusal(head + nodes +
+                "$Elements\n2\n1 4 2 0 1 1 2 3 4 5\n2 4 2 0 1 1 3 2 5\n$EndElements\n") ==
+        ":14: element 1: more values on its line than a Tetrahedron 4 has");
+  CHECK(refusal(head + "$Nodes\n2\n1 0 0 0 0\n2 1 0 0\n$EndNodes\n") ==
+        ":6: node 1: more values on its line than x y z");
+  // A record over two lines, as a token reader reads it, and blanks after one: read.
+  const std::string split =
+      head + nodes + "$Elements\n2\n1 4 2 0 1\n1 2 3 4 \t\n2 4 2 0 1 1 3 2 5\r\n$EndElements\n";
+  CHECK(bzg::read_msh(write_temp(split)).tetrahedra.at(0).tags.size() == 2);
+}
+
 TEST_CASE("the element-type table is sorted and Gmsh's tetrahedra have the simplex node counts") {
   int tetrahedra = 0;
   for (int type = 1; type <= 200; ++type) {
