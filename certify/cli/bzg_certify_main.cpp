@@ -6,8 +6,10 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -63,8 +65,25 @@ double seconds_of(F&& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The report's path holds this run's report or nothing: a report left there by an earlier run
+// could be taken for this one's when this run refuses its input or runs out of memory (from
+// review). So a file there is removed first; the path must not name an input.
+std::optional<std::string> clear_report_path(const Options& o) {
+  if (o.report.empty()) return std::nullopt;
+  std::error_code ec;
+  for (const std::string* input : {&o.mesh, &o.patches})
+    if (!input->empty() && std::filesystem::equivalent(o.report, *input, ec))
+      return o.report + ": --report names an input file";
+  if (std::filesystem::is_regular_file(o.report, ec)) std::filesystem::remove(o.report, ec);
+  return std::nullopt;
+}
+
 int run(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
+  if (const auto error = clear_report_path(o)) {
+    std::cerr << "bzg-certify: " << *error << '\n';
+    return bzg::to_int(bzg::ExitCode::Usage);
+  }
   // The reader's threads, joined only when run() returns: the reader stops them, and by then
   // they have ended (part_team.h).
   bzg::PartTeam reader_team(o.threads);
@@ -150,7 +169,10 @@ int run(const Options& o) {
     bzg::certify::write_json(text, report);
     std::ofstream out(o.report);
     out << text.str();
+    out.close();
     if (!out) {
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(o.report, ec)) std::filesystem::remove(o.report, ec);
       std::cerr << "bzg-certify: " << o.report << ": cannot write the report\n";
       return bzg::to_int(bzg::ExitCode::Usage);
     }

@@ -219,7 +219,9 @@ void write_json(std::ostream& out, const CertifyReport& r) {
         {"boundary", r.stages.boundary},
         {"total", r.seconds}}},
       {"failures", failures}};
-  out << j.dump(2) << '\n';
+  // A path or message that is not UTF-8 (a Linux file name can hold any bytes) is written with
+  // U+FFFD in its place; JSON must be UTF-8, and the default handler throws (from review).
+  out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
 }
 
 }  // namespace bzg::certify

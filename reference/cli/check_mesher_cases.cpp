@@ -91,7 +91,7 @@ void write_json_report(std::ostream& out, const RunDescription& run,
                                         {"refused", t.refused},
                                         {"timed_out", t.timed_out}}},
                                       {"all_passed", t.all_passed()}};
-  out << report.dump(2) << '\n';
+  out << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
 }
 
 }  // namespace bzg

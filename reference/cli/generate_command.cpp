@@ -104,7 +104,8 @@ ExitCode run_generate(const GenerateOptions& o, std::ostream& out, std::ostream&
                                         {"seed", o.seed},
                                         {"count", o.count},
                                         {"files", files}};
-  if (!write_file(manifest_path, manifest.dump(2) + "\n")) {
+  if (!write_file(manifest_path,
+                  manifest.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n")) {
     remove_written(written);
     err << "bzg generate: " << manifest_path.string() << ": cannot write\n";
     return ExitCode::Usage;

@@ -55,7 +55,7 @@ void print_json(std::ostream& out, const PatchFile& file, const InputPatches& in
                                       {"min_exact", vec_exact(box.min)},
                                       {"max_exact", vec_exact(box.max)}}},
                                     {"groups", groups}};
-  out << j.dump(2) << '\n';
+  out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
 }
 
 void print_text(std::ostream& out, const PatchFile& file, const InputPatches& in,

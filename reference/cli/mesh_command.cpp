@@ -250,7 +250,11 @@ ExitCode run_mesh(const MeshOptions& options, std::ostream& out, std::ostream& e
   }
   try {
     std::ofstream report(report_tmp);
-    report << std::setw(2) << json{{"input", options.input}, {"table1", row}, {"certifier", certificate_json(certificate, rounded, options.certify)}} << '\n';
+    const json summary{{"input", options.input},
+                       {"table1", row},
+                       {"certifier", certificate_json(certificate, rounded, options.certify)}};
+    // A path that is not UTF-8 (Linux allows any bytes) is written with U+FFFD, not thrown.
+    report << summary.dump(2, ' ', false, json::error_handler_t::replace) << '\n';
     if (!report) throw std::runtime_error("cannot write " + paths.report);
     report.close();
     std::filesystem::rename(bzg_tmp, paths.bzg);

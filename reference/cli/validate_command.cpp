@@ -68,7 +68,7 @@ ExitCode run_validate(const ValidateOptions& options, std::ostream& out, std::os
                                   {"pairs_skipped", v.pairs_skipped},
                                   {"patches_self_checked", v.patches_self_checked},
                                   {"problems", problems}}
-               .dump(2)
+               .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
         << '\n';
   } else {
     write_validation_text(file, in, v, out);

@@ -356,6 +356,11 @@ set_tests_properties(cli:certify_thread_start_failure PROPERTIES FIXTURES_REQUIR
 add_test(NAME cli:certify_memory_limits
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_memory_limits.sh $<TARGET_FILE:bzg-certify>
                  ${PROJECT_SOURCE_DIR}/fixtures)
+# The --report path holds this run's report or nothing; it never overwrites an input; a path
+# that is not UTF-8 gives valid JSON.
+add_test(NAME cli:certify_report_file
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_report_file.sh $<TARGET_FILE:bzg-certify>
+                 ${PROJECT_SOURCE_DIR}/fixtures ${CMAKE_CURRENT_BINARY_DIR}/report_file)
 # A lying count reserves no more than the file could hold (within 192 MiB of address space).
 add_test(NAME cli:certify_lying_count
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_lying_count.sh $<TARGET_FILE:bzg-certify>
