@@ -83,6 +83,8 @@ MeshRegularity summarize(const std::vector<RegularityResult>& results,
     ++(r.verdict == Verdict::Irregular ? out.irregular : out.inconclusive);
     out.inverted += r.kind == Irregularity::Inverted ? 1 : 0;
     out.tangled += r.kind == Irregularity::Tangled ? 1 : 0;
+    out.degenerate += r.kind == Irregularity::Degenerate ? 1 : 0;
+    out.negative += r.kind == Irregularity::Negative ? 1 : 0;
     out.failures.push_back(ElementFailure{tags[i], r});
   }
   return out;

@@ -26,7 +26,8 @@ struct MeshRegularity {
   std::size_t elements = 0;
   std::vector<int> orders;  // distinct element orders present
   std::size_t regular = 0, irregular = 0, inconclusive = 0;
-  std::size_t inverted = 0, tangled = 0;  // of the irregular ones (Irregularity)
+  // Of the irregular ones, by Irregularity.
+  std::size_t inverted = 0, tangled = 0, degenerate = 0, negative = 0;
   std::size_t by_filter = 0;              // decided by the floating-point filter alone
   std::vector<ElementFailure> failures;   // every non-regular element, in file order
   // 3-D elements that are not tetrahedra, not checked (only with tetrahedra_only): type, count.

@@ -43,22 +43,28 @@ Witness witness_at(const ElementNet& e, const Barycentric& b) {
   return Witness{{b[0], b[1], b[2]}, jacobian_determinant_at(e.points, e.degree, b)};
 }
 
-// Exact: max det J <= max coefficient, and the corner coefficients are values of det J.
-Irregularity classify_irregular(const ElementNet& e) {
+// Exact: max det J <= max coefficient, and the corner coefficients are values of det J, as is
+// the witness's (det J <= 0 there). Tangled only with a value < 0 and one > 0 (from review: a
+// quadratic element with det J >= 0, zero at a vertex, was called "of both signs").
+Irregularity classify_irregular(const ElementNet& e, const Witness& w) {
   const TetPoly<Integer> d = jacobian_bernstein(integer_coords(e), e.degree);
   bool all_negative = true;
   for (const Integer& c : d.coeffs) all_negative = all_negative && c.sign() < 0;
   if (all_negative) return Irregularity::Inverted;
-  for (int corner = 0; corner < 4; ++corner)
-    if (d.corner(corner).sign() > 0) return Irregularity::Tangled;
-  return Irregularity::Unclassified;
+  bool negative = w.det_j < 0, positive = false;
+  for (int corner = 0; corner < 4; ++corner) {
+    negative = negative || d.corner(corner).sign() < 0;
+    positive = positive || d.corner(corner).sign() > 0;
+  }
+  if (negative && positive) return Irregularity::Tangled;
+  return negative ? Irregularity::Negative : Irregularity::Degenerate;
 }
 
 RegularityResult irregular(const ElementNet& e, const Barycentric& b, bool by_filter) {
   RegularityResult r;
   r.verdict = Verdict::Irregular;
-  r.kind = classify_irregular(e);
   r.witness = witness_at(e, b);
+  r.kind = classify_irregular(e, *r.witness);
   r.by_filter = by_filter;
   return r;
 }
@@ -85,8 +91,10 @@ const char* to_string(Irregularity k) {
       return "inverted";
     case Irregularity::Tangled:
       return "tangled";
-    case Irregularity::Unclassified:
-      return "irregular";
+    case Irregularity::Degenerate:
+      return "degenerate";
+    case Irregularity::Negative:
+      return "negative";
   }
   return "?";
 }

@@ -35,11 +35,14 @@ struct RegularityOptions {
   bool use_filter = true;
 };
 
-// For an Irregular element, how det J fails (issue 14): Inverted when det J < 0 on the whole
-// element (every Bernstein coefficient negative: typically a node-order or orientation
-// convention, not a bad shape); Tangled when det J takes both signs (a corner with det J > 0
-// beside the witness); Unclassified otherwise (e.g. det J = 0 somewhere, <= 0 everywhere).
-enum class Irregularity { None, Inverted, Tangled, Unclassified };
+// For an Irregular element, how det J fails (issue 14), from exact values: Inverted when
+// det J < 0 on the whole element (every Bernstein coefficient negative: typically a node-order
+// or orientation convention, not a bad shape); Tangled when det J takes both signs (a corner
+// with det J > 0, and the witness or a corner with det J < 0); otherwise Degenerate when no
+// value found is negative (det J = 0 at the witness, >= 0 at the corners; e.g. zero at a
+// vertex, positive elsewhere) and Negative when one is (det J < 0 at a point, no value found
+// positive; e.g. <= 0 everywhere with a zero).
+enum class Irregularity { None, Inverted, Tangled, Degenerate, Negative };
 
 const char* to_string(Irregularity k);
 

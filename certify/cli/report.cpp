@@ -14,6 +14,17 @@ std::string point_text(const Witness& w) {
          ")";
 }
 
+// The irregular elements neither tangled nor inverted, when there are any (Irregularity).
+std::string other_kinds(const MeshRegularity& m) {
+  std::string out;
+  if (m.degenerate > 0)
+    out += ", " + std::to_string(m.degenerate) +
+           " degenerate: det J = 0 at a point, nowhere found < 0";
+  if (m.negative > 0)
+    out += ", " + std::to_string(m.negative) + " negative: det J < 0 at a point, nowhere found > 0";
+  return out;
+}
+
 std::string orders_text(const std::vector<int>& orders) {
   std::string s;
   for (int o : orders) s += (s.empty() ? "" : ", ") + std::to_string(o);
@@ -90,7 +101,7 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
       << "elements       " << m.elements << " tetrahedra of order " << orders_text(m.orders) << '\n'
       << "regular        " << m.regular << '\n'
       << "irregular      " << m.irregular << " (" << m.tangled << " tangled: det J of both signs, "
-      << m.inverted << " inverted: det J < 0 everywhere)\n"
+      << m.inverted << " inverted: det J < 0 everywhere" << other_kinds(m) << ")\n"
       << "inconclusive   " << m.inconclusive << '\n'
       << "filter         decided " << m.by_filter << " of " << m.elements
       << " elements; the others by exact Bernstein bounds and subdivision\n"
@@ -182,6 +193,8 @@ void write_json(std::ostream& out, const CertifyReport& r) {
       {"irregular", m.irregular},
       {"tangled", m.tangled},
       {"inverted", m.inverted},
+      {"degenerate", m.degenerate},
+      {"negative", m.negative},
       {"inconclusive", m.inconclusive},
       {"decided_by_filter", m.by_filter},
       {"facet_errors", r.checks.facet_errors},

@@ -15,6 +15,15 @@
 using namespace bzg::certify;
 using bzg::RawPoint;
 
+namespace {
+
+// The witness's point as barycentric coordinates (u, v, w, 1 - u - v - w).
+Barycentric witness_point(const Witness& w) {
+  return Barycentric{w.point[0], w.point[1], w.point[2], 1 - w.point[0] - w.point[1] - w.point[2]};
+}
+
+}  // namespace
+
 TEST_CASE("an affine element with two corners swapped is inverted, exactly") {
   const ElementNet e = gen::affine_element(
       3, {RawPoint{0, 0, 0}, RawPoint{0, 1, 0}, RawPoint{1, 0, 0}, RawPoint{0, 0, 1}});
@@ -42,20 +51,62 @@ TEST_CASE("inverted and tangled verdicts agree with det J sampled exactly") {
         RC_ASSERT(jacobian_determinant_at(e.points, n, x) < 0);
       }
     }
-    if (r.kind == Irregularity::Tangled) {
-      bool positive_corner = false;
-      for (int k = 0; k < 4; ++k) {
-        Barycentric x{0, 0, 0, 0};
-        x[static_cast<std::size_t>(k)] = 1;
-        positive_corner = positive_corner || jacobian_determinant_at(e.points, n, x) > 0;
-      }
-      RC_ASSERT(positive_corner);
-      RC_ASSERT(r.witness->det_j <= 0);
+    bool positive_corner = false, negative_corner = false;
+    for (int k = 0; k < 4; ++k) {
+      Barycentric x{0, 0, 0, 0};
+      x[static_cast<std::size_t>(k)] = 1;
+      const mpq_class d = jacobian_determinant_at(e.points, n, x);
+      positive_corner = positive_corner || d > 0;
+      negative_corner = negative_corner || d < 0;
     }
+    RC_ASSERT(jacobian_determinant_at(e.points, n, witness_point(*r.witness)) == r.witness->det_j);
+    RC_ASSERT(r.witness->det_j <= 0);
+    const bool negative = negative_corner || r.witness->det_j < 0;
+    if (r.kind == Irregularity::Tangled) RC_ASSERT(positive_corner && negative);
+    if (r.kind == Irregularity::Degenerate) RC_ASSERT(!negative && r.witness->det_j == 0);
+    if (r.kind == Irregularity::Negative) RC_ASSERT(negative && !positive_corner);
   }));
   for (const auto& [what, count] : branch) MESSAGE(what << ": " << count);
   CHECK(branch["inverted"] > 0);
   CHECK(branch["tangled"] > 0);
+}
+
+namespace {
+
+// H(u, v, w) = (u, v, f) with f = w (u + v + w / 2), so det J = f_w = u + v + w (by hand):
+// >= 0, zero at the corner p_000 only. In Bernstein form (degree 2, multi-index (a_u, a_v, a_w,
+// a_0)): w u, w v and w^2 / 2 are each half of B_(1,0,1,0), B_(0,1,1,0), B_(0,0,2,0). Mirrored
+// (x -> -x): det J = -(u + v + w) <= 0, zero at p_000.
+ElementNet zero_at_a_corner(bool mirrored) {
+  ElementNet e = gen::affine_element(
+      2, {RawPoint{0, 0, 0}, RawPoint{1, 0, 0}, RawPoint{0, 1, 0}, RawPoint{0, 0, 1}});
+  for_each_index4(2, [&](const Index4& a) {
+    RawPoint& p = e.points[simplex3_index(2, a)];
+    const bool half = a == Index4{1, 0, 1, 0} || a == Index4{0, 1, 1, 0} || a == Index4{0, 0, 2, 0};
+    p[2] = half ? gen::rational(1, 2) : mpq_class(0);
+    if (mirrored) p[0] = -p[0];
+  });
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("det J zero at a corner: degenerate (>= 0 elsewhere) or negative (<= 0), never tangled") {
+  // From review: det J >= 0 with a zero at a vertex was reported "tangled: of both signs".
+  const RegularityResult zero = certify_regularity(zero_at_a_corner(false));
+  REQUIRE(zero.verdict == Verdict::Irregular);
+  CHECK(zero.kind == Irregularity::Degenerate);
+  CHECK(zero.witness->det_j == 0);
+  CHECK(std::string(to_string(zero.kind)) == "degenerate");
+  const RegularityResult mirrored = certify_regularity(zero_at_a_corner(true));
+  REQUIRE(mirrored.verdict == Verdict::Irregular);
+  CHECK(mirrored.kind == Irregularity::Negative);
+  CHECK(std::string(to_string(mirrored.kind)) == "negative");
+  // det J by hand at (1/4, 1/4, 1/4): 3/4, and -3/4 mirrored.
+  const Barycentric x{gen::rational(1, 4), gen::rational(1, 4), gen::rational(1, 4),
+                      gen::rational(1, 4)};
+  CHECK(jacobian_determinant_at(zero_at_a_corner(false).points, 2, x) == gen::rational(3, 4));
+  CHECK(jacobian_determinant_at(zero_at_a_corner(true).points, 2, x) == gen::rational(-3, 4));
 }
 
 namespace {
