@@ -14,6 +14,14 @@ std::string point_text(const Witness& w) {
          ")";
 }
 
+// As the other checks' verdicts: failed (a crossing pair proven), ok, or not-checked (not run,
+// or pairs left undecided); it was a boolean or a string (from review).
+const char* embedding_verdict(const BoundaryCheck& b) {
+  if (!b.crossing.empty()) return "failed";
+  if (!b.checked) return "not-checked";
+  return b.embedded ? "ok" : "failed";
+}
+
 // The irregular elements neither tangled nor inverted, when there are any (Irregularity).
 std::string other_kinds(const MeshRegularity& m) {
   std::string out;
@@ -221,9 +229,7 @@ void write_json(std::ostream& out, const CertifyReport& r) {
         {"boundary_crossing_stopped_at_limit", r.mesh.boundary.stopped},
         {"boundary_pairs_undecided", r.mesh.boundary.undecided.size()},
         {"boundary_component_volumes", component_volumes(r.mesh.boundary)},
-        {"boundary_embedded", r.mesh.boundary.checked
-                                  ? nlohmann::ordered_json(r.mesh.boundary.embedded)
-                                  : nlohmann::ordered_json("not-checked")}}},
+        {"boundary_embedded", embedding_verdict(r.mesh.boundary)}}},
       {"certified", certified(r)},
       {"seconds",
        {{"read", r.stages.read},
