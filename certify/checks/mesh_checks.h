@@ -21,6 +21,7 @@ struct MeshCheckResult {
   bool pairwise_deferred = false;     // left to finish_overlaps (PairwiseTest::when_needed)
   bool overlaps_by_certificate = false;  // not tested pairwise: the certificate excludes them
   BoundaryCheck boundary;
+  std::size_t nodes_sharing_a_position = 0;  // .msh: MshView::nodes_sharing_a_position
   // The injectivity certificate: "certified" (every hypothesis checked), or "not certified:
   // <first failed or unchecked hypothesis>".
   std::string injectivity;

@@ -10,6 +10,8 @@
 #include <memory>
 #include <stdexcept>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "certify/bernstein/simplex.h"
 #include "certify/checks/parallel_jobs.h"
@@ -230,6 +232,21 @@ MshView::MshView(const MshFile& mesh, Workers& workers, SharedConversions conver
   build(workers);
 }
 
+namespace {
+// The used nodes whose id (position) an earlier used node has.
+std::size_t count_nodes_sharing_a_position(const MshFile& mesh,
+                                           const std::vector<std::uint32_t>& node_id) {
+  std::vector<char> used(mesh.coordinates.size(), 0);
+  for (const MshTetrahedra& block : mesh.tetrahedra)
+    for (std::size_t node : block.nodes) used[node] = 1;
+  std::vector<char> id_seen(mesh.coordinates.size(), 0);  // ids are below the node count
+  std::size_t shared = 0;
+  for (std::size_t i = 0; i < used.size(); ++i)
+    if (used[i] != 0) shared += std::exchange(id_seen[node_id[i]], 1);
+  return shared;
+}
+}  // namespace
+
 void MshView::build(Workers& workers) {
   const MshFile& mesh = mesh_;
   // Node coordinates are exact doubles: equal doubles, equal points.
@@ -257,6 +274,7 @@ void MshView::build(Workers& workers) {
   }
   straight_ = parallel_map<char>(elements_.size(), workers,
                                  [&](std::size_t e) -> char { return straight(e) ? 1 : 0; });
+  nodes_sharing_a_position_ = count_nodes_sharing_a_position(mesh, node_id);
 }
 
 int MshView::degree(std::size_t e) const {

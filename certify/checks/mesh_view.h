@@ -80,6 +80,9 @@ class MshView final : public MeshView {
   ElementNet exact(std::size_t e) const override;
   bool bounded(std::size_t e, std::span<BoundedPoint> out) const override;
   bool pairwise(std::size_t e) const override { return straight_[e] != 0; }
+  // Node tags used by the tetrahedra that lie at the position of another such tag: one node
+  // here (ids are positions), two to a solver that connects elements by tags (a crack).
+  std::size_t nodes_sharing_a_position() const { return nodes_sharing_a_position_; }
 
  private:
   struct Element {
@@ -95,6 +98,7 @@ class MshView final : public MeshView {
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> ids_;
   std::vector<char> straight_;  // per element, 1: straight (one byte each: written in parallel)
+  std::size_t nodes_sharing_a_position_ = 0;
 };
 
 // The Lagrange-to-Bernstein conversion of a Gmsh tetrahedron type; std::invalid_argument,

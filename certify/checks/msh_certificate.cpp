@@ -41,6 +41,7 @@ MshCertificate certify_msh(const MshFile& mesh, const MeshRegularityOptions& opt
     out.view = std::make_unique<MshView>(mesh, workers, conversions);
     out.conversion_seconds = seconds_since(view_start);
     out.checks = check_mesh_geometry(*out.view, workers, PairwiseTest::when_needed);
+    out.checks.nodes_sharing_a_position = out.view->nodes_sharing_a_position();
   } catch (...) {
     checks_failure = std::current_exception();
   }

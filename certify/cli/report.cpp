@@ -149,6 +149,11 @@ void write_summary(std::ostream& out, const CertifyReport& r) {
   for (std::size_t i = 0; i < r.mesh.overlaps.size() && i < kMaxSummaryFailures; ++i)
     out << "  elements " << r.mesh.overlaps[i].first << " and " << r.mesh.overlaps[i].second
         << ": interiors intersect\n";
+  if (r.mesh.nodes_sharing_a_position > 0)
+    out << "  note: " << r.mesh.nodes_sharing_a_position
+        << " node tags lie at the position of another node tag: one node here (facets are "
+           "matched by position), two to a solver that connects elements by node tags (a "
+           "crack)\n";
   if (m.inverted > 0)
     out << "  note: " << m.inverted
         << " inverted elements (det J < 0 everywhere) usually mean a node-order or orientation "
@@ -210,6 +215,7 @@ void write_json(std::ostream& out, const CertifyReport& r) {
       {"conformance", r.checks.conformance},
       {"interior_facets", r.mesh.facets.interior},
       {"boundary_facets", r.mesh.facets.boundary.size()},
+      {"nodes_sharing_a_position", r.mesh.nodes_sharing_a_position},
       {"pairwise_checked", r.mesh.pairwise_elements},
       {"overlap_pairs_tested", r.mesh.overlap_stats.pairs},
       {"overlap_pairs_by_filter", r.mesh.overlap_stats.filter_decided},

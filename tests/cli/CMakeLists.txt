@@ -408,6 +408,9 @@ bzg_certify_test(pinched_vertex 1 "the boundary is pinched at the vertex (0.0000
 # Inverted (det J < 0 everywhere: a node-order convention) vs tangled (both signs).
 bzg_certify_test(inverted 1 "note: 1 inverted elements (det J < 0 everywhere) usually mean a node-order" ${fx}/meshes/inverted_tet.msh)
 bzg_certify_test(inverted_element 1 "element 1: irregular (inverted)" ${fx}/meshes/inverted_tet.msh)
+# Two tetrahedra that meet in a face whose corner (0, 0, 0) has two node tags: certified (one
+# node by position), with the note that a solver connecting elements by tags sees a crack.
+bzg_certify_test(crack 0 "note: 1 node tags lie at the position of another node tag" ${fx}/meshes/crack.msh)
 bzg_certify_test(torus_tangled 1 "irregular      31 (31 tangled" ${gm}/torus_order3.msh)
 
 # Bad input (issue 14): one line, exit 2, never a crash or a verdict.
