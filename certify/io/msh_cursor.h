@@ -17,11 +17,17 @@
 
 namespace bzg {
 
-// `text` without the spaces and tabs at its end.
+// `text` without the spaces, tabs and carriage returns at its end.
 inline std::string_view without_trailing_blanks(std::string_view text) {
-  const std::size_t last = text.find_last_not_of(" \t");
+  const std::size_t last = text.find_last_not_of(" \t\r");
   return text.substr(0, last == std::string_view::npos ? 0 : last + 1);
 }
+
+// Gmsh 4.8 reads the lines of its section loop with fgets into 1,024 bytes: a longer line comes
+// in pieces, and a piece that starts with "$" is a section line to it (from review: a section
+// end hidden at byte 1,023 of a comment line). Lines the certifier scans for section markers
+// are refused above this length, which leaves room for the newline.
+inline constexpr std::size_t kGmshLineLimit = 1022;
 
 class MshCursor {
  public:
@@ -41,13 +47,37 @@ class MshCursor {
 
   // The next line, without its end of line; the cursor moves past it.
   std::string_view line() {
-    if (pos_ >= data_.size()) truncated();
-    const std::size_t end = std::min(data_.find('\n', pos_), data_.size());
-    std::string_view out = data_.substr(pos_, end - pos_);
-    pos_ = std::min(end + 1, data_.size());
+    std::string_view out = raw_line();
     if (!out.empty() && out.back() == '\r') out.remove_suffix(1);
     return out;
   }
+
+  // The next line without its newline, a carriage return before it kept: Gmsh compares a
+  // section's end line with its opening line's text, carriage return included.
+  std::string_view raw_line() {
+    if (pos_ >= data_.size()) truncated();
+    const std::size_t end = std::min(data_.find('\n', pos_), data_.size());
+    const std::string_view out = data_.substr(pos_, end - pos_);
+    pos_ = std::min(end + 1, data_.size());
+    return out;
+  }
+
+  // A line scanned for section markers, within Gmsh's line length (kGmshLineLimit).
+  std::string_view marker_line() {
+    const std::size_t at = pos_;
+    const std::string_view out = raw_line();
+    // Binary data has no lines; Gmsh reads the sections it knows there by their structure.
+    if (!binary_ && out.size() > kGmshLineLimit) {
+      pos_ = at;
+      fail("a line of more than " + std::to_string(kGmshLineLimit) +
+           " characters where Gmsh looks for section lines (it reads such a line in pieces)");
+    }
+    return out;
+  }
+
+  // The read position starts a line: Gmsh reads a section line only with its "$" in the first
+  // column (from review: an indented "$EndNodes" made Gmsh skip to the end of the file).
+  bool at_line_start() const { return pos_ == 0 || data_[pos_ - 1] == '\n'; }
 
   // The next whitespace-separated token.
   std::string_view token() {
@@ -100,40 +130,58 @@ class MshCursor {
     return in_binary ? binary<T>() : number<T>(what);
   }
 
-  // Moves just past the next line equal to `marker` (a section end), or fails as truncated.
-  void skip_past_line(std::string_view marker) {
+  // Moves just past the next line equal to `marker` (a section end, its carriage return
+  // included if any); every line on the way within Gmsh's length. At the end of the file
+  // without it: false where `end_may_follow` (Gmsh, looking for it, reads no more: after the
+  // mesh is read that is no loss), else fails as truncated.
+  bool skip_past_line(std::string_view marker, bool end_may_follow = false) {
+    std::size_t last_line = pos_;
     while (pos_ < data_.size()) {
-      const std::size_t hit = data_.find(marker, pos_);
-      if (hit == std::string_view::npos) break;
-      const bool starts_line = hit == 0 || data_[hit - 1] == '\n';
-      const std::size_t after = hit + marker.size();
-      pos_ = after;
-      if (starts_line && (after == data_.size() || data_[after] == '\n' || data_[after] == '\r')) {
-        line();
-        return;
-      }
+      last_line = pos_;
+      if (marker_line() == marker) return true;
     }
+    if (end_may_follow) return false;
+    pos_ = last_line;  // the error names the file's last line
     truncated();
+  }
+
+  // The next line (blank lines skipped) is `marker` but for its trailing blanks.
+  bool next_line_differs_in_blanks(std::string_view marker) {
+    const std::size_t start = pos_;
+    skip_space();
+    const std::string_view found = pos_ < data_.size() ? raw_line() : std::string_view();
+    pos_ = start;
+    return found != marker && without_trailing_blanks(found) == without_trailing_blanks(marker);
   }
 
   // How an end line must match its marker (msh_file.cpp, section_end).
   enum class Blanks { exact, trailing_allowed };
 
-  // The next line must be `marker`, with trailing blanks where `blanks` allows them (leading
-  // whitespace, e.g. a binary block's newline, skipped).
+  // The next line must be `marker` (its carriage return included if any), with trailing
+  // blanks where `blanks` allows them. Whitespace before it is skipped (blank lines, a binary
+  // block's newline), but the marker must start a line, or follow binary data directly.
   void expect_line(std::string_view marker, Blanks blanks = Blanks::exact) {
+    const std::size_t start = pos_;
     skip_space();
     const std::size_t at = pos_;
-    const std::string_view found = line();
+    const std::string_view found = marker_line();
+    const std::string_view name = without_trailing_blanks(marker);
+    pos_ = at;
+    if (!at_line_start() && !(binary_ && at == start))
+      fail("expected " + std::string(name) +
+           (without_trailing_blanks(found) == name
+                ? " at the start of a line (Gmsh reads no indented section line)"
+                : ""));
     if ((blanks == Blanks::exact ? found : without_trailing_blanks(found)) != marker) {
-      pos_ = at;
-      const std::string_view name = without_trailing_blanks(marker);
       if (blanks == Blanks::exact && without_trailing_blanks(found) == name)
-        fail("expected " + std::string(name) + " with the trailing blanks of its opening line (" +
+        fail("expected " + std::string(name) +
+             " with the trailing blanks of its opening line (spaces, tabs, a carriage return: " +
              std::to_string(marker.size() - name.size()) + "), found " +
-             std::to_string(found.size() - name.size()) + " (Gmsh would read no later section)");
+             std::to_string(found.size() - name.size()) +
+             " (Gmsh then skips to the end of the file)");
       fail("expected " + std::string(name));
     }
+    marker_line();
   }
 
   [[noreturn]] void truncated() const {

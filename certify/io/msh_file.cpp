@@ -47,7 +47,7 @@ std::optional<std::string> refused_element_block(const RawMesh& mesh, int dim, i
   if (dim != t.dim)
     return "a block of " + std::string(t.name) + " elements in " + entity +
            ": Gmsh 4.8 refuses the file (it adds elements only to entities of their dimension)";
-  if (!mesh.partitioned && mesh.entities.count({dim, tag}) == 0)
+  if (mesh.entities.count({dim, tag}) == 0)
     return "a block of elements in " + entity +
            ", which neither $Entities nor a node block declares: Gmsh 4.8 refuses the file";
   return std::nullopt;
@@ -73,7 +73,8 @@ struct Header {
 };
 
 // The line that ends a section opened by the line `opening`, as Gmsh 4.8 reads it.
-// MSH 4: "$End" and the opening line's text after its "$", trailing blanks included: its
+// MSH 4: "$End" and the opening line's text after its "$", trailing blanks (and a carriage
+// return: a CRLF opening line needs a CRLF end line, and the reverse) included: its
 // reader skips to exactly that line, so a file whose "$Nodes " is ended by "$EndNodes", or whose
 // "$MeshFormat " by "$EndMeshFormat", is read by Gmsh as if the rest were not there (no
 // elements: checked with the Gmsh SDK in test_gmsh.cpp); such a file is refused here.
@@ -90,11 +91,14 @@ SectionEnd section_end(std::string_view opening, bool v4) {
 }
 
 Header read_header(MshCursor& in) {
-  if (in.token() != "$MeshFormat")
-    in.fail("not a Gmsh .msh file: it does not begin with $MeshFormat");
+  const std::string_view first = in.token();
+  if (first != "$MeshFormat") in.fail("not a Gmsh .msh file: it does not begin with $MeshFormat");
+  const std::size_t first_at = static_cast<std::size_t>(first.data() - in.data().data());
+  if (first_at > 0 && in.data()[first_at - 1] != '\n')
+    in.fail("expected $MeshFormat at the start of a line (Gmsh reads no indented section line)");
   in.set_section("$MeshFormat");
   const std::size_t format_line = in.position();
-  const std::string opening = "$MeshFormat" + std::string(in.line());
+  const std::string opening = "$MeshFormat" + std::string(in.marker_line());
   if (without_trailing_blanks(opening) != "$MeshFormat") {
     in.seek(format_line);
     in.fail("$MeshFormat must be alone on its line (Gmsh reads the format from the next line)");
@@ -407,7 +411,8 @@ void refuse_post_processing_before_elements(MshCursor& in, const std::string& na
 // $Comments). Such a section is refused rather than skipped past them.
 void skip_v2_section(MshCursor& in, const std::string& end, bool elements) {
   for (;;) {
-    const std::string_view line = without_trailing_blanks(in.line());
+    if (elements && in.at_end()) return;  // as skip_past_line: Gmsh has the mesh by then
+    const std::string_view line = without_trailing_blanks(in.marker_line());
     if (line == end) return;
     if (line.empty() || line[0] != '$') continue;
     const std::string name(line);
@@ -438,7 +443,9 @@ RawMesh read_sections(MshCursor& in, const LineIndex& lines) {
   bool nodes = false, elements = false;
   while (!in.at_end()) {
     const std::size_t opening_at = in.position();
-    const std::string_view opening = in.line();
+    if (!in.at_line_start())
+      in.fail("a section line must start its line (Gmsh reads no indented section line)");
+    const std::string_view opening = in.marker_line();
     // Gmsh tells sections by a prefix of their line, so trailing blanks do not change which.
     const std::string name(without_trailing_blanks(opening));
     const std::size_t after_opening = in.position();
@@ -464,15 +471,23 @@ RawMesh read_sections(MshCursor& in, const LineIndex& lines) {
     } else if (name == "$PhysicalNames") {
       read_physical_names(in);
     } else if (v4 && (name == "$Entities" || name == "$PartitionedEntities")) {
-      raw.partitioned = raw.partitioned || name == "$PartitionedEntities";
-      read_entities(in, h.binary, raw.partitioned, raw.entities);
+      read_entities(in, h.binary, name == "$PartitionedEntities", raw.entities);
     } else if (h.binary && !elements) {
       // Skipping to the end marker could land inside binary data (the marker's bytes can occur
       // there) and read a different mesh than Gmsh does: refused instead.
       in.fail("section " + name.substr(0, kMaxSectionName) +
               " before $Elements in a binary file cannot be skipped safely (save as ASCII)");
     } else {
-      v4 ? in.skip_past_line(end.marker) : skip_v2_section(in, end.marker, elements);
+      // After $Elements the file's end may come first: Gmsh, looking for the end line, then
+      // reads no more, and it has the mesh (from review: a blank after $Periodic's opening).
+      if (v4 && !in.skip_past_line(end.marker, elements)) break;
+      if (!v4) skip_v2_section(in, end.marker, elements);
+      continue;
+    }
+    if (v4 && name == "$Elements" && in.next_line_differs_in_blanks(end.marker)) {
+      // Gmsh has read the elements; it then looks for the exact end line, reading nothing
+      // else, to the end of the file if it must (from review: "$EndElements " was refused).
+      if (!in.skip_past_line(end.marker, true)) break;
       continue;
     }
     in.expect_line(end.marker, end.blanks);

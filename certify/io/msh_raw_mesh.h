@@ -79,10 +79,10 @@ struct RawMesh {
   std::map<int, std::size_t> other_volume;  // type -> count
   std::size_t surface_triangles = 0;
   std::size_t blocks_read_by_lines = 0;
-  // MSH 4.1: the entities (dimension, tag) an element block may name, those of $Entities and
-  // of the node blocks (Gmsh 4.8 makes one for a node block that names an unknown entity).
+  // MSH 4.1: the entities (dimension, tag) an element block may name, those of $Entities or
+  // $PartitionedEntities and of the node blocks (Gmsh 4.8 makes one for a node block that
+  // names an unknown entity).
   std::set<std::pair<int, int>> entities;
-  bool partitioned = false;  // $PartitionedEntities: its entities are not checked
   // MSH 2.2: every element's tag, whatever its type. Gmsh 4.8's MSH 2 reader keeps one element
   // per tag (the last: a triangle can replace a tetrahedron), so a repeated tag is refused.
   std::vector<std::size_t> v2_element_tags;

@@ -636,3 +636,32 @@ TEST_CASE("MSH 2.2 keeps one element per tag in Gmsh: a repeated tag is refused 
   }
   std::filesystem::remove(path);
 }
+
+TEST_CASE("a partitioned mesh reads as Gmsh reads it; a block in an unknown entity is refused") {
+  GmshSession session;
+  // $PartitionedEntities declares the partitions' entities, which the element blocks name
+  // (from review: the entity check was skipped for such files, where Gmsh applies it).
+  test::make_mesh(MeshSpec{Shape::Sphere, 1, false, 0.9, false});
+  gmsh::model::mesh::partition(2);
+  const std::string path = temp_path("partitioned.msh");
+  test::write_msh(path, 4.1, false);
+  std::stringstream text;
+  text << std::ifstream(path).rdbuf();
+  const std::string written = text.str();
+  REQUIRE(written.find("$PartitionedEntities") != std::string::npos);
+  const MeshContent native = content(read_msh(path));
+  CHECK(native == content(read_msh_with_gmsh(path)));
+  REQUIRE(native.elements.size() == 1);
+  CHECK(elements_read_by_gmsh(path) == native.elements.begin()->second.size());
+  // The first element block's entity tag made 999.
+  const std::size_t elements = written.find("$Elements\n");
+  const std::size_t block = written.find('\n', written.find('\n', elements) + 1) + 1;
+  const std::size_t tag = written.find(' ', block) + 1;
+  std::string broken = written;
+  broken.replace(tag, written.find(' ', tag) - tag, "999");
+  std::ofstream(path, std::ios::trunc) << broken;
+  CHECK(elements_read_by_gmsh(path) == 0);
+  CHECK_THROWS_WITH_AS(read_msh(path),
+                       doctest::Contains("which neither $Entities nor a node block"), InputError);
+  std::filesystem::remove(path);
+}

@@ -364,12 +364,18 @@ TEST_CASE("blanks after section markers: read as Gmsh 4.8 reads them, or refused
     // section at "$End" and the opening line's text, so it reads the whole mesh.
     check_the_written_mesh(bzg::read_msh(write_temp(with_blanks(v4, every, blanks))));
     // Blanks after one of the two alone: Gmsh skips to the end of the file looking for the end
-    // line, and reads no later section (test_gmsh.cpp); refused, naming the line.
+    // line, and reads no later section (test_gmsh.cpp); refused, naming the line. Except for
+    // $Elements, the last two markers: Gmsh has read the mesh by then, and so has the reader.
     for (std::size_t m = 0; m < markers; ++m) {
       CAPTURE(m);
+      if (m + 2 >= markers) {
+        check_the_written_mesh(bzg::read_msh(write_temp(with_blanks(v4, m, blanks))));
+        continue;
+      }
       const std::string why = refusal(with_blanks(v4, m, blanks));
       const bool opening = m % 2 == 0;
-      CHECK(why.find(std::string("with the trailing blanks of its opening line (") +
+      CHECK(why.find(std::string("with the trailing blanks of its opening line (spaces, tabs, a "
+                                 "carriage return: ") +
                      (opening ? std::to_string(blanks.size()) + "), found 0"
                               : "0), found " + std::to_string(blanks.size()))) !=
             std::string::npos);
@@ -392,8 +398,8 @@ TEST_CASE("blanks after section markers: read as Gmsh 4.8 reads them, or refused
   check_the_written_mesh(
       bzg::read_msh(write_temp(replace(opened, "\n$EndNodes\n", "\n$EndNodes \n"))));
   CHECK(refusal(opened).find(
-            "expected $EndNodes with the trailing blanks of its opening line (1), found 0") !=
-        std::string::npos);
+            "expected $EndNodes with the trailing blanks of its opening line (spaces, tabs, a "
+            "carriage return: 1), found 0") != std::string::npos);
   // The format on the opening line itself: Gmsh reads it from the next line.
   CHECK(refusal("$MeshFormat 4.1 0 8\n$EndMeshFormat\n") ==
         ":1: $MeshFormat must be alone on its line (Gmsh reads the format from the next line)");
@@ -428,6 +434,48 @@ TEST_CASE("post-processing sections before $Elements are refused: Gmsh reads no 
   CHECK(refusal(hidden).find("section $NodeData before $Elements") != std::string::npos);
   check_the_written_mesh(
       bzg::read_msh(write_temp(v22(false) + "$Comments\n$NodeData\n$EndComments\n")));
+}
+
+TEST_CASE("section lines as Gmsh 4.8's loop reads them: first column, carriage returns, length") {
+  // From review: each of these made Gmsh read no elements while the certifier read the mesh.
+  const std::string v4 = v41(false), v2 = v22(false);
+  const auto replaced = [](std::string file, const std::string& from, const std::string& to) {
+    const std::size_t at = file.find(from);
+    REQUIRE(at != std::string::npos);
+    return file.replace(at, from.size(), to);
+  };
+  for (const std::string& file : {v4, v2}) {
+    CHECK(refusal(replaced(file, "\n$EndNodes\n", "\n  $EndNodes\n"))
+              .find("expected $EndNodes at the start of a line (Gmsh reads no indented section "
+                    "line)") != std::string::npos);
+    CHECK(refusal(replaced(file, "\n$Nodes\n", "\n\t$Nodes\n"))
+              .find("a section line must start its line (Gmsh reads no indented section line)") !=
+          std::string::npos);
+    CHECK(refusal(" " + file).find("expected $MeshFormat at the start of a line") !=
+          std::string::npos);
+    // A section end hidden in a long comment line: Gmsh reads lines in pieces of 1,023.
+    const std::string hidden =
+        "$Comments\n" + std::string(1023, 'x') + "$EndComments\n$EndComments\n";
+    CHECK(refusal(replaced(file, "$Nodes\n", hidden + "$Nodes\n"))
+              .find("a line of more than 1022 characters where Gmsh looks for section lines") !=
+          std::string::npos);
+    // Blank lines between sections, and 1,022 characters, are read.
+    check_the_written_mesh(bzg::read_msh(write_temp(
+        replaced(file, "$Nodes\n",
+                 "\n\n$Comments\n" + std::string(1022, 'x') + "\n$EndComments\n$Nodes\n"))));
+  }
+  // MSH 4.1: a carriage return on one of a section's two lines alone is one blank more.
+  CHECK(refusal(replaced(v4, "\n$Nodes\n", "\n$Nodes\r\n"))
+            .find("expected $EndNodes with the trailing blanks of its opening line (spaces, tabs, "
+                  "a carriage return: 1), found 0") != std::string::npos);
+  CHECK(refusal(replaced(v4, "\n$EndEntities\n", "\n$EndEntities\r\n"))
+            .find("expected $EndEntities") != std::string::npos);
+  // After $Elements Gmsh has the mesh: an end line that differs in blanks, or a last section
+  // whose end never comes, only make it skip to the end of the file, as here.
+  check_the_written_mesh(
+      bzg::read_msh(write_temp(replaced(v4, "$EndElements\n", "$EndElements \n"))));
+  check_the_written_mesh(bzg::read_msh(write_temp(v4 + "$Periodic \n0\n$EndPeriodic\n")));
+  check_the_written_mesh(bzg::read_msh(write_temp(v2 + "$Comments\nno end\n")));
 }
 
 TEST_CASE("MSH 2.2: a repeated element tag or a value too many on a line is refused") {
