@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <queue>
 #include <stdexcept>
 #include <vector>
@@ -60,10 +61,31 @@ Irregularity classify_irregular(const ElementNet& e, const Witness& w) {
   return negative ? Irregularity::Negative : Irregularity::Degenerate;
 }
 
+// A point of the lattice (a, b, c, d) / kSampleLevel where det J < 0, if one is. For a witness
+// with det J = 0: a negative value elsewhere makes a better witness and tells the kind (from
+// review: det J = 0 at a piece corner, negative inside, was called degenerate).
+constexpr int kSampleLevel = 8;  // 165 points
+std::optional<Witness> negative_sample(const ElementNet& e) {
+  std::optional<Witness> out;
+  for_each_index4(kSampleLevel, [&](const Index4& a) {
+    if (out) return;
+    Barycentric x;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      x[k] = mpq_class(a[k], kSampleLevel);
+      x[k].canonicalize();  // GMP's (num, den) constructor leaves 2/8 unreduced
+    }
+    Witness w = witness_at(e, x);
+    if (w.det_j < 0) out = std::move(w);
+  });
+  return out;
+}
+
 RegularityResult irregular(const ElementNet& e, const Barycentric& b, bool by_filter) {
   RegularityResult r;
   r.verdict = Verdict::Irregular;
   r.witness = witness_at(e, b);
+  if (r.witness->det_j == 0)
+    if (auto below = negative_sample(e)) r.witness = std::move(below);
   r.kind = classify_irregular(e, *r.witness);
   r.by_filter = by_filter;
   return r;

@@ -39,9 +39,10 @@ struct RegularityOptions {
 // det J < 0 on the whole element (every Bernstein coefficient negative: typically a node-order
 // or orientation convention, not a bad shape); Tangled when det J takes both signs (a corner
 // with det J > 0, and the witness or a corner with det J < 0); otherwise Degenerate when no
-// value found is negative (det J = 0 at the witness, >= 0 at the corners; e.g. zero at a
-// vertex, positive elsewhere) and Negative when one is (det J < 0 at a point, no value found
-// positive; e.g. <= 0 everywhere with a zero).
+// value found is negative (det J = 0 at the witness, >= 0 at the corners and at a lattice of
+// 165 points, where a negative value would have become the witness; e.g. zero at a vertex,
+// positive elsewhere) and Negative when one is (det J < 0 at a point, no value found positive;
+// e.g. <= 0 everywhere with a zero).
 enum class Irregularity { None, Inverted, Tangled, Degenerate, Negative };
 
 const char* to_string(Irregularity k);

@@ -132,6 +132,29 @@ ElementNet dipping_element(const mpq_class& e, const mpq_class& c1 = gen::ration
 
 }  // namespace
 
+TEST_CASE("det J zero at a piece corner and negative inside: tangled, with a negative witness") {
+  // From review: H(u, v, w) = (u, v, f), f = w + u w / 2 - w^2 / 4 - 2 u w^2, so det J = f_w =
+  // 1 + (u - w) / 2 - 4 u w (by hand): 1, 3/2, 1, 1/2 at the corners, 0 at the edge midpoint
+  // (1/2, 0, 1/2) (the first bisection's new corner), -1/16 at (3/8, 0, 5/8). It was called
+  // degenerate (det J = 0 at the witness, no negative value found).
+  std::vector<double> coords;
+  std::vector<RawPoint> nodes;
+  for_each_index4(3, [&](const Index4& a) {
+    const mpq_class u = gen::rational(a[0], 3), v = gen::rational(a[1], 3),
+                    w = gen::rational(a[2], 3);
+    for (std::size_t k = 0; k < 3; ++k) coords.push_back(a[k] / 3.0);
+    nodes.push_back(RawPoint{u, v, w + u * w / 2 - w * w / 4 - 2 * u * w * w});
+  });
+  const ElementNet e = LagrangeToBernstein(3, coords).convert(nodes);
+  const Barycentric inside{gen::rational(3, 8), 0, gen::rational(5, 8), 0};
+  REQUIRE(jacobian_determinant_at(e.points, 3, inside) == gen::rational(-1, 16));
+  const RegularityResult r = certify_regularity(e);
+  REQUIRE(r.verdict == Verdict::Irregular);
+  CHECK(r.kind == Irregularity::Tangled);
+  CHECK(r.witness->det_j < 0);
+  CHECK(jacobian_determinant_at(e.points, 3, witness_point(*r.witness)) == r.witness->det_j);
+}
+
 TEST_CASE("best-first subdivision decides an element whose det J dips to 1e-8 inside") {
   const mpq_class e = gen::rational(1, 100000000);
   const RegularityResult valid = certify_regularity(dipping_element(e));
