@@ -189,7 +189,9 @@ int parse_and_run(int argc, char** argv) {
                  "mesh file: Gmsh .msh (2.2 or 4.1, ASCII or binary) or the exact format .bzg")
       ->required();
   app.add_option("--patches", o.patches, "input patches (.bv/.bpt) for the conformance check");
-  app.add_option("--report", o.report, "write the JSON report to this file");
+  app.add_option("--report", o.report,
+                 "write the JSON report to this file (a file there is removed first: it holds this "
+                 "run's report or nothing)");
   app.add_option("--max-depth", o.max_depth, "bisection levels per element before Inconclusive")
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
