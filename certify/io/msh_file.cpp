@@ -289,9 +289,23 @@ void read_elements_v4(MshCursor& in, bool binary, RawMesh& mesh, const LineIndex
             std::to_string(read));
 }
 
+// MSH 2.2: every element's tag, whatever its type, in `tags`: Gmsh 4.8's MSH 2 reader keeps
+// one element per tag (the last: a triangle can replace a tetrahedron), so a repeated tag is
+// refused.
+void refuse_repeated_tags(const MshCursor& in, std::vector<std::size_t> tags) {
+  std::sort(tags.begin(), tags.end());
+  const auto twice = std::adjacent_find(tags.begin(), tags.end());
+  if (twice != tags.end())
+    throw InputError(
+        in.path(), 0,
+        "element tag " + std::to_string(*twice) +
+            " occurs twice (Gmsh's MSH 2 reader keeps only the last element of a tag)");
+}
+
 // MSH 2.2 ASCII: per element its tag, type, number of tags, the tags, the nodes.
 void read_elements_v2_ascii(MshCursor& in, RawMesh& mesh) {
   const auto total = in.number<std::uint64_t>("the number of elements");
+  std::vector<std::size_t> element_tags;
   for (std::uint64_t e = 0; e < total; ++e) {
     const auto tag = in.number<std::size_t>("an element tag");
     const GmshElementType& t = element_type(in, in.number<int>("an element type"));
@@ -307,8 +321,9 @@ void read_elements_v2_ascii(MshCursor& in, RawMesh& mesh) {
     if (!in.at_line_end())
       in.fail("element " + std::to_string(tag) + ": more values on its line than a " + t.name +
               " has");
-    mesh.v2_element_tags.push_back(tag);
+    element_tags.push_back(tag);
   }
+  refuse_repeated_tags(in, std::move(element_tags));
 }
 
 // MSH 2.2 binary: blocks of one type, each a header (type, count, number of tags) and then
@@ -316,6 +331,7 @@ void read_elements_v2_ascii(MshCursor& in, RawMesh& mesh) {
 void read_elements_v2_binary(MshCursor& in, RawMesh& mesh) {
   const auto total = in.number<std::uint64_t>("the number of elements");
   in.line();
+  std::vector<std::size_t> element_tags;
   for (std::uint64_t read = 0; read < total;) {
     const GmshElementType& t = element_type(in, in.binary<std::int32_t>());
     const auto count = in.binary<std::int32_t>();
@@ -329,13 +345,14 @@ void read_elements_v2_binary(MshCursor& in, RawMesh& mesh) {
         if (v < 0) in.fail(k == 0 ? "a negative element tag" : "a negative node tag");
         if (k++ == 0) {
           for (int s = 0; s < tags; ++s) in.binary<std::int32_t>();
-          mesh.v2_element_tags.push_back(static_cast<std::size_t>(v));
+          element_tags.push_back(static_cast<std::size_t>(v));
         }
         return static_cast<std::size_t>(v);
       });
     }
     read += static_cast<std::uint64_t>(count);
   }
+  refuse_repeated_tags(in, std::move(element_tags));
 }
 }  // namespace
 
@@ -377,18 +394,6 @@ bool read_by_gmsh_as_mesh_data(const std::string& name, bool v4) {
   const auto starts = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
   if (starts("$Nodes") || starts("$Elements")) return true;
   return !v4 && (starts("$NO") || starts("$ELM") || starts("$ParametricNodes"));
-}
-
-// MSH 2.2: an element tag used twice, refused (RawMesh::v2_element_tags).
-void refuse_repeated_tags(const MshCursor& in, std::vector<std::size_t>& tags) {
-  std::sort(tags.begin(), tags.end());
-  const auto twice = std::adjacent_find(tags.begin(), tags.end());
-  if (twice != tags.end())
-    throw InputError(
-        in.path(), 0,
-        "element tag " + std::to_string(*twice) +
-            " occurs twice (Gmsh's MSH 2 reader keeps only the last element of a tag)");
-  tags = {};
 }
 
 // A section of post-processing data to Gmsh 4.8 (its readers match these prefixes). At the
@@ -466,7 +471,6 @@ RawMesh read_sections(MshCursor& in, const LineIndex& lines) {
         read_elements_v4(in, h.binary, raw, lines);
       } else {
         h.binary ? read_elements_v2_binary(in, raw) : read_elements_v2_ascii(in, raw);
-        refuse_repeated_tags(in, raw.v2_element_tags);
       }
     } else if (name == "$PhysicalNames") {
       read_physical_names(in);

@@ -83,9 +83,6 @@ struct RawMesh {
   // $PartitionedEntities and of the node blocks (Gmsh 4.8 makes one for a node block that
   // names an unknown entity).
   std::set<std::pair<int, int>> entities;
-  // MSH 2.2: every element's tag, whatever its type. Gmsh 4.8's MSH 2 reader keeps one element
-  // per tag (the last: a triangle can replace a tetrahedron), so a repeated tag is refused.
-  std::vector<std::size_t> v2_element_tags;
 };
 
 // The first line of a 4.1 $Nodes or $Elements section: number of blocks, of items, smallest

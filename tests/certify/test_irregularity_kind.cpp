@@ -114,20 +114,27 @@ namespace {
 // H(u, v, w) = (x, v, w) with x = e u + (u - 1/3)^3 / 3 + u (v - 1/5)^2 + u (w - 1/7)^2, so
 // det J = x_u = e + (u - 1/3)^2 + (v - 1/5)^2 + (w - 1/7)^2 (by hand): smallest, e, at the
 // interior point (1/3, 1/5, 1/7), which no bisection vertex reaches; about 1 at the corners.
-ElementNet dipping_element(const mpq_class& e, const mpq_class& c1 = gen::rational(1, 3),
-                           const mpq_class& c2 = gen::rational(1, 5),
-                           const mpq_class& c3 = gen::rational(1, 7)) {
+// The order-3 element whose Lagrange nodes are map(u, v, w) at the lattice points /3: exactly
+// the cubic map itself when map is a polynomial of degree 3 or less.
+template <class Map>
+ElementNet cubic_element(const Map& map) {
   std::vector<double> coords;
   std::vector<RawPoint> nodes;
   for_each_index4(3, [&](const Index4& a) {
-    const mpq_class u = gen::rational(a[0], 3), v = gen::rational(a[1], 3),
-                    w = gen::rational(a[2], 3);
     for (std::size_t k = 0; k < 3; ++k) coords.push_back(a[k] / 3.0);
-    const mpq_class x = e * u + (u - c1) * (u - c1) * (u - c1) / 3 + u * (v - c2) * (v - c2) +
-                        u * (w - c3) * (w - c3);
-    nodes.push_back(RawPoint{x, v, w});
+    nodes.push_back(map(gen::rational(a[0], 3), gen::rational(a[1], 3), gen::rational(a[2], 3)));
   });
   return LagrangeToBernstein(3, coords).convert(nodes);
+}
+
+ElementNet dipping_element(const mpq_class& e, const mpq_class& c1 = gen::rational(1, 3),
+                           const mpq_class& c2 = gen::rational(1, 5),
+                           const mpq_class& c3 = gen::rational(1, 7)) {
+  return cubic_element([&](const mpq_class& u, const mpq_class& v, const mpq_class& w) {
+    const mpq_class x = e * u + (u - c1) * (u - c1) * (u - c1) / 3 + u * (v - c2) * (v - c2) +
+                        u * (w - c3) * (w - c3);
+    return RawPoint{x, v, w};
+  });
 }
 
 }  // namespace
@@ -137,15 +144,10 @@ TEST_CASE("det J zero at a piece corner and negative inside: tangled, with a neg
   // 1 + (u - w) / 2 - 4 u w (by hand): 1, 3/2, 1, 1/2 at the corners, 0 at the edge midpoint
   // (1/2, 0, 1/2) (the first bisection's new corner), -1/16 at (3/8, 0, 5/8). It was called
   // degenerate (det J = 0 at the witness, no negative value found).
-  std::vector<double> coords;
-  std::vector<RawPoint> nodes;
-  for_each_index4(3, [&](const Index4& a) {
-    const mpq_class u = gen::rational(a[0], 3), v = gen::rational(a[1], 3),
-                    w = gen::rational(a[2], 3);
-    for (std::size_t k = 0; k < 3; ++k) coords.push_back(a[k] / 3.0);
-    nodes.push_back(RawPoint{u, v, w + u * w / 2 - w * w / 4 - 2 * u * w * w});
-  });
-  const ElementNet e = LagrangeToBernstein(3, coords).convert(nodes);
+  const ElementNet e =
+      cubic_element([](const mpq_class& u, const mpq_class& v, const mpq_class& w) {
+        return RawPoint{u, v, w + u * w / 2 - w * w / 4 - 2 * u * w * w};
+      });
   const Barycentric inside{gen::rational(3, 8), 0, gen::rational(5, 8), 0};
   REQUIRE(jacobian_determinant_at(e.points, 3, inside) == gen::rational(-1, 16));
   const RegularityResult r = certify_regularity(e);

@@ -274,22 +274,21 @@ TEST_CASE("malformed .msh files get one line naming the file and the line") {
         ": no tetrahedra in the mesh");
   // Element blocks that Gmsh 4.8 refuses: in an entity that neither $Entities nor a node block
   // declares, or of another dimension than their elements (with the Gmsh SDK in test_gmsh.cpp).
+  const std::string undeclared =
+      ", which neither $Entities nor a node block declares: Gmsh 4.8 refuses the file";
+  const std::string other_dimension =
+      ": Gmsh 4.8 refuses the file (it adds elements only to entities of their dimension)";
   CHECK(refusal(head + nodes + elements("3 7 4 1\n1 1 2 3 4\n")) ==
-        ":18: a block of elements in entity 7 of dimension 3, which neither $Entities nor a node "
-        "block declares: Gmsh 4.8 refuses the file");
+        ":18: a block of elements in entity 7 of dimension 3" + undeclared);
   CHECK(refusal(head + entities + nodes + elements("3 7 4 1\n1 1 2 3 4\n")) ==
-        ":24: a block of elements in entity 7 of dimension 3, which neither $Entities nor a node "
-        "block declares: Gmsh 4.8 refuses the file");
+        ":24: a block of elements in entity 7 of dimension 3" + undeclared);
   CHECK(refusal(head + nodes + elements("2 1 2 1\n1 1 2 3\n")) ==
-        ":18: a block of elements in entity 1 of dimension 2, which neither $Entities nor a node "
-        "block declares: Gmsh 4.8 refuses the file");
+        ":18: a block of elements in entity 1 of dimension 2" + undeclared);
   CHECK(refusal(head + entities + nodes + elements("2 1 4 1\n1 1 2 3 4\n")) ==
-        ":24: a block of Tetrahedron 4 elements in entity 1 of dimension 2: Gmsh 4.8 refuses the "
-        "file (it adds elements only to entities of their dimension)");
+        ":24: a block of Tetrahedron 4 elements in entity 1 of dimension 2" + other_dimension);
   CHECK(refusal(head + nodes +
                 "$Elements\n2 2 1 2\n3 1 4 1\n1 1 2 3 4\n3 1 2 1\n2 1 2 3\n$EndElements\n") ==
-        ":20: a block of Triangle 3 elements in entity 1 of dimension 3: Gmsh 4.8 refuses the file "
-        "(it adds elements only to entities of their dimension)");
+        ":20: a block of Triangle 3 elements in entity 1 of dimension 3" + other_dimension);
   CHECK(refusal(head + nodes) == ": no $Elements section (truncated file?)");
   CHECK(refusal(head + nodes + "$Comments\nno end\n") ==
         ":17: truncated file: it ends inside $Comments");
