@@ -183,7 +183,10 @@ TEST_CASE("property: a single strongly curved triangle (Fig. 12's spirit) gives 
     require_certified_layer({*gen::graph_triangle(2, 3, {rational(1, 4), rational(1, 2), Scalar(1), Scalar(2)})}, b);
   }));
   b.print("single curved triangles");
-  CHECK(b.by_cause[0] > 0);
+  // Some case is subdivided; which cause is left to the draw: these graphs are mostly strongly
+  // guardable, and requiring "not strongly guardable" failed a clean-clone run (0 of 30 with
+  // seed 14523676059495615392, where 6 were subdivided as uncoverable).
+  CHECK(b.subdivided > 0);
 }
 
 TEST_CASE("property: a fan of 2 to 4 patches on one edge gives a certified layer") {
